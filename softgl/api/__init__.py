@@ -1,0 +1,1 @@
+"""gl* entry points: validate, then record a GL error or store state. Never touch pixels."""

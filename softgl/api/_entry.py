@@ -1,0 +1,91 @@
+"""The wrapper every gl* entry point goes through, and argument conversion helpers.
+
+An entry point is written ``def glFoo(ctx, ...)``; ``@entry`` finds the current context, refuses
+calls between glBegin and glEnd (GL_INVALID_OPERATION) unless the call is allowed there, and turns
+``reject(code)`` into the GL error: recorded for glGetError, and raised as ``softgl.GLError`` when
+``softgl.ERROR_CHECKING`` is true (PyOpenGL's default behaviour).
+"""
+import functools
+import math
+import numbers
+import sys
+
+import numpy as np
+
+from .. import constants as C
+from ..context import current
+from ..errors import GLError, _Reject
+
+
+def reject(code):
+    """Abort the current entry point with GL error ``code``; nothing has been changed."""
+    raise _Reject(code)
+
+
+def record_error(ctx, code, fn, args):
+    st = ctx.state
+    if sys.modules["softgl"].ERROR_CHECKING:
+        # PyOpenGL calls glGetError after each call, which also clears the flag.
+        st.pending_error = C.GL_NO_ERROR
+        raise GLError(err=code, baseOperation=fn, cArguments=args)
+    if st.pending_error == C.GL_NO_ERROR:
+        st.pending_error = code
+
+
+def entry(fn=None, *, in_begin=False):
+    """Decorate ``fn(ctx, *args)`` as the gl entry point ``fn(*args)``."""
+    def wrap(f):
+        @functools.wraps(f)
+        def gl_call(*args, **kwargs):
+            ctx = current()
+            if ctx.state.begin_mode is not None and not in_begin:
+                return record_error(ctx, C.GL_INVALID_OPERATION, gl_call, args)
+            try:
+                return f(ctx, *args, **kwargs)
+            except _Reject as r:
+                return record_error(ctx, r.code, gl_call, args)
+        return gl_call
+    return wrap(fn) if fn is not None else wrap
+
+
+# --- argument conversion: a wrong Python type is a TypeError with a readable message ---
+
+def as_enum(v, what="enum"):
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Integral, np.integer)):
+        raise TypeError(f"{what} must be a GL enum (int), got {type(v).__name__} {v!r}")
+    return int(v)
+
+
+def as_int(v, what="value"):
+    if isinstance(v, (numbers.Integral, np.integer)):
+        return int(v)
+    if isinstance(v, (numbers.Real, np.floating)) and float(v).is_integer():
+        return int(v)
+    raise TypeError(f"{what} must be an int, got {type(v).__name__} {v!r}")
+
+
+def as_float(v, what="value"):
+    if isinstance(v, (numbers.Real, np.number)) and not isinstance(v, complex):
+        return float(v)
+    raise TypeError(f"{what} must be a number, got {type(v).__name__} {v!r}")
+
+
+def as_bool(v, what="flag"):
+    if isinstance(v, (numbers.Real, np.number)):
+        return bool(v)
+    raise TypeError(f"{what} must be GL_TRUE/GL_FALSE or a bool, got {type(v).__name__} {v!r}")
+
+
+def as_vector(v, n, what="vector", dtype=np.float64):
+    """A sequence or array of at least n numbers -> float64 array of the first n."""
+    try:
+        a = np.asarray(v, dtype=dtype).reshape(-1)
+    except (TypeError, ValueError):
+        raise TypeError(f"{what} must be a sequence of {n} numbers, got {type(v).__name__}") from None
+    if a.size < n:
+        raise ValueError(f"{what} needs {n} values, got {a.size}")
+    return a[:n]
+
+
+def finite(*values):
+    return all(math.isfinite(x) for x in values)

@@ -1,0 +1,360 @@
+"""Geometry: glBegin/glEnd and the current vertex attributes, client arrays and glDraw*.
+
+glVertex/glColor/glNormal are the hot path of immediate mode: they only append to Python lists,
+and glEnd turns those into one batch for the pipeline.
+"""
+import numpy as np
+
+from .. import constants as C
+from .. import pipeline
+from ..context import current
+from ._entry import as_enum, as_int, entry, reject
+from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
+
+_GL_DTYPES = {
+    C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
+    C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
+    C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64,
+}
+INDEX_TYPES = (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT)
+
+
+# --- the current colour and normal ------------------------------------------------------
+
+def _num(v):
+    try:
+        return v + 0.0
+    except TypeError:
+        raise TypeError(f"expected a number, got {type(v).__name__} {v!r}") from None
+
+
+def _set_color(r, g, b, a=1.0):
+    current().state.color = (_num(r), _num(g), _num(b), _num(a))
+
+
+def _set_normal(x, y, z):
+    current().state.normal = (_num(x), _num(y), _num(z))
+
+
+def _vertex(x, y, z=0.0, w=1.0):
+    st = current().state
+    v = (_num(x), _num(y), _num(z), _num(w))
+    if st.begin_mode is None:
+        return                         # a vertex outside glBegin/glEnd has no effect
+    st.imm_pos.append(v)
+    st.imm_col.append(st.color)
+    st.imm_nrm.append(st.normal)
+
+
+# Integer colour components map to [0, 1] (signed: [-1, 1]) as table 2.9 of the spec gives.
+_NORM = {
+    "f": None, "d": None,
+    "ub": 1.0 / 255, "us": 1.0 / 65535, "ui": 1.0 / 4294967295,
+    "b": "s8", "s": "s16", "i": "s32",
+}
+_SIGNED = {"s8": 255.0, "s16": 65535.0, "s32": 4294967295.0}
+
+
+def _normalizer(suffix):
+    n = _NORM[suffix]
+    if n is None:
+        return lambda *c: c
+    if isinstance(n, float):
+        return lambda *c: tuple(_num(x) * n for x in c)
+    d = _SIGNED[n]
+    return lambda *c: tuple((2.0 * _num(x) + 1.0) / d for x in c)
+
+
+def _make_attr_functions():
+    out = {}
+    for n in (2, 3, 4):
+        for t in ("f", "d", "i", "s"):
+            def vtx(*args, _n=n):
+                if len(args) != _n:
+                    raise TypeError(f"glVertex{_n} takes {_n} arguments, got {len(args)}")
+                _vertex(*args)
+
+            def vtxv(v, _n=n):
+                _vertex(*tuple(v)[:_n]) if len(v) >= _n else _short(v, _n)
+            out[f"glVertex{n}{t}"] = vtx
+            out[f"glVertex{n}{t}v"] = vtxv
+    for n in (3, 4):
+        for t in _NORM:
+            norm = _normalizer(t)
+
+            def col(*args, _n=n, _norm=norm):
+                if len(args) != _n:
+                    raise TypeError(f"glColor{_n} takes {_n} arguments, got {len(args)}")
+                _set_color(*_norm(*args))
+
+            def colv(v, _n=n, _norm=norm):
+                v = tuple(v)
+                if len(v) < _n:
+                    _short(v, _n)
+                _set_color(*_norm(*v[:_n]))
+            out[f"glColor{n}{t}"] = col
+            out[f"glColor{n}{t}v"] = colv
+    for t in ("f", "d", "b", "s", "i"):
+        norm = _normalizer(t)
+
+        def nrm(x, y, z, _norm=norm):
+            _set_normal(*_norm(x, y, z))
+
+        def nrmv(v, _norm=norm):
+            v = tuple(v)
+            if len(v) < 3:
+                _short(v, 3)
+            _set_normal(*_norm(*v[:3]))
+        out[f"glNormal3{t}"] = nrm
+        out[f"glNormal3{t}v"] = nrmv
+    for name, f in out.items():
+        f.__name__ = f.__qualname__ = name
+    return out
+
+
+def _short(v, n):
+    raise ValueError(f"expected {n} values, got {len(v)}")
+
+
+globals().update(_make_attr_functions())
+
+
+# --- glBegin / glEnd ----------------------------------------------------------------------
+
+@entry
+def glBegin(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in pipeline.assembly.ALL_MODES:
+        reject(C.GL_INVALID_ENUM)
+    st = ctx.state
+    st.begin_mode = mode
+    st.imm_pos, st.imm_col, st.imm_nrm = [], [], []
+
+
+@entry(in_begin=True)
+def glEnd(ctx):
+    st = ctx.state
+    if st.begin_mode is None:
+        reject(C.GL_INVALID_OPERATION)
+    mode, pos, col, nrm = st.begin_mode, st.imm_pos, st.imm_col, st.imm_nrm
+    st.begin_mode = None
+    st.imm_pos = st.imm_col = st.imm_nrm = None
+    if not pos:
+        return
+    batch = pipeline.Batch(mode, np.array(pos, dtype=np.float64),
+                           np.array(col, dtype=np.float64), np.array(nrm, dtype=np.float64))
+    pipeline.draw(ctx, batch)
+
+
+# --- client arrays ------------------------------------------------------------------------
+
+def _as_pointer(pointer, gltype, what):
+    """What a glXPointer call was given -> an array whose bytes are the GL array's memory."""
+    dtype = _GL_DTYPES[gltype]
+    if pointer is None or isinstance(pointer, (int, np.integer)):
+        raise TypeError(f"{what}: buffer objects are not supported; pass the data itself"
+                        " (a NumPy array, a sequence or bytes)")
+    if isinstance(pointer, (bytes, bytearray, memoryview)):
+        return np.frombuffer(pointer, dtype=np.uint8)
+    if isinstance(pointer, np.ndarray) and pointer.dtype == dtype:
+        return np.ascontiguousarray(pointer)
+    try:
+        return np.ascontiguousarray(np.asarray(pointer, dtype=np.float64).astype(dtype))
+    except (TypeError, ValueError):
+        raise TypeError(f"{what}: pointer must be a NumPy array, a sequence of numbers or bytes,"
+                        f" got {type(pointer).__name__}") from None
+
+
+def _pointer(ctx, array, size, gltype, stride, pointer, sizes, types, what):
+    size = as_int(size, "size")
+    gltype = as_enum(gltype, "type")
+    stride = as_int(stride, "stride")
+    if gltype not in types:
+        reject(C.GL_INVALID_ENUM)
+    if size not in sizes or stride < 0:
+        reject(C.GL_INVALID_VALUE)
+    data = _as_pointer(pointer, gltype, what)
+    a = ctx.state.arrays[array]
+    a.size, a.type, a.stride, a.data, a.source = size, gltype, stride, data, pointer
+
+
+@entry
+def glVertexPointer(ctx, size, type, stride, pointer):
+    _pointer(ctx, C.GL_VERTEX_ARRAY, size, type, stride, pointer, (2, 3, 4),
+             (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE), "glVertexPointer")
+
+
+@entry
+def glColorPointer(ctx, size, type, stride, pointer):
+    _pointer(ctx, C.GL_COLOR_ARRAY, size, type, stride, pointer, (3, 4),
+             tuple(_GL_DTYPES), "glColorPointer")
+
+
+@entry
+def glNormalPointer(ctx, type, stride, pointer):
+    _pointer(ctx, C.GL_NORMAL_ARRAY, 3, type, stride, pointer, (3,),
+             (C.GL_BYTE, C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE), "glNormalPointer")
+
+
+def glVertexPointerf(pointer):
+    a = np.asarray(pointer, dtype=np.float32)
+    glVertexPointer(a.shape[-1] if a.ndim > 1 else 3, C.GL_FLOAT, 0, a)
+
+
+def glVertexPointerd(pointer):
+    a = np.asarray(pointer, dtype=np.float64)
+    glVertexPointer(a.shape[-1] if a.ndim > 1 else 3, C.GL_DOUBLE, 0, a)
+
+
+def glColorPointerf(pointer):
+    a = np.asarray(pointer, dtype=np.float32)
+    glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_FLOAT, 0, a)
+
+
+def glColorPointerub(pointer):
+    a = np.asarray(pointer, dtype=np.uint8)
+    glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_UNSIGNED_BYTE, 0, a)
+
+
+def glNormalPointerf(pointer):
+    glNormalPointer(C.GL_FLOAT, 0, np.asarray(pointer, dtype=np.float32))
+
+
+def glNormalPointerd(pointer):
+    glNormalPointer(C.GL_DOUBLE, 0, np.asarray(pointer, dtype=np.float64))
+
+
+_ARRAY_NAMES = {C.GL_VERTEX_ARRAY: "vertex", C.GL_COLOR_ARRAY: "colour",
+                C.GL_NORMAL_ARRAY: "normal"}
+
+
+def _fetch(a, indices, which):
+    """Gather elements ``indices`` of client array ``a`` -> float64 (M, size), normalised as the
+    spec says for colours and normals of integer type."""
+    dtype = np.dtype(_GL_DTYPES[a.type])
+    raw = a.data.reshape(-1).view(np.uint8)
+    elem = a.size * dtype.itemsize
+    stride = a.stride or elem
+    count = 0 if raw.size < elem else (raw.size - elem) // stride + 1
+    if indices.size and (indices.max() >= count):
+        raise ValueError(f"index {int(indices.max())} reads past the end of the {_ARRAY_NAMES[which]}"
+                         f" array, which holds {count} elements")
+    view = np.ndarray(buffer=raw, dtype=dtype, shape=(count, a.size), strides=(stride, dtype.itemsize))
+    out = view[indices].astype(np.float64)
+    if which != C.GL_VERTEX_ARRAY and dtype.kind in "iu":
+        bits = dtype.itemsize * 8
+        if dtype.kind == "u":
+            out /= float(2 ** bits - 1)
+        else:
+            out = (2.0 * out + 1.0) / float(2 ** bits - 1)
+    return out
+
+
+def _gather(ctx, indices):
+    """The batch attributes for the vertices ``indices`` of the enabled arrays."""
+    st = ctx.state
+    n = indices.size
+    pos = _fetch(st.arrays[C.GL_VERTEX_ARRAY], indices, C.GL_VERTEX_ARRAY)
+    pos4 = np.zeros((n, 4))
+    pos4[:, 3] = 1.0
+    pos4[:, :pos.shape[1]] = pos
+    if st.client_enabled[C.GL_COLOR_ARRAY]:
+        c = _fetch(st.arrays[C.GL_COLOR_ARRAY], indices, C.GL_COLOR_ARRAY)
+        color = np.ones((n, 4))
+        color[:, :c.shape[1]] = c
+    else:
+        color = np.broadcast_to(np.array(st.color, np.float64), (n, 4))
+    if st.client_enabled[C.GL_NORMAL_ARRAY]:
+        normal = _fetch(st.arrays[C.GL_NORMAL_ARRAY], indices, C.GL_NORMAL_ARRAY)
+    else:
+        normal = np.broadcast_to(np.array(st.normal, np.float64), (n, 3))
+    return pos4, color, normal
+
+
+def _draw_indices(ctx, mode, indices):
+    st = ctx.state
+    if not st.client_enabled[C.GL_VERTEX_ARRAY] or indices.size == 0:
+        return
+    if st.arrays[C.GL_VERTEX_ARRAY].data is None:
+        reject(C.GL_INVALID_OPERATION)
+    pos, color, normal = _gather(ctx, indices)
+    pipeline.draw(ctx, pipeline.Batch(mode, pos, color, normal))
+
+
+def _check_mode(mode):
+    mode = as_enum(mode, "mode")
+    if mode not in pipeline.assembly.ALL_MODES:
+        reject(C.GL_INVALID_ENUM)
+    return mode
+
+
+@entry
+def glDrawArrays(ctx, mode, first, count):
+    mode = _check_mode(mode)
+    first, count = as_int(first, "first"), as_int(count, "count")
+    if count < 0 or first < 0:
+        reject(C.GL_INVALID_VALUE)
+    _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
+
+
+def _as_indices(indices, gltype, count):
+    dtype = _GL_DTYPES[gltype]
+    if isinstance(indices, (bytes, bytearray, memoryview)):
+        idx = np.frombuffer(indices, dtype=dtype)
+    elif isinstance(indices, np.ndarray) and indices.dtype == dtype:
+        idx = indices.reshape(-1)
+    elif indices is None or isinstance(indices, (int, np.integer)):
+        raise TypeError("glDrawElements: element buffer objects are not supported; pass the"
+                        " indices themselves")
+    else:
+        try:
+            idx = np.asarray(indices).reshape(-1).astype(dtype)
+        except (TypeError, ValueError):
+            raise TypeError(f"glDrawElements: indices must be an array or sequence of ints, got"
+                            f" {type(indices).__name__}") from None
+    if count is None:
+        count = idx.size
+    if idx.size < count:
+        raise ValueError(f"glDrawElements: count is {count} but only {idx.size} indices were given")
+    return idx[:count].astype(np.int64)
+
+
+@entry
+def glDrawElements(ctx, mode, count, type, indices):
+    mode = _check_mode(mode)
+    count = as_int(count, "count")
+    gltype = as_enum(type, "type")
+    if gltype not in INDEX_TYPES:
+        reject(C.GL_INVALID_ENUM)
+    if count < 0:
+        reject(C.GL_INVALID_VALUE)
+    _draw_indices(ctx, mode, _as_indices(indices, gltype, count))
+
+
+def glDrawElementsub(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, C.GL_UNSIGNED_BYTE, indices)
+
+
+def glDrawElementsus(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, C.GL_UNSIGNED_SHORT, indices)
+
+
+def glDrawElementsui(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, C.GL_UNSIGNED_INT, indices)
+
+
+@entry(in_begin=True)
+def glArrayElement(ctx, i):
+    """Between glBegin and glEnd: the colour, normal and vertex of element i of the arrays."""
+    i = as_int(i, "i")
+    st = ctx.state
+    if i < 0:
+        reject(C.GL_INVALID_VALUE)
+    idx = np.array([i], np.int64)
+    if st.client_enabled[C.GL_COLOR_ARRAY] and st.arrays[C.GL_COLOR_ARRAY].data is not None:
+        c = _fetch(st.arrays[C.GL_COLOR_ARRAY], idx, C.GL_COLOR_ARRAY)[0]
+        st.color = (*c.tolist(), 1.0)[:4] if c.size == 3 else tuple(c.tolist())
+    if st.client_enabled[C.GL_NORMAL_ARRAY] and st.arrays[C.GL_NORMAL_ARRAY].data is not None:
+        st.normal = tuple(_fetch(st.arrays[C.GL_NORMAL_ARRAY], idx, C.GL_NORMAL_ARRAY)[0].tolist())
+    if st.client_enabled[C.GL_VERTEX_ARRAY] and st.arrays[C.GL_VERTEX_ARRAY].data is not None:
+        _vertex(*_fetch(st.arrays[C.GL_VERTEX_ARRAY], idx, C.GL_VERTEX_ARRAY)[0].tolist())

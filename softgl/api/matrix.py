@@ -1,0 +1,102 @@
+"""Matrix stacks: glMatrixMode, load/mult, push/pop, and the transforms of 2.11.2."""
+import numpy as np
+
+from .. import constants as C
+from ..geometry import matrices as M
+from ._entry import as_enum, as_float, as_vector, entry, reject
+
+
+def _mult(ctx, m):
+    stack = ctx.state.current_stack
+    stack.top = stack.top @ m
+
+
+@entry
+def glMatrixMode(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in ctx.state.stacks:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.matrix_mode = mode
+
+
+@entry
+def glLoadIdentity(ctx):
+    ctx.state.current_stack.top = np.eye(4)
+
+
+@entry
+def glLoadMatrixf(ctx, m):
+    ctx.state.current_stack.top = M.from_gl(as_vector(m, 16, "matrix"))
+
+
+@entry
+def glMultMatrixf(ctx, m):
+    _mult(ctx, M.from_gl(as_vector(m, 16, "matrix")))
+
+
+glLoadMatrixd = glLoadMatrixf
+glMultMatrixd = glMultMatrixf
+
+
+@entry
+def glLoadTransposeMatrixf(ctx, m):
+    ctx.state.current_stack.top = as_vector(m, 16, "matrix").reshape(4, 4).copy()
+
+
+@entry
+def glMultTransposeMatrixf(ctx, m):
+    _mult(ctx, as_vector(m, 16, "matrix").reshape(4, 4).copy())
+
+
+glLoadTransposeMatrixd = glLoadTransposeMatrixf
+glMultTransposeMatrixd = glMultTransposeMatrixf
+
+
+@entry
+def glPushMatrix(ctx):
+    stack = ctx.state.current_stack
+    if len(stack) >= stack.max_depth:
+        reject(C.GL_STACK_OVERFLOW)
+    stack.stack.append(stack.top.copy())
+
+
+@entry
+def glPopMatrix(ctx):
+    stack = ctx.state.current_stack
+    if len(stack) <= 1:
+        reject(C.GL_STACK_UNDERFLOW)
+    stack.stack.pop()
+
+
+@entry
+def glTranslatef(ctx, x, y, z):
+    _mult(ctx, M.translate(as_float(x), as_float(y), as_float(z)))
+
+
+@entry
+def glScalef(ctx, x, y, z):
+    _mult(ctx, M.scale(as_float(x), as_float(y), as_float(z)))
+
+
+@entry
+def glRotatef(ctx, angle, x, y, z):
+    _mult(ctx, M.rotate(as_float(angle), as_float(x), as_float(y), as_float(z)))
+
+
+glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
+
+
+@entry
+def glFrustum(ctx, left, right, bottom, top, zNear, zFar):
+    l, r, b, t, n, f = (as_float(v) for v in (left, right, bottom, top, zNear, zFar))
+    if n <= 0 or f <= 0 or l == r or b == t or n == f:
+        reject(C.GL_INVALID_VALUE)
+    _mult(ctx, M.frustum(l, r, b, t, n, f))
+
+
+@entry
+def glOrtho(ctx, left, right, bottom, top, zNear, zFar):
+    l, r, b, t, n, f = (as_float(v) for v in (left, right, bottom, top, zNear, zFar))
+    if l == r or b == t or n == f:
+        reject(C.GL_INVALID_VALUE)
+    _mult(ctx, M.ortho(l, r, b, t, n, f))

@@ -1,0 +1,183 @@
+"""State queries (glGet*, glIsEnabled lives with glEnable) and glReadPixels, returning what
+PyOpenGL returns: NumPy scalars for single values, arrays for vectors, GL's column-major matrices,
+and glReadPixels' bytes for GL_UNSIGNED_BYTE / arrays of shape (width, height[, components])."""
+import numpy as np
+
+from .. import constants as C
+from ..framebuffer import DEPTH_MAX
+from ..geometry.matrices import to_gl
+from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM
+from ._entry import as_enum, as_int, entry, reject
+
+# Each query: name -> (function of the context returning a sequence, kind).
+# kind "i": integers/enums; "f": floats (rounded for glGetIntegerv); "n": normalised values
+# (colours, depth range) that glGetIntegerv maps to [-2^31, 2^31 - 1]; "b": booleans.
+_S = lambda f, kind="i": (f, kind)  # noqa: E731
+
+_QUERIES = {
+    C.GL_VIEWPORT: _S(lambda c: c.state.viewport),
+    C.GL_DEPTH_RANGE: _S(lambda c: c.state.depth_range, "n"),
+    C.GL_SCISSOR_BOX: _S(lambda c: c.state.scissor),
+    C.GL_COLOR_CLEAR_VALUE: _S(lambda c: c.state.clear_color, "n"),
+    C.GL_DEPTH_CLEAR_VALUE: _S(lambda c: (c.state.clear_depth,), "n"),
+    C.GL_STENCIL_CLEAR_VALUE: _S(lambda c: (c.state.clear_stencil,)),
+    C.GL_COLOR_WRITEMASK: _S(lambda c: c.state.color_mask, "b"),
+    C.GL_DEPTH_WRITEMASK: _S(lambda c: (c.state.depth_mask,), "b"),
+    C.GL_DEPTH_FUNC: _S(lambda c: (c.state.depth_func,)),
+    C.GL_STENCIL_FUNC: _S(lambda c: (c.state.stencil_func[0],)),
+    C.GL_STENCIL_REF: _S(lambda c: (c.state.stencil_func[1],)),
+    C.GL_STENCIL_VALUE_MASK: _S(lambda c: (c.state.stencil_func[2],)),
+    C.GL_STENCIL_FAIL: _S(lambda c: (c.state.stencil_op[0],)),
+    C.GL_STENCIL_PASS_DEPTH_FAIL: _S(lambda c: (c.state.stencil_op[1],)),
+    C.GL_STENCIL_PASS_DEPTH_PASS: _S(lambda c: (c.state.stencil_op[2],)),
+    C.GL_STENCIL_WRITEMASK: _S(lambda c: (c.state.stencil_writemask,)),
+    C.GL_BLEND_SRC: _S(lambda c: (c.state.blend_func[0],)),
+    C.GL_BLEND_DST: _S(lambda c: (c.state.blend_func[1],)),
+    C.GL_BLEND_COLOR: _S(lambda c: c.state.blend_color, "n"),
+    C.GL_ALPHA_TEST_FUNC: _S(lambda c: (c.state.alpha_func[0],)),
+    C.GL_ALPHA_TEST_REF: _S(lambda c: (c.state.alpha_func[1],), "n"),
+    C.GL_SHADE_MODEL: _S(lambda c: (c.state.shade_model,)),
+    C.GL_POINT_SIZE: _S(lambda c: (c.state.point_size,), "f"),
+    C.GL_LINE_WIDTH: _S(lambda c: (c.state.line_width,), "f"),
+    C.GL_POINT_SIZE_RANGE: _S(lambda c: (1.0, 255.0), "f"),
+    C.GL_LINE_WIDTH_RANGE: _S(lambda c: (1.0, 255.0), "f"),
+    C.GL_CULL_FACE_MODE: _S(lambda c: (c.state.cull_face,)),
+    C.GL_FRONT_FACE: _S(lambda c: (c.state.front_face,)),
+    C.GL_POLYGON_OFFSET_FACTOR: _S(lambda c: (c.state.polygon_offset[0],), "f"),
+    C.GL_POLYGON_OFFSET_UNITS: _S(lambda c: (c.state.polygon_offset[1],), "f"),
+    C.GL_MATRIX_MODE: _S(lambda c: (c.state.matrix_mode,)),
+    C.GL_MODELVIEW_STACK_DEPTH: _S(lambda c: (len(c.state.stacks[C.GL_MODELVIEW]),)),
+    C.GL_PROJECTION_STACK_DEPTH: _S(lambda c: (len(c.state.stacks[C.GL_PROJECTION]),)),
+    C.GL_TEXTURE_STACK_DEPTH: _S(lambda c: (len(c.state.stacks[C.GL_TEXTURE]),)),
+    C.GL_MAX_MODELVIEW_STACK_DEPTH: _S(lambda c: (c.state.stacks[C.GL_MODELVIEW].max_depth,)),
+    C.GL_MAX_PROJECTION_STACK_DEPTH: _S(lambda c: (c.state.stacks[C.GL_PROJECTION].max_depth,)),
+    C.GL_MAX_TEXTURE_STACK_DEPTH: _S(lambda c: (c.state.stacks[C.GL_TEXTURE].max_depth,)),
+    C.GL_MAX_VIEWPORT_DIMS: _S(lambda c: (MAX_VIEWPORT_DIM, MAX_VIEWPORT_DIM)),
+    C.GL_MAX_LIGHTS: _S(lambda c: (8,)),
+    C.GL_MAX_CLIP_PLANES: _S(lambda c: (6,)),
+    C.GL_RED_BITS: _S(lambda c: (8,)), C.GL_GREEN_BITS: _S(lambda c: (8,)),
+    C.GL_BLUE_BITS: _S(lambda c: (8,)), C.GL_ALPHA_BITS: _S(lambda c: (8,)),
+    C.GL_DEPTH_BITS: _S(lambda c: (24,)), C.GL_STENCIL_BITS: _S(lambda c: (8,)),
+    C.GL_SUBPIXEL_BITS: _S(lambda c: (8,)),
+    C.GL_CURRENT_COLOR: _S(lambda c: c.state.color, "n"),
+    C.GL_CURRENT_NORMAL: _S(lambda c: c.state.normal, "n"),
+    C.GL_DOUBLEBUFFER: _S(lambda c: (False,), "b"),
+    C.GL_RGBA_MODE: _S(lambda c: (True,), "b"),
+    C.GL_VERTEX_ARRAY_SIZE: _S(lambda c: (c.state.arrays[C.GL_VERTEX_ARRAY].size,)),
+    C.GL_VERTEX_ARRAY_TYPE: _S(lambda c: (c.state.arrays[C.GL_VERTEX_ARRAY].type,)),
+    C.GL_VERTEX_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_VERTEX_ARRAY].stride,)),
+    C.GL_COLOR_ARRAY_SIZE: _S(lambda c: (c.state.arrays[C.GL_COLOR_ARRAY].size,)),
+    C.GL_COLOR_ARRAY_TYPE: _S(lambda c: (c.state.arrays[C.GL_COLOR_ARRAY].type,)),
+    C.GL_COLOR_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_COLOR_ARRAY].stride,)),
+    C.GL_NORMAL_ARRAY_TYPE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].type,)),
+    C.GL_NORMAL_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].stride,)),
+}
+_MATRICES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX: C.GL_PROJECTION,
+             C.GL_TEXTURE_MATRIX: C.GL_TEXTURE}
+
+
+def register(name, getter, kind="i"):
+    """Let another part of softgl (lighting, ...) expose its state to glGet*."""
+    _QUERIES[name] = (getter, kind)
+
+
+def _values(ctx, pname):
+    pname = as_enum(pname, "pname")
+    if pname in _MATRICES:
+        return to_gl(ctx.state.stacks[_MATRICES[pname]].top), "m"
+    if pname in CAPABILITIES:
+        return (ctx.state.enabled[pname],), "b"
+    if pname in CLIENT_ARRAYS:
+        return (ctx.state.client_enabled[pname],), "b"
+    if pname not in _QUERIES:
+        reject(C.GL_INVALID_ENUM)
+    getter, kind = _QUERIES[pname]
+    return tuple(getter(ctx)), kind
+
+
+def _shape(a):
+    return a[0] if a.shape == (1,) else a
+
+
+def _norm_to_int(v):
+    # 2.x rule for normalised values: [-1, 1] -> [-2^31, 2^31 - 1]
+    return np.clip(np.round(((2.0 ** 32 - 1) * np.asarray(v, np.float64) - 1) / 2), -2 ** 31,
+                   2 ** 31 - 1)
+
+
+@entry
+def glGetIntegerv(ctx, pname, params=None):
+    v, kind = _values(ctx, pname)
+    if kind == "m":
+        return np.round(v).astype(np.int32)
+    a = _norm_to_int(v) if kind == "n" else np.round(np.asarray(v, np.float64))
+    return _shape(a.astype(np.int32))
+
+
+@entry
+def glGetFloatv(ctx, pname, params=None):
+    v, kind = _values(ctx, pname)
+    return v.astype(np.float32) if kind == "m" else _shape(np.asarray(v, np.float32))
+
+
+@entry
+def glGetDoublev(ctx, pname, params=None):
+    v, kind = _values(ctx, pname)
+    return v.astype(np.float64) if kind == "m" else _shape(np.asarray(v, np.float64))
+
+
+@entry
+def glGetBooleanv(ctx, pname, params=None):
+    v, kind = _values(ctx, pname)
+    return (np.asarray(v) != 0).astype(np.uint8) if kind == "m" else \
+        _shape((np.asarray(v, np.float64) != 0).astype(np.uint8))
+
+
+glGetInteger, glGetFloat, glGetDouble, glGetBoolean = glGetIntegerv, glGetFloatv, glGetDoublev, \
+    glGetBooleanv
+
+_FORMAT_COMPONENTS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_RED: (0,),
+                      C.GL_GREEN: (1,), C.GL_BLUE: (2,), C.GL_ALPHA: (3,)}
+_READ_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32,
+               C.GL_UNSIGNED_INT: np.uint32, C.GL_UNSIGNED_SHORT: np.uint16}
+
+
+@entry
+def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
+    """Read a rectangle of the framebuffer, as PyOpenGL returns it: GL_UNSIGNED_BYTE gives bytes
+    (rows bottom first, tightly packed); other types an array shaped (width, height[, n]) over the
+    same memory order.  Pixels outside the window read as 0."""
+    x, y, w, h = (as_int(v, "glReadPixels") for v in (x, y, width, height))
+    fmt, typ = as_enum(format, "format"), as_enum(type, "type")
+    if fmt not in _FORMAT_COMPONENTS and fmt not in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX):
+        reject(C.GL_INVALID_ENUM)
+    if typ not in _READ_TYPES:
+        reject(C.GL_INVALID_ENUM)
+    if w < 0 or h < 0:
+        reject(C.GL_INVALID_VALUE)
+    fb = ctx.framebuffer
+    if fmt == C.GL_DEPTH_COMPONENT:
+        src, scale = fb.depth, 1.0 / DEPTH_MAX
+    elif fmt == C.GL_STENCIL_INDEX:
+        src, scale = fb.stencil, None
+    else:
+        src, scale = fb.color[..., list(_FORMAT_COMPONENTS[fmt])], 1.0 / 255
+    comps = 1 if src.ndim == 2 else src.shape[2]
+    out = np.zeros((h, w, comps), np.float64)
+    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, fb.width), min(y + h, fb.height)
+    if x1 > x0 and y1 > y0:
+        block = src[y0:y1, x0:x1].astype(np.float64)
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = block.reshape(y1 - y0, x1 - x0, comps)
+    if fmt == C.GL_STENCIL_INDEX:
+        data = out                                  # stencil indices are not normalised
+        if typ == C.GL_FLOAT:
+            data = out
+    else:
+        data = out * scale                          # -> [0, 1]
+        if typ != C.GL_FLOAT:
+            data = np.round(data * float(np.iinfo(_READ_TYPES[typ]).max))
+    data = data.astype(_READ_TYPES[typ])
+    if typ == C.GL_UNSIGNED_BYTE and outputType is bytes:
+        return data.tobytes()
+    shape = (w, h) if comps == 1 else (w, h, comps)
+    return data.reshape(shape)

@@ -1,0 +1,285 @@
+"""Enables, viewport, scissor, clears and the rasterization / fragment state calls."""
+import numpy as np
+
+from .. import constants as C
+from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM
+from ._entry import as_bool, as_enum, as_float, as_int, entry, reject
+
+COMPARE_FUNCS = (C.GL_NEVER, C.GL_LESS, C.GL_EQUAL, C.GL_LEQUAL, C.GL_GREATER, C.GL_NOTEQUAL,
+                 C.GL_GEQUAL, C.GL_ALWAYS)
+STENCIL_OPS = (C.GL_KEEP, C.GL_ZERO, C.GL_REPLACE, C.GL_INCR, C.GL_DECR, C.GL_INVERT,
+               C.GL_INCR_WRAP, C.GL_DECR_WRAP)
+BLEND_FACTORS = (C.GL_ZERO, C.GL_ONE, C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR, C.GL_DST_COLOR,
+                 C.GL_ONE_MINUS_DST_COLOR, C.GL_SRC_ALPHA, C.GL_ONE_MINUS_SRC_ALPHA,
+                 C.GL_DST_ALPHA, C.GL_ONE_MINUS_DST_ALPHA, C.GL_CONSTANT_COLOR,
+                 C.GL_ONE_MINUS_CONSTANT_COLOR, C.GL_CONSTANT_ALPHA, C.GL_ONE_MINUS_CONSTANT_ALPHA,
+                 C.GL_SRC_ALPHA_SATURATE)
+FACES = (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK)
+
+
+def _clamp01(x):
+    return min(max(x, 0.0), 1.0)
+
+
+# --- enables ---------------------------------------------------------------------------
+
+@entry
+def glEnable(ctx, cap):
+    cap = as_enum(cap, "cap")
+    if cap not in CAPABILITIES:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.enabled[cap] = True
+
+
+@entry
+def glDisable(ctx, cap):
+    cap = as_enum(cap, "cap")
+    if cap not in CAPABILITIES:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.enabled[cap] = False
+
+
+@entry
+def glIsEnabled(ctx, cap):
+    cap = as_enum(cap, "cap")
+    if cap in CAPABILITIES:
+        return C.GL_TRUE if ctx.state.enabled[cap] else C.GL_FALSE
+    if cap in CLIENT_ARRAYS:
+        return C.GL_TRUE if ctx.state.client_enabled[cap] else C.GL_FALSE
+    reject(C.GL_INVALID_ENUM)
+
+
+@entry
+def glEnableClientState(ctx, array):
+    array = as_enum(array, "array")
+    if array not in CLIENT_ARRAYS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.client_enabled[array] = True
+
+
+@entry
+def glDisableClientState(ctx, array):
+    array = as_enum(array, "array")
+    if array not in CLIENT_ARRAYS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.client_enabled[array] = False
+
+
+# --- viewport, depth range, scissor --------------------------------------------------
+
+@entry
+def glViewport(ctx, x, y, width, height):
+    x, y, w, h = (as_int(v, "viewport") for v in (x, y, width, height))
+    if w < 0 or h < 0:
+        reject(C.GL_INVALID_VALUE)
+    # The viewport size is silently clamped to GL_MAX_VIEWPORT_DIMS (2.11.1).
+    ctx.state.viewport = (x, y, min(w, MAX_VIEWPORT_DIM), min(h, MAX_VIEWPORT_DIM))
+
+
+@entry
+def glDepthRange(ctx, near, far):
+    ctx.state.depth_range = (_clamp01(as_float(near, "near")), _clamp01(as_float(far, "far")))
+
+
+@entry
+def glScissor(ctx, x, y, width, height):
+    x, y, w, h = (as_int(v, "scissor") for v in (x, y, width, height))
+    if w < 0 or h < 0:
+        reject(C.GL_INVALID_VALUE)
+    ctx.state.scissor = (x, y, w, h)
+
+
+# --- clears --------------------------------------------------------------------------
+
+@entry
+def glClearColor(ctx, red, green, blue, alpha):
+    ctx.state.clear_color = tuple(_clamp01(as_float(v, "colour")) for v in (red, green, blue, alpha))
+
+
+@entry
+def glClearDepth(ctx, depth):
+    ctx.state.clear_depth = _clamp01(as_float(depth, "depth"))
+
+
+glClearDepthf = glClearDepth
+
+
+@entry
+def glClearStencil(ctx, s):
+    ctx.state.clear_stencil = as_int(s, "stencil")
+
+
+@entry
+def glClear(ctx, mask):
+    mask = as_int(mask, "mask")
+    allowed = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | \
+        C.GL_ACCUM_BUFFER_BIT
+    if mask & ~allowed:
+        reject(C.GL_INVALID_VALUE)
+    st, fb = ctx.state, ctx.framebuffer
+    box = (0, 0, fb.width, fb.height)
+    if st.enabled[C.GL_SCISSOR_TEST]:                 # glClear honours the scissor box
+        sx, sy, sw, sh = st.scissor
+        box = (max(sx, 0), max(sy, 0), min(sx + sw, fb.width), min(sy + sh, fb.height))
+    fb.clear(box,
+             color=st.clear_color if mask & C.GL_COLOR_BUFFER_BIT else None,
+             color_mask=st.color_mask,
+             depth=st.clear_depth if (mask & C.GL_DEPTH_BUFFER_BIT and st.depth_mask) else None,
+             stencil=st.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None,
+             stencil_writemask=st.stencil_writemask)
+
+
+# --- rasterization state -------------------------------------------------------------
+
+@entry
+def glShadeModel(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in (C.GL_FLAT, C.GL_SMOOTH, C.GL_PHONG_WIN):
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.shade_model = mode
+
+
+@entry
+def glPointSize(ctx, size):
+    size = as_float(size, "size")
+    if not size > 0:
+        reject(C.GL_INVALID_VALUE)
+    ctx.state.point_size = size
+
+
+@entry
+def glLineWidth(ctx, width):
+    width = as_float(width, "width")
+    if not width > 0:
+        reject(C.GL_INVALID_VALUE)
+    ctx.state.line_width = width
+
+
+@entry
+def glCullFace(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in FACES:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.cull_face = mode
+
+
+@entry
+def glFrontFace(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in (C.GL_CW, C.GL_CCW):
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.front_face = mode
+
+
+@entry
+def glPolygonOffset(ctx, factor, units):
+    ctx.state.polygon_offset = (as_float(factor, "factor"), as_float(units, "units"))
+
+
+# --- per-fragment state --------------------------------------------------------------
+
+@entry
+def glDepthFunc(ctx, func):
+    func = as_enum(func, "func")
+    if func not in COMPARE_FUNCS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.depth_func = func
+
+
+@entry
+def glDepthMask(ctx, flag):
+    ctx.state.depth_mask = as_bool(flag)
+
+
+@entry
+def glAlphaFunc(ctx, func, ref):
+    func = as_enum(func, "func")
+    if func not in COMPARE_FUNCS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.alpha_func = (func, _clamp01(as_float(ref, "ref")))
+
+
+@entry
+def glStencilFunc(ctx, func, ref, mask):
+    func = as_enum(func, "func")
+    if func not in COMPARE_FUNCS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.stencil_func = (func, as_int(ref, "ref"), as_int(mask, "mask") & 0xFFFFFFFF)
+
+
+@entry
+def glStencilOp(ctx, fail, zfail, zpass):
+    ops = tuple(as_enum(v, "stencil op") for v in (fail, zfail, zpass))
+    if any(op not in STENCIL_OPS for op in ops):
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.stencil_op = ops
+
+
+@entry
+def glStencilMask(ctx, mask):
+    ctx.state.stencil_writemask = as_int(mask, "mask") & 0xFFFFFFFF
+
+
+@entry
+def glBlendFunc(ctx, sfactor, dfactor):
+    s, d = as_enum(sfactor, "sfactor"), as_enum(dfactor, "dfactor")
+    if s not in BLEND_FACTORS or d not in BLEND_FACTORS[:-1]:   # SATURATE is source-only in 1.x
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.blend_func = (s, d)
+
+
+@entry
+def glBlendColor(ctx, red, green, blue, alpha):
+    ctx.state.blend_color = tuple(_clamp01(as_float(v, "colour")) for v in (red, green, blue, alpha))
+
+
+@entry
+def glColorMask(ctx, red, green, blue, alpha):
+    ctx.state.color_mask = tuple(as_bool(v) for v in (red, green, blue, alpha))
+
+
+@entry
+def glHint(ctx, target, mode):
+    as_enum(target, "target")
+    if as_enum(mode, "mode") not in (C.GL_FASTEST, C.GL_NICEST, C.GL_DONT_CARE):
+        reject(C.GL_INVALID_ENUM)
+
+
+# --- errors, strings, synchronisation ------------------------------------------------
+
+@entry(in_begin=True)
+def glGetError(ctx):
+    if ctx.state.begin_mode is not None:
+        # glGetError between glBegin and glEnd is itself GL_INVALID_OPERATION (2.6.3);
+        # it returns 0 and the error is recorded.
+        if ctx.state.pending_error == C.GL_NO_ERROR:
+            ctx.state.pending_error = C.GL_INVALID_OPERATION
+        return C.GL_NO_ERROR
+    err, ctx.state.pending_error = ctx.state.pending_error, C.GL_NO_ERROR
+    return err
+
+
+_STRINGS = {
+    C.GL_VENDOR: b"softgl",
+    C.GL_RENDERER: b"softgl (NumPy + Numba)",
+    C.GL_VERSION: b"1.5 softgl",
+    C.GL_EXTENSIONS: b"GL_WIN_phong_shading GL_SOFTGL_specular_model",
+}
+
+
+@entry
+def glGetString(ctx, name):
+    name = as_enum(name, "name")
+    if name not in _STRINGS:
+        reject(C.GL_INVALID_ENUM)
+    return _STRINGS[name]
+
+
+@entry
+def glFinish(ctx):
+    pass                        # every draw has completed when its call returns
+
+
+@entry
+def glFlush(ctx):
+    pass

@@ -1,0 +1,167 @@
+"""The per-fragment operations (4.1) in spec order, as one Numba function every raster kernel
+inlines: alpha test -> stencil test -> depth test -> blending -> colour mask -> write.
+
+(The scissor test and the viewport bound are applied by the rasterizers, which never produce a
+fragment outside the clip rectangle.)  ``fs``/``fsf`` hold the state packed by
+``softgl.fragment.ops.pack``; their layout is given by the FS_* indices below.
+"""
+import numpy as np
+
+from .._jit import kernel
+
+# fs (int64) layout
+FS_DEPTH_TEST, FS_DEPTH_FUNC, FS_DEPTH_MASK = 0, 1, 2
+FS_STENCIL_TEST, FS_STENCIL_FUNC, FS_STENCIL_REF, FS_STENCIL_MASK = 3, 4, 5, 6
+FS_STENCIL_SFAIL, FS_STENCIL_DPFAIL, FS_STENCIL_DPPASS, FS_STENCIL_WRITEMASK = 7, 8, 9, 10
+FS_BLEND, FS_BLEND_SRC, FS_BLEND_DST = 11, 12, 13
+FS_MASK_R = 14                    # 14..17: colour mask r, g, b, a
+FS_ALPHA_TEST, FS_ALPHA_FUNC = 18, 19
+FS_SIZE = 20
+# fsf (float64) layout
+FSF_BLEND_COLOR = 0               # 0..3
+FSF_ALPHA_REF = 4
+FSF_SIZE = 5
+
+# Compare functions are GL_NEVER + i; stencil ops and blend factors are indices into the tuples
+# of softgl.api.state (STENCIL_OPS, BLEND_FACTORS).
+
+
+@kernel
+def compare(func, a, b):
+    """GL compare function ``func`` (0 = NEVER .. 7 = ALWAYS) applied as ``a func b``."""
+    if func == 0:
+        return False
+    if func == 1:
+        return a < b
+    if func == 2:
+        return a == b
+    if func == 3:
+        return a <= b
+    if func == 4:
+        return a > b
+    if func == 5:
+        return a != b
+    if func == 6:
+        return a >= b
+    return True
+
+
+@kernel
+def _stencil_op(op, s, ref):
+    if op == 0:
+        return s
+    if op == 1:
+        return 0
+    if op == 2:
+        return ref
+    if op == 3:
+        return s + 1 if s < 255 else 255
+    if op == 4:
+        return s - 1 if s > 0 else 0
+    if op == 5:
+        return (~s) & 0xFF
+    if op == 6:
+        return (s + 1) & 0xFF
+    return (s - 1) & 0xFF
+
+
+@kernel
+def _factor(f, sr, sg, sb, sa, dr, dg, db, da, fsf, c):
+    """Blend factor ``f`` (index into BLEND_FACTORS) for channel c (0..3)."""
+    s = sr if c == 0 else (sg if c == 1 else (sb if c == 2 else sa))
+    d = dr if c == 0 else (dg if c == 1 else (db if c == 2 else da))
+    if f == 0:
+        return 0.0
+    if f == 1:
+        return 1.0
+    if f == 2:
+        return s
+    if f == 3:
+        return 1.0 - s
+    if f == 4:
+        return d
+    if f == 5:
+        return 1.0 - d
+    if f == 6:
+        return sa
+    if f == 7:
+        return 1.0 - sa
+    if f == 8:
+        return da
+    if f == 9:
+        return 1.0 - da
+    if f == 10:
+        return fsf[FSF_BLEND_COLOR + c]
+    if f == 11:
+        return 1.0 - fsf[FSF_BLEND_COLOR + c]
+    if f == 12:
+        return fsf[FSF_BLEND_COLOR + 3]
+    if f == 13:
+        return 1.0 - fsf[FSF_BLEND_COLOR + 3]
+    # GL_SRC_ALPHA_SATURATE: min(As, 1 - Ad) for RGB, 1 for alpha
+    if c == 3:
+        return 1.0
+    return min(sa, 1.0 - da)
+
+
+@kernel
+def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
+    """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
+    if fs[FS_ALPHA_TEST] != 0:
+        if not compare(fs[FS_ALPHA_FUNC], a, fsf[FSF_ALPHA_REF]):
+            return
+    if fs[FS_STENCIL_TEST] != 0:
+        s = np.int64(stencil[y, x])
+        ref = fs[FS_STENCIL_REF]
+        m = fs[FS_STENCIL_MASK]
+        wm = fs[FS_STENCIL_WRITEMASK]
+        if not compare(fs[FS_STENCIL_FUNC], ref & m, s & m):
+            ns = _stencil_op(fs[FS_STENCIL_SFAIL], s, ref)
+            stencil[y, x] = np.uint8((s & ~wm) | (ns & wm))
+            return
+        if fs[FS_DEPTH_TEST] != 0:
+            passed = compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[y, x]))
+        else:
+            passed = True
+        ns = _stencil_op(fs[FS_STENCIL_DPPASS] if passed else fs[FS_STENCIL_DPFAIL], s, ref)
+        stencil[y, x] = np.uint8((s & ~wm) | (ns & wm))
+        if not passed:
+            return
+        if fs[FS_DEPTH_TEST] != 0 and fs[FS_DEPTH_MASK] != 0:
+            depth[y, x] = np.uint32(z24)
+    elif fs[FS_DEPTH_TEST] != 0:
+        if not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[y, x])):
+            return
+        if fs[FS_DEPTH_MASK] != 0:
+            depth[y, x] = np.uint32(z24)
+    r = min(max(r, 0.0), 1.0)
+    g = min(max(g, 0.0), 1.0)
+    b = min(max(b, 0.0), 1.0)
+    a = min(max(a, 0.0), 1.0)
+    if fs[FS_BLEND] != 0:
+        dr = color[y, x, 0] / 255.0
+        dg = color[y, x, 1] / 255.0
+        db = color[y, x, 2] / 255.0
+        da = color[y, x, 3] / 255.0
+        src = fs[FS_BLEND_SRC]
+        dst = fs[FS_BLEND_DST]
+        nr = r * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 0) + \
+            dr * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 0)
+        ng = g * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 1) + \
+            dg * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 1)
+        nb = b * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 2) + \
+            db * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 2)
+        na = a * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 3) + \
+            da * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 3)
+        r = min(max(nr, 0.0), 1.0)
+        g = min(max(ng, 0.0), 1.0)
+        b = min(max(nb, 0.0), 1.0)
+        a = min(max(na, 0.0), 1.0)
+    if fs[FS_MASK_R] != 0:
+        color[y, x, 0] = np.uint8(r * 255.0 + 0.5)
+    if fs[FS_MASK_R + 1] != 0:
+        color[y, x, 1] = np.uint8(g * 255.0 + 0.5)
+    if fs[FS_MASK_R + 2] != 0:
+        color[y, x, 2] = np.uint8(b * 255.0 + 0.5)
+    if fs[FS_MASK_R + 3] != 0:
+        color[y, x, 3] = np.uint8(a * 255.0 + 0.5)

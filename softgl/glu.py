@@ -1,0 +1,76 @@
+"""softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject (GLU 1.3)."""
+import math
+
+import numpy as np
+
+from .api._entry import as_float, as_vector
+from .api.matrix import glMultMatrixf, glOrtho
+from .geometry import matrices as M
+from .geometry.matrices import from_gl, to_gl
+
+GLU_FALSE, GLU_TRUE = 0, 1
+
+__all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProject",
+           "GLU_FALSE", "GLU_TRUE"]
+
+
+def gluPerspective(fovy, aspect, zNear, zFar):
+    fovy, aspect, n, f = (as_float(v) for v in (fovy, aspect, zNear, zFar))
+    t = n * math.tan(math.radians(fovy) / 2)
+    r = t * aspect
+    # GLU builds the matrix itself; a degenerate one (aspect 0, n == f) is ignored as GLU does.
+    if n == f or aspect == 0 or t == 0:
+        return
+    m = np.zeros((4, 4))
+    m[0, 0] = n / r
+    m[1, 1] = n / t
+    m[2, 2] = -(f + n) / (f - n)
+    m[2, 3] = -2 * f * n / (f - n)
+    m[3, 2] = -1
+    glMultMatrixf(to_gl(m).reshape(-1))
+
+
+def gluLookAt(eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
+    v = [as_float(a) for a in (eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ)]
+    glMultMatrixf(to_gl(M.look_at(v[0:3], v[3:6], v[6:9])).reshape(-1))
+
+
+def gluOrtho2D(left, right, bottom, top):
+    glOrtho(left, right, bottom, top, -1.0, 1.0)
+
+
+def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
+    """Object coordinates -> window (x, y, z), with the current matrices and viewport by
+    default (PyOpenGL's convention); None where w is 0."""
+    from .api.query import glGetDoublev, glGetIntegerv
+    from .constants import GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT
+    model = glGetDoublev(GL_MODELVIEW_MATRIX) if model is None else model
+    proj = glGetDoublev(GL_PROJECTION_MATRIX) if proj is None else proj
+    view = glGetIntegerv(GL_VIEWPORT) if view is None else view
+    p = from_gl(as_vector(proj, 16)) @ from_gl(as_vector(model, 16)) @ \
+        np.array([as_float(objX), as_float(objY), as_float(objZ), 1.0])
+    if p[3] == 0:
+        return None
+    p = p[:3] / p[3]
+    vx, vy, vw, vh = as_vector(view, 4)
+    return ((p[0] + 1) * vw / 2 + vx, (p[1] + 1) * vh / 2 + vy, (p[2] + 1) / 2)
+
+
+def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
+    """Window (x, y, z) -> object coordinates; None when the matrices are singular."""
+    from .api.query import glGetDoublev, glGetIntegerv
+    from .constants import GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT
+    model = glGetDoublev(GL_MODELVIEW_MATRIX) if model is None else model
+    proj = glGetDoublev(GL_PROJECTION_MATRIX) if proj is None else proj
+    view = glGetIntegerv(GL_VIEWPORT) if view is None else view
+    vx, vy, vw, vh = as_vector(view, 4)
+    ndc = np.array([(as_float(winX) - vx) / vw * 2 - 1, (as_float(winY) - vy) / vh * 2 - 1,
+                    as_float(winZ) * 2 - 1, 1.0])
+    clip_from_obj = from_gl(as_vector(proj, 16)) @ from_gl(as_vector(model, 16))
+    try:
+        p = np.linalg.inv(clip_from_obj) @ ndc
+    except np.linalg.LinAlgError:
+        return None
+    if p[3] == 0:
+        return None
+    return tuple((p[:3] / p[3]).tolist())

@@ -1,0 +1,106 @@
+"""The fixed-function pipeline, written once, in order.
+
+    vertex:     object -> eye -> clip; colours (lighting slots in here)
+    primitive:  assembly -> homogeneous clipping -> divide + viewport -> culling
+    raster:     setup (vectorised over primitives) -> Numba coverage kernels
+    fragment:   alpha -> stencil -> depth -> blend -> mask -> write  (inside the kernels)
+
+``draw`` takes one batch: the vertices of a glBegin/glEnd pair or of a glDraw* call, as
+structure-of-arrays in object space.
+"""
+import numpy as np
+
+from . import constants as C
+from ._jit import announce_compile
+from .fragment import ops
+from .primitive import assembly, clip, viewport
+from .raster import _kernels, setup
+from .vertex import transform
+
+
+class Batch:
+    """One draw's vertices as structure-of-arrays; stages add fields as they go."""
+
+    def __init__(self, mode, pos_obj, color, normal):
+        self.mode = mode
+        self.pos_obj = pos_obj          # (N, 4) object space
+        self.color = color              # (N, 4) current / array colour
+        self.normal = normal            # (N, 3) object-space normals
+        self.pos_eye = None
+        self.pos_clip = None
+
+
+def draw(ctx, batch):
+    st, fb = ctx.state, ctx.framebuffer
+    if len(batch.pos_obj) == 0:
+        return
+    # --- vertex stage -------------------------------------------------------------------
+    batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
+    batch.pos_clip = transform.to_clip(st.clip_from_eye, batch.pos_eye)
+    colors = transform.colors_unlit(batch.color)
+
+    rect = setup.clip_rect(st.viewport, st.scissor, st.enabled[C.GL_SCISSOR_TEST],
+                           fb.width, fb.height)
+    if rect[2] <= rect[0] or rect[3] <= rect[1]:
+        return
+    fs, fsf = ops.pack(st)
+    announce_compile(_kernels.raster_triangles, _kernels.raster_lines, _kernels.raster_points)
+    mode = batch.mode
+    if mode in assembly.POINT_MODES:
+        _points(ctx, batch.pos_clip, colors, rect, fs, fsf)
+    elif mode in assembly.LINE_MODES:
+        _lines(ctx, mode, batch.pos_clip, colors, rect, fs, fsf)
+    else:
+        _triangles(ctx, mode, batch.pos_clip, colors, rect, fs, fsf)
+
+
+def _points(ctx, pos_clip, colors, rect, fs, fsf):
+    st, fb = ctx.state, ctx.framebuffer
+    keep = clip.points(pos_clip)
+    if not keep.any():
+        return
+    win = viewport.to_window(pos_clip[keep], st.viewport, st.depth_range)
+    size = min(max(st.point_size, 1.0), setup.MAX_WIDTH)
+    _kernels.raster_points(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(win[:, :3]),
+                           np.ascontiguousarray(colors[keep]), size, rect, fs, fsf)
+
+
+def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
+    st, fb = ctx.state, ctx.framebuffer
+    segs, provoking = assembly.lines(mode, len(pos_clip))
+    if len(segs) == 0:
+        return
+    a, b, ca, cb, kept = clip.lines(pos_clip, colors, segs)
+    if len(kept) == 0:
+        return
+    if st.shade_model == C.GL_FLAT:                  # the provoking vertex colours the line
+        ca = cb = colors[provoking[kept]]
+    wa = viewport.to_window(a, st.viewport, st.depth_range)
+    wb = viewport.to_window(b, st.viewport, st.depth_range)
+    width = min(max(st.line_width, 1.0), setup.MAX_WIDTH)
+    _kernels.raster_lines(fb.color, fb.depth, fb.stencil, wa, wb, np.ascontiguousarray(ca),
+                          np.ascontiguousarray(cb), width, rect, fs, fsf)
+
+
+def _triangles(ctx, mode, pos_clip, colors, rect, fs, fsf):
+    st, fb = ctx.state, ctx.framebuffer
+    tris, provoking = assembly.triangles(mode, len(pos_clip))
+    if len(tris) == 0:
+        return
+    flat = st.shade_model == C.GL_FLAT
+    flat_colors = colors[provoking]                  # per triangle, before clipping
+    pos, attrs, tris, parent = clip.triangles(pos_clip, colors, tris)
+    if len(tris) == 0:
+        return
+    win = viewport.to_window(pos, st.viewport, st.depth_range)
+    area = viewport.signed_area(win, tris)
+    front = viewport.front_facing(area, st.front_face)
+    keep = viewport.cull_mask(front, st.enabled[C.GL_CULL_FACE], st.cull_face)
+    tris, parent = tris[keep], parent[keep]
+    if len(tris) == 0:
+        return
+    offset = st.polygon_offset if st.enabled[C.GL_POLYGON_OFFSET_FILL] else None
+    fixed, bias, bbox, planes, flat_c = setup.triangles(win, attrs, tris, flat_colors[parent],
+                                                        rect, offset)
+    _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes, flat_c,
+                              flat, fs, fsf)

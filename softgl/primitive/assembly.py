@@ -1,0 +1,74 @@
+"""Primitive assembly (2.6.1): the ten glBegin modes -> index arrays, with provoking vertices.
+
+Every function is vectorised over the primitives of a draw.  Quads, quad strips and polygons are
+split into triangles the way Mesa's draw module decomposes them, so that smooth shading across the
+split diagonal matches; each triangle keeps the provoking vertex of the primitive it came from.
+"""
+import numpy as np
+
+from .. import constants as C
+
+POINT_MODES = (C.GL_POINTS,)
+LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
+TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS,
+                  C.GL_QUAD_STRIP, C.GL_POLYGON)
+ALL_MODES = POINT_MODES + LINE_MODES + TRIANGLE_MODES
+
+
+def lines(mode, n):
+    """-> (L, 2) vertex indices and (L,) provoking vertex of each line."""
+    if n < 2:
+        return np.zeros((0, 2), np.int64), np.zeros(0, np.int64)
+    if mode == C.GL_LINES:
+        a = np.arange(0, n - 1, 2)
+        seg = np.stack([a, a + 1], axis=1)
+    else:
+        a = np.arange(n - 1)
+        seg = np.stack([a, a + 1], axis=1)
+        if mode == C.GL_LINE_LOOP:
+            seg = np.vstack([seg, [[n - 1, 0]]])
+    return seg, seg[:, 1].copy()        # provoking: the second vertex of each segment
+
+
+def triangles(mode, n):
+    """-> (T, 3) vertex indices, (T,) provoking vertex of each triangle."""
+    empty = (np.zeros((0, 3), np.int64), np.zeros(0, np.int64))
+    if n < 3:
+        return empty
+    if mode == C.GL_TRIANGLES:
+        t = np.arange(n // 3 * 3).reshape(-1, 3)
+        return t, t[:, 2].copy()
+    if mode == C.GL_TRIANGLE_STRIP:
+        i = np.arange(n - 2)
+        odd = (i & 1).astype(bool)
+        t = np.stack([i, i + 1, i + 2], axis=1)
+        t[odd, 0], t[odd, 1] = i[odd] + 1, i[odd]        # keep every triangle's winding
+        return t, i + 2
+    if mode == C.GL_TRIANGLE_FAN:
+        i = np.arange(1, n - 1)
+        t = np.stack([np.zeros_like(i), i, i + 1], axis=1)
+        return t, i + 1
+    if mode == C.GL_QUADS:
+        q = np.arange(n // 4) * 4
+        if q.size == 0:
+            return empty
+        # Mesa (provoking vertex last): (v0, v1, v3) and (v1, v2, v3).
+        t = np.empty((2 * q.size, 3), np.int64)
+        t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
+        t[1::2] = np.stack([q + 1, q + 2, q + 3], axis=1)
+        return t, np.repeat(q + 3, 2)
+    if mode == C.GL_QUAD_STRIP:
+        q = np.arange((n - 2) // 2) * 2
+        if q.size == 0:
+            return empty
+        # Quad k is v2k, v2k+1, v2k+3, v2k+2; Mesa: (v2k+2, v2k, v2k+3), (v2k, v2k+1, v2k+3).
+        t = np.empty((2 * q.size, 3), np.int64)
+        t[0::2] = np.stack([q + 2, q, q + 3], axis=1)
+        t[1::2] = np.stack([q, q + 1, q + 3], axis=1)
+        return t, np.repeat(q + 3, 2)
+    if mode == C.GL_POLYGON:
+        # A convex polygon as a fan; its provoking vertex is the *first* one.
+        i = np.arange(1, n - 1)
+        t = np.stack([i, i + 1, np.zeros_like(i)], axis=1)
+        return t, np.zeros_like(i)
+    raise ValueError(mode)

@@ -1,0 +1,80 @@
+"""Homogeneous clipping (2.14.8) of points, lines and triangles; every attribute follows.
+
+Outcodes are computed in NumPy for the whole draw; only triangles that straddle a plane go to the
+Numba clipping kernel.  Primitives with a non-finite coordinate are dropped.
+"""
+import numpy as np
+
+from ._clip_kernels import MAX_POLY, W_MIN, clip_triangles
+
+
+def _outcodes(clip):
+    """(N, 4) -> (N,) bit mask of the planes each vertex is outside of (bit 7: non-finite)."""
+    x, y, z, w = clip.T
+    with np.errstate(invalid="ignore"):
+        planes = np.stack([w + x, w - x, w + y, w - y, w + z, w - z, w - W_MIN])
+        codes = ((planes < 0) << np.arange(7)[:, None]).sum(axis=0)
+    codes[~np.isfinite(clip).all(axis=1)] = 1 << 7
+    return codes.astype(np.int64)
+
+
+def points(clip):
+    """Boolean mask of the points that survive: a point is kept when its vertex is inside."""
+    return _outcodes(clip) == 0
+
+
+def triangles(clip, attrs, tris):
+    """Clip triangles.  Returns (clip, attrs, tris, parent): new vertex arrays with all survivors
+    indexed by ``tris``; ``parent`` gives, per output triangle, its row in the input ``tris``."""
+    codes = _outcodes(clip)
+    c = codes[tris]                                    # (T, 3)
+    inside = (c[:, 0] | c[:, 1] | c[:, 2]) == 0
+    outside = ((c[:, 0] & c[:, 1] & c[:, 2]) != 0) | (((c[:, 0] | c[:, 1] | c[:, 2]) >> 7) != 0)
+    partial = ~inside & ~outside
+    keep = np.nonzero(inside)[0]
+    if not partial.any():
+        return clip, attrs, tris[keep], keep
+    part = np.nonzero(partial)[0]
+    n_part = part.size
+    k = attrs.shape[1]
+    out_clip = np.empty((n_part * MAX_POLY, 4))
+    out_attrs = np.empty((n_part * MAX_POLY, k))
+    out_tris = np.empty((n_part * (MAX_POLY - 2), 3), np.int64)
+    out_parent = np.empty(n_part * (MAX_POLY - 2), np.int64)
+    nv, nt = clip_triangles(np.ascontiguousarray(clip, dtype=np.float64),
+                            np.ascontiguousarray(attrs, dtype=np.float64),
+                            np.ascontiguousarray(tris[part]), out_clip, out_attrs, out_tris,
+                            out_parent)
+    base = clip.shape[0]
+    clip = np.vstack([clip, out_clip[:nv]])
+    attrs = np.vstack([attrs, out_attrs[:nv]])
+    tris = np.vstack([tris[keep], out_tris[:nt] + base])
+    parent = np.concatenate([keep, part[out_parent[:nt]]])
+    return clip, attrs, tris, parent
+
+
+def lines(clip, attrs, segs):
+    """Liang-Barsky clipping of line segments, vectorised.  Returns (clip0, clip1, attrs0,
+    attrs1, kept) with the endpoints of the surviving part of each kept segment."""
+    a, b = clip[segs[:, 0]], clip[segs[:, 1]]
+    fa, fb = attrs[segs[:, 0]], attrs[segs[:, 1]]
+
+    def dist(p):
+        x, y, z, w = p.T
+        return np.stack([w + x, w - x, w + y, w - y, w + z, w - z, w - W_MIN], axis=1)
+
+    with np.errstate(invalid="ignore", divide="ignore"):
+        da, db = dist(a), dist(b)
+        t0 = np.zeros(len(segs))
+        t1 = np.ones(len(segs))
+        entering = (da < 0) & (db >= 0)
+        leaving = (da >= 0) & (db < 0)
+        t = da / (da - db)
+        t0 = np.maximum(t0, np.where(entering, t, 0.0).max(axis=1))
+        t1 = np.minimum(t1, np.where(leaving, t, 1.0).min(axis=1))
+        kept = ~((da < 0) & (db < 0)).any(axis=1) & (t0 <= t1)
+        kept &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
+    t0, t1 = t0[kept, None], t1[kept, None]
+    a, b, fa, fb = a[kept], b[kept], fa[kept], fb[kept]
+    return (a + t0 * (b - a), a + t1 * (b - a), fa + t0 * (fb - fa), fa + t1 * (fb - fa),
+            np.nonzero(kept)[0])

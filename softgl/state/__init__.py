@@ -1,0 +1,122 @@
+"""Raw GL state, grouped as glPushAttrib groups it, and the matrix stacks.
+
+Entry points in softgl.api validate and store here; the pipeline reads.  Nothing here touches
+pixels.  Matrices are stored as 4x4 float64 arrays in the mathematical (row-major) sense,
+``dst_from_src @ column_vector``; GL's column-major memory order is only a matter of the API.
+"""
+import numpy as np
+
+from .. import constants as C
+
+MAX_LIGHTS = 8
+MAX_VIEWPORT_DIM = 16384          # GL_MAX_VIEWPORT_DIMS, as Mesa reports
+STACK_DEPTHS = {C.GL_MODELVIEW: 32, C.GL_PROJECTION: 32, C.GL_TEXTURE: 10}
+
+# Capabilities glEnable accepts, with their initial values (table 6.x of the spec).
+CAPABILITIES = {
+    C.GL_DEPTH_TEST: False, C.GL_CULL_FACE: False, C.GL_BLEND: False, C.GL_STENCIL_TEST: False,
+    C.GL_SCISSOR_TEST: False, C.GL_ALPHA_TEST: False, C.GL_DITHER: True,
+    C.GL_POLYGON_OFFSET_FILL: False, C.GL_POLYGON_OFFSET_LINE: False,
+    C.GL_POLYGON_OFFSET_POINT: False,
+    C.GL_LIGHTING: False, C.GL_NORMALIZE: False, C.GL_RESCALE_NORMAL: False,
+    C.GL_COLOR_MATERIAL: False,
+    C.GL_POINT_SMOOTH: False, C.GL_LINE_SMOOTH: False, C.GL_POLYGON_SMOOTH: False,
+    C.GL_LINE_STIPPLE: False, C.GL_POLYGON_STIPPLE: False, C.GL_FOG: False,
+    C.GL_TEXTURE_1D: False, C.GL_TEXTURE_2D: False, C.GL_COLOR_LOGIC_OP: False,
+    C.GL_MULTISAMPLE: True,
+}
+CAPABILITIES.update({C.GL_LIGHT0 + i: False for i in range(MAX_LIGHTS)})
+CAPABILITIES.update({C.GL_CLIP_PLANE0 + i: False for i in range(6)})
+
+CLIENT_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
+                 C.GL_TEXTURE_COORD_ARRAY, C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
+
+
+class MatrixStack:
+    """A GL matrix stack; ``top`` is the current matrix (dst_from_src)."""
+
+    def __init__(self, depth):
+        self.max_depth = depth
+        self.stack = [np.eye(4)]
+
+    @property
+    def top(self):
+        return self.stack[-1]
+
+    @top.setter
+    def top(self, m):
+        self.stack[-1] = np.asarray(m, dtype=np.float64)
+
+    def __len__(self):
+        return len(self.stack)
+
+
+class ClientArray:
+    """One client-side vertex array as glXPointer described it."""
+
+    def __init__(self):
+        self.size = 4
+        self.type = C.GL_FLOAT
+        self.stride = 0
+        self.data = None          # the bytes of the pointer, as a flat uint8 array
+        self.source = None        # what the user passed (kept alive, returned by glGetPointerv)
+
+
+class State:
+    """All raw GL state of one context."""
+
+    def __init__(self, width, height):
+        self.enabled = dict(CAPABILITIES)
+        self.client_enabled = {a: False for a in CLIENT_ARRAYS}
+        self.arrays = {a: ClientArray() for a in (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY,
+                                                  C.GL_COLOR_ARRAY)}
+        self.arrays[C.GL_NORMAL_ARRAY].size = 3
+
+        # GL_VIEWPORT_BIT / GL_TRANSFORM_BIT
+        self.viewport = (0, 0, width, height)
+        self.depth_range = (0.0, 1.0)
+        self.matrix_mode = C.GL_MODELVIEW
+        self.stacks = {mode: MatrixStack(d) for mode, d in STACK_DEPTHS.items()}
+
+        # GL_SCISSOR_BIT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT
+        self.scissor = (0, 0, width, height)
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_depth = 1.0
+        self.clear_stencil = 0
+        self.color_mask = (True, True, True, True)
+        self.depth_func = C.GL_LESS
+        self.depth_mask = True
+        self.stencil_func = (C.GL_ALWAYS, 0, 0xFF)        # func, ref, value mask
+        self.stencil_op = (C.GL_KEEP, C.GL_KEEP, C.GL_KEEP)  # sfail, dpfail, dppass
+        self.stencil_writemask = 0xFF
+        self.blend_func = (C.GL_ONE, C.GL_ZERO)
+        self.blend_color = (0.0, 0.0, 0.0, 0.0)
+        self.alpha_func = (C.GL_ALWAYS, 0.0)
+
+        # GL_LIGHTING_BIT (shade model), GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT
+        self.shade_model = C.GL_SMOOTH
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.cull_face = C.GL_BACK
+        self.front_face = C.GL_CCW
+        self.polygon_offset = (0.0, 0.0)                 # factor, units
+
+        # GL_CURRENT_BIT
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.normal = (0.0, 0.0, 1.0)
+
+        # glBegin/glEnd
+        self.begin_mode = None     # the mode between glBegin and glEnd, else None
+        self.pending_error = C.GL_NO_ERROR
+
+    @property
+    def current_stack(self):
+        return self.stacks[self.matrix_mode]
+
+    @property
+    def eye_from_object(self):
+        return self.stacks[C.GL_MODELVIEW].top
+
+    @property
+    def clip_from_eye(self):
+        return self.stacks[C.GL_PROJECTION].top

@@ -36,7 +36,7 @@ def draw(ctx, batch):
         return
     # --- vertex stage -------------------------------------------------------------------
     batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
-    batch.pos_clip = transform.to_clip(st.clip_from_eye, batch.pos_eye)
+    batch.pos_clip = transform.to_clip_direct(st.clip_from_eye, st.eye_from_object, batch.pos_obj)
     colors = transform.colors_unlit(batch.color)
 
     rect = setup.clip_rect(st.viewport, st.scissor, st.enabled[C.GL_SCISSOR_TEST],
@@ -44,7 +44,7 @@ def draw(ctx, batch):
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
     fs, fsf = ops.pack(st)
-    announce_compile(_kernels.raster_triangles, _kernels.raster_lines, _kernels.raster_points)
+    announce_compile(_kernels.raster_triangles, _kernels.raster_points)
     mode = batch.mode
     if mode in assembly.POINT_MODES:
         _points(ctx, batch.pos_clip, colors, rect, fs, fsf)
@@ -60,7 +60,8 @@ def _points(ctx, pos_clip, colors, rect, fs, fsf):
     if not keep.any():
         return
     win = viewport.to_window(pos_clip[keep], st.viewport, st.depth_range)
-    size = min(max(st.point_size, 1.0), setup.MAX_WIDTH)
+    # Mesa rounds the size half down to an integer: 1.5 -> 1, 1.6 -> 2.
+    size = float(min(max(np.ceil(st.point_size - 0.5), 1.0), setup.MAX_WIDTH))
     _kernels.raster_points(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(win[:, :3]),
                            np.ascontiguousarray(colors[keep]), size, rect, fs, fsf)
 
@@ -73,13 +74,15 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
     a, b, ca, cb, kept = clip.lines(pos_clip, colors, segs)
     if len(kept) == 0:
         return
-    if st.shade_model == C.GL_FLAT:                  # the provoking vertex colours the line
-        ca = cb = colors[provoking[kept]]
+    flat = st.shade_model == C.GL_FLAT                 # the provoking vertex colours the line
+    flat_colors = colors[provoking[kept]]
     wa = viewport.to_window(a, st.viewport, st.depth_range)
     wb = viewport.to_window(b, st.viewport, st.depth_range)
-    width = min(max(st.line_width, 1.0), setup.MAX_WIDTH)
-    _kernels.raster_lines(fb.color, fb.depth, fb.stencil, wa, wb, np.ascontiguousarray(ca),
-                          np.ascontiguousarray(cb), width, rect, fs, fsf)
+    width = float(min(max(np.ceil(st.line_width - 0.5), 1.0), setup.MAX_WIDTH))
+    fixed, bias, bbox, planes, flat_c = setup.line_setup(wa, wb, ca, cb, flat_colors, width, rect,
+                                                         fb.height)
+    _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes, flat_c,
+                              flat, fs, fsf)
 
 
 def _triangles(ctx, mode, pos_clip, colors, rect, fs, fsf):

@@ -87,90 +87,29 @@ def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use
 
 @kernel
 def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
-    """Square points of side ``size`` centred at window xyz[i, :2]: the pixels whose centres lie in
-    [x - size/2, x + size/2) x [y - size/2, y + size/2), clipped to clip_rect (x0, y0, x1, y1)."""
+    """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2]: an odd size is
+    centred on the pixel holding the point, an even one on the nearest pixel corner, i.e. the
+    pixels floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
+    (x0, y0, x1, y1)."""
     h, w = depth.shape
     rx0 = max(clip_rect[0], 0)
     ry0 = max(clip_rect[1], 0)
     rx1 = min(clip_rect[2], w)
     ry1 = min(clip_rect[3], h)
-    half = size * 0.5
+    lead = (size - 1) * 0.5
     for i in range(xyz.shape[0]):
         x = xyz[i, 0]
         y = xyz[i, 1]
         if not (np.isfinite(x) and np.isfinite(y)):
             continue
-        # centre c = p + 0.5 in [x - half, x + half)  <=>  p in [ceil(x - half - 0.5), ...)
-        px0 = max(np.ceil(x - half - 0.5), rx0)
-        px1 = min(np.ceil(x + half - 0.5), rx1)
-        py0 = max(np.ceil(y - half - 0.5), ry0)
-        py1 = min(np.ceil(y + half - 0.5), ry1)
+        sx = np.floor(x - lead)
+        sy = np.floor(y - lead)
+        px0 = max(sx, rx0)
+        px1 = min(sx + size, rx1)
+        py0 = max(sy, ry0)
+        py1 = min(sy + size, ry1)
         z24 = _z24(xyz[i, 2])
         for py in range(int(py0), int(py1)):
             for px in range(int(px0), int(px1)):
                 fragment(px, py, z24, rgba[i, 0], rgba[i, 1], rgba[i, 2], rgba[i, 3],
                          color, depth, stencil, fs, fsf)
-
-
-@kernel
-def raster_lines(color, depth, stencil, p0, p1, c0, c1, width, clip_rect, fs, fsf):
-    """Aliased lines (3.5): p0/p1 (L, 4) window x, y, z and 1/w of the endpoints; c0/c1 (L, 4) their
-    colours (equal for flat shading).  A line of width w covers, in each column (x-major) or row
-    (y-major) whose centre lies in the half-open span from start to end, the w pixels centred on
-    the line; colour is interpolated perspective-correctly, depth linearly."""
-    h, w = depth.shape
-    cx0 = max(clip_rect[0], 0)
-    cy0 = max(clip_rect[1], 0)
-    cx1 = min(clip_rect[2], w)
-    cy1 = min(clip_rect[3], h)
-    half = width * 0.5
-    for i in range(p0.shape[0]):
-        xa = p0[i, 0]
-        ya = p0[i, 1]
-        xb = p1[i, 0]
-        yb = p1[i, 1]
-        if not (np.isfinite(xa) and np.isfinite(ya) and np.isfinite(xb) and np.isfinite(yb)):
-            continue
-        dx = xb - xa
-        dy = yb - ya
-        xmajor = abs(dx) >= abs(dy)
-        if xmajor:
-            ma, mb, na, d_major, d_minor = xa, xb, ya, dx, dy
-            lo, hi, mlo, mhi = cx0, cx1, cy0, cy1
-        else:
-            ma, mb, na, d_major, d_minor = ya, yb, xa, dy, dx
-            lo, hi, mlo, mhi = cy0, cy1, cx0, cx1
-        if d_major == 0.0:
-            continue
-        # Major-axis pixels whose centre m + 0.5 lies in [ma, mb) (or (mb, ma] going backwards).
-        if d_major > 0:
-            m0 = np.ceil(ma - 0.5)
-            m1 = np.ceil(mb - 0.5)
-        else:
-            m0 = np.floor(mb - 0.5) + 1.0
-            m1 = np.floor(ma - 0.5) + 1.0
-        m0 = max(m0, lo)
-        m1 = min(m1, hi)
-        slope = d_minor / d_major
-        for m in range(int(m0), int(m1)):
-            t = (m + 0.5 - ma) / d_major
-            t = min(max(t, 0.0), 1.0)
-            n = na + slope * (m + 0.5 - ma)
-            z = p0[i, 2] + t * (p1[i, 2] - p0[i, 2])
-            # perspective-correct parameter for the colours
-            wa = p0[i, 3] * (1.0 - t)
-            wb = p1[i, 3] * t
-            den = wa + wb
-            tp = wb / den if den != 0.0 else t
-            r = c0[i, 0] + tp * (c1[i, 0] - c0[i, 0])
-            g = c0[i, 1] + tp * (c1[i, 1] - c0[i, 1])
-            b = c0[i, 2] + tp * (c1[i, 2] - c0[i, 2])
-            a = c0[i, 3] + tp * (c1[i, 3] - c0[i, 3])
-            z24 = _z24(z)
-            n0 = max(np.ceil(n - half - 0.5), mlo)
-            n1 = min(np.ceil(n + half - 0.5), mhi)
-            for k in range(int(n0), int(n1)):
-                if xmajor:
-                    fragment(m, k, z24, r, g, b, a, color, depth, stencil, fs, fsf)
-                else:
-                    fragment(k, m, z24, r, g, b, a, color, depth, stencil, fs, fsf)

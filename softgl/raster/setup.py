@@ -39,20 +39,18 @@ def snap(xy):
     return np.rint((xy - 0.5) * SUBPIXEL).astype(np.int64)
 
 
-def triangles(win, colors, tris, flat_colors, rect, offset=None):
-    """win (N, 4): window x, y, z, 1/w; colors (N, 4); tris (T, 3); flat_colors (T, 4).
+def coverage(fixed, rect):
+    """Coverage setup of snapped triangles (T, 3, 2): drop zero-area ones, orient the rest
+    counter-clockwise, derive each edge's tie-rule bias and the bounding box clamped to ``rect``.
 
-    Returns the kernel inputs (fixed, bias, bbox, planes, flat) for the triangles that cover any
-    area; offset = (factor, units) applies polygon offset."""
-    fixed = snap(win[:, :2])[tris]                         # (T, 3, 2)
+    Returns (keep, cw, fixed (T', 6), bias (T', 3), bbox (T', 4)): ``keep`` selects the survivors,
+    ``cw`` marks those whose vertices 1 and 2 were swapped."""
     e1 = fixed[:, 1] - fixed[:, 0]
     e2 = fixed[:, 2] - fixed[:, 0]
     area = e1[:, 0] * e2[:, 1] - e2[:, 0] * e1[:, 1]
     keep = area != 0
-    tris, fixed, area, flat_colors = tris[keep], fixed[keep], area[keep], flat_colors[keep]
+    fixed, area = fixed[keep], area[keep]
     cw = area < 0                                          # make every triangle counter-clockwise
-    tris = tris.copy()
-    tris[cw, 1], tris[cw, 2] = tris[cw, 2], tris[cw, 1].copy()
     fixed = fixed.copy()
     fixed[cw, 1], fixed[cw, 2] = fixed[cw, 2], fixed[cw, 1].copy()
 
@@ -61,21 +59,17 @@ def triangles(win, colors, tris, flat_colors, rect, offset=None):
 
     lo = fixed.min(axis=1)
     hi = fixed.max(axis=1)
-    bbox = np.empty((len(tris), 4), np.int64)
+    bbox = np.empty((len(fixed), 4), np.int64)
     bbox[:, 0:2] = -((-lo) // SUBPIXEL)                    # ceil: first pixel centre >= min
     bbox[:, 2:4] = hi // SUBPIXEL + 1                      # floor + 1: exclusive end
     bbox[:, 0:2] = np.maximum(bbox[:, 0:2], rect[0:2])
     bbox[:, 2:4] = np.minimum(bbox[:, 2:4], rect[2:4])
+    return keep, cw, np.ascontiguousarray(fixed.reshape(-1, 6)), bias, bbox
 
-    # Plane equations q(x, y) = a + b x + c y in window coordinates, from the snapped positions
-    # (so that every covered pixel has a well-defined, finite plane).
-    xy = fixed.astype(np.float64) / SUBPIXEL + 0.5         # (T, 3, 2)
-    v = win[tris]                                          # (T, 3, 4)
-    oow = v[..., 3]
-    q = np.empty((len(tris), 3, 6))
-    q[..., 0] = oow
-    q[..., 1] = v[..., 2]
-    q[..., 2:6] = colors[tris] * oow[..., None]
+
+def plane_equations(xy, q):
+    """Planes q(x, y) = a + b x + c y through three points: xy (T, 3, 2) window positions, q (T, 3,
+    K) values -> (T, K, 3) holding a, b, c per quantity."""
     x0, y0 = xy[:, 0, 0, None], xy[:, 0, 1, None]
     dx1, dy1 = xy[:, 1, 0, None] - x0, xy[:, 1, 1, None] - y0
     dx2, dy2 = xy[:, 2, 0, None] - x0, xy[:, 2, 1, None] - y0
@@ -83,13 +77,162 @@ def triangles(win, colors, tris, flat_colors, rect, offset=None):
     dq1, dq2 = q[:, 1] - q[:, 0], q[:, 2] - q[:, 0]
     dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
     dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
-    planes = np.empty((len(tris), 6, 3))
+    planes = np.empty((len(q), q.shape[2], 3))
     planes[..., 1] = dqdx
     planes[..., 2] = dqdy
     planes[..., 0] = q[:, 0] - dqdx * x0 - dqdy * y0
+    return planes
+
+
+def triangles(win, colors, tris, flat_colors, rect, offset=None):
+    """win (N, 4): window x, y, z, 1/w; colors (N, 4); tris (T, 3); flat_colors (T, 4).
+
+    Returns the kernel inputs (fixed, bias, bbox, planes, flat) for the triangles that cover any
+    area; offset = (factor, units) applies polygon offset."""
+    keep, cw, fixed, bias, bbox = coverage(snap(win[:, :2])[tris], rect)
+    v = win[tris[keep]]                                    # (T, 3, 4)
+    oow = v[..., 3]
+    q = np.empty(v.shape[:2] + (6,))
+    q[..., 0] = oow
+    q[..., 1] = v[..., 2]
+    q[..., 2:6] = colors[tris[keep]] * oow[..., None]
+    q[cw, 1], q[cw, 2] = q[cw, 2], q[cw, 1].copy()         # follow coverage()'s reordering
+    # Plane equations from the snapped positions, so that every covered pixel has a finite one.
+    planes = plane_equations(fixed.reshape(-1, 3, 2).astype(np.float64) / SUBPIXEL + 0.5, q)
     if offset is not None:
         factor, units = offset
-        m = np.maximum(np.abs(dqdx[:, 1]), np.abs(dqdy[:, 1]))   # max depth slope (3.6.5)
+        m = np.maximum(np.abs(planes[:, 1, 1]), np.abs(planes[:, 1, 2]))   # max depth slope
         planes[:, 1, 0] += m * factor + units * DEPTH_MRD
-    return (np.ascontiguousarray(fixed.reshape(-1, 6)), bias, bbox, planes,
-            np.ascontiguousarray(flat_colors, dtype=np.float64))
+    return fixed, bias, bbox, planes, np.ascontiguousarray(flat_colors[keep], dtype=np.float64)
+
+
+def _sign(x):
+    return x >= 0                                        # llvmpipe's sign(): true for x >= 0
+
+
+def _frac(x):
+    return x - np.floor(x)
+
+
+def lines(wa, wb, width, height, flip_y=True):
+    """Aliased lines as llvmpipe draws them (lp_setup_line.c): each line becomes a parallelogram
+    whose ends are moved by the diamond-exit rule, rasterized by the triangle rasterizer.
+
+    wa, wb (L, 4): window x, y, z, 1/w of the endpoints.  Returns (L, 4, 2) snapped fixed-point
+    corners (counter-clockwise in GL window space) and the (L,) x-major flags.
+
+    llvmpipe rasterizes an OSMesa buffer upside down (y = 0 at the top), and its endpoint
+    decisions depend on the direction of y, so they are made in that flipped space."""
+    f32 = np.float32
+    v1 = wa[:, :2].astype(f32).copy()
+    v2 = wb[:, :2].astype(f32).copy()
+    if flip_y:
+        v1[:, 1] = f32(height) - v1[:, 1]
+        v2[:, 1] = f32(height) - v2[:, 1]
+    dx = v1[:, 0] - v2[:, 0]
+    dy = v1[:, 1] - v2[:, 1]
+    x1d = v1[:, 0] - np.floor(v1[:, 0]) - f32(0.5)
+    y1d = v1[:, 1] - np.floor(v1[:, 1]) - f32(0.5)
+    x2d = v2[:, 0] - np.floor(v2[:, 0]) - f32(0.5)
+    y2d = v2[:, 1] - np.floor(v2[:, 1]) - f32(0.5)
+    fixed_width = int(np.floor(width + 0.5)) * SUBPIXEL
+    bottom_edge_rule = not flip_y
+    xmajor = np.abs(dx) >= np.abs(dy)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dydx = np.where(xmajor, dy / dx, 0).astype(f32)
+        dxdy = np.where(~xmajor, dx / dy, 0).astype(f32)
+    # Rename to a major (m) / minor (n) frame so both branches share the code.
+    m1d = np.where(xmajor, x1d, y1d)
+    n1d = np.where(xmajor, y1d, x1d)
+    m2d = np.where(xmajor, x2d, y2d)
+    n2d = np.where(xmajor, y2d, x2d)
+    dm = np.where(xmajor, dx, dy)
+    dn = np.where(xmajor, dy, dx)
+    slope = np.where(xmajor, dydx, dxdy)
+    n1 = np.where(xmajor, v1[:, 1], v1[:, 0])
+    n2 = np.where(xmajor, v2[:, 1], v2[:, 0])
+    n2d = np.where((n2d == -0.5) & (dn < 0), f32(0.5), n2d)
+
+    # Diamond exit rule for the start point (the x-major / y-major tests differ in which sign
+    # test comes first, hence the two forms).
+    inside1 = np.abs(x1d) + np.abs(y1d) < 0.5
+    inter1 = _frac(n1) + m1d * slope
+    hit1 = (inter1 < 1.0) & (inter1 > 0.0)
+    ds_x = np.where(_sign(m1d) == _sign(-dm), False, np.where(_sign(-n1d) != _sign(dn), True, hit1))
+    ds_y = np.where(_sign(-m1d) == _sign(dm), False, np.where(_sign(n1d) != _sign(-dn), True, hit1))
+    draw_start = inside1 | np.where(xmajor, ds_x, ds_y)
+    inside2 = np.abs(x2d) + np.abs(y2d) < 0.5
+    inter2 = _frac(n2) + m2d * slope
+    hit2_x = (inter2 < 1.0) & (inter2 > 0.0)
+    hit2_y = (inter2 < 1.0) & (inter2 >= 0.0)
+    de_x = np.where(_sign(m2d) != _sign(-dm), False, np.where(_sign(-n2d) == _sign(dn), True, hit2_x))
+    de_y = np.where(_sign(-m2d) != _sign(dm), False, np.where(_sign(n2d) == _sign(-dn), True, hit2_y))
+    draw_end = ~inside2 & np.where(xmajor, de_x, de_y)
+
+    swap = np.where(xmajor, dx < 0, dy > 0)
+    if bottom_edge_rule:
+        wds_y = np.where(swap, m1d >= 0, m1d < 0)
+        wde_y = np.where(swap, m2d < 0, m2d >= 0)
+    else:
+        wds_y = np.where(swap, m1d > 0, m1d <= 0)
+        wde_y = np.where(swap, m2d <= 0, m2d > 0)
+    wds_x = np.where(swap, m1d <= 0, m1d > 0)
+    wde_x = np.where(swap, m2d > 0, m2d <= 0)
+    will_start = np.where(xmajor, wds_x, wds_y)
+    will_end = np.where(xmajor, wde_x, wde_y)
+    # Offsets along the major axis that move an end across the pixel centre when needed.
+    sgn = np.where(xmajor, np.where(swap, f32(-0.5), f32(0.5)), np.where(swap, f32(0.5), f32(-0.5)))
+    off_start = np.where(will_start != draw_start, -m1d + sgn, f32(0)).astype(f32)
+    off_end = np.where(will_end != draw_end, -m2d + sgn, f32(0)).astype(f32)
+    # After the swap, v1's offset belongs to the far end and v2's to the near end.
+    p1 = np.where(swap[:, None], v2, v1)
+    p2 = np.where(swap[:, None], v1, v2)
+    o1 = np.where(swap, off_end, off_start)           # offset of the (new) v1
+    o2 = np.where(swap, off_start, off_end)
+    o1n, o2n = o1 * slope, o2 * slope
+    half = fixed_width // 2
+
+    def snapf(a):
+        return np.rint(a.astype(f32) * f32(SUBPIXEL)).astype(np.int64)
+
+    q = np.empty((len(v1), 4, 2), np.int64)
+    mx = xmajor
+    # major-axis coordinate with offset, minor-axis coordinate with offset * slope
+    p1x = np.where(mx, p1[:, 0] + o1, p1[:, 0] + o1n) - f32(0.5)
+    p1y = np.where(mx, p1[:, 1] + o1n, p1[:, 1] + o1) - f32(0.5)
+    p2x = np.where(mx, p2[:, 0] + o2, p2[:, 0] + o2n) - f32(0.5)
+    p2y = np.where(mx, p2[:, 1] + o2n, p2[:, 1] + o2) - f32(0.5)
+    X1, Y1, X2, Y2 = snapf(p1x), snapf(p1y), snapf(p2x), snapf(p2y)
+    ex = np.where(mx, 0, half)                          # widen across the minor axis
+    ey = np.where(mx, half, 0)
+    q[:, 0, 0], q[:, 0, 1] = X1 - ex, Y1 - ey
+    q[:, 1, 0], q[:, 1, 1] = X2 - ex, Y2 - ey
+    q[:, 2, 0], q[:, 2, 1] = X2 + ex, Y2 + ey
+    q[:, 3, 0], q[:, 3, 1] = X1 + ex, Y1 + ey
+    if flip_y:
+        # back to GL window space: y' = H - y; with the -0.5 pixel offset, Y' = (H - 1) * 256 - Y
+        q[..., 1] = (height - 1) * SUBPIXEL - q[..., 1]
+    return q, xmajor
+
+
+def line_setup(wa, wb, ca, cb, flat_colors, width, rect, height):
+    """Lines (window endpoints wa, wb (L, 4) and their colours) -> triangle-kernel inputs: each
+    line's parallelogram as two triangles (the tie rule gives every pixel to exactly one), with
+    attributes varying along the major axis only (llvmpipe's "wide lines formula")."""
+    quads, xmajor = lines(wa, wb, width, height)
+    tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])      # (2L, 3, 2)
+    keep, cw, fixed, bias, bbox = coverage(tri, rect)
+    # attribute planes along the major axis
+    oa, ob = wa[:, 3:4], wb[:, 3:4]
+    qa = np.concatenate([oa, wa[:, 2:3], ca * oa], axis=1)               # (L, 6)
+    qb = np.concatenate([ob, wb[:, 2:3], cb * ob], axis=1)
+    ma = np.where(xmajor, wa[:, 0], wa[:, 1])[:, None]
+    mb = np.where(xmajor, wb[:, 0], wb[:, 1])[:, None]
+    slope = (qb - qa) / (mb - ma)
+    planes = np.zeros((len(wa), 6, 3))
+    planes[..., 0] = qa - slope * ma
+    planes[xmajor, :, 1] = slope[xmajor]
+    planes[~xmajor, :, 2] = slope[~xmajor]
+    planes = np.concatenate([planes, planes])[keep]
+    flat = np.concatenate([flat_colors, flat_colors])[keep]
+    return fixed, bias, bbox, np.ascontiguousarray(planes), np.ascontiguousarray(flat)

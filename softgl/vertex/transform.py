@@ -14,3 +14,20 @@ def to_clip(clip_from_eye, pos_eye):
 def colors_unlit(color):
     """Without lighting the vertex colour is the current/array colour, clamped to [0, 1] (2.14.6)."""
     return np.clip(color, 0.0, 1.0)
+
+
+def to_clip_direct(clip_from_eye, eye_from_object, pos_obj):
+    """Object -> clip through the combined matrix, in float32 as Mesa does (its vertex stage
+    multiplies by one ModelViewProjection matrix in single precision).  Matching its rounding
+    matters for geometry that lands exactly on pixel boundaries, e.g. 2D scenes under
+    gluOrtho2D(0, w, 0, h) with integer coordinates."""
+    f32 = np.float32
+    p, mv = clip_from_eye.astype(f32), eye_from_object.astype(f32)
+    mvp = np.zeros((4, 4), f32)
+    for k in range(4):                                   # (((a0 b0 + a1 b1) + a2 b2) + a3 b3)
+        mvp += p[:, k:k + 1] * mv[k:k + 1, :]
+    v = pos_obj.astype(f32)
+    clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1]
+    clip = clip + v[:, 2:3] * mvp[:, 2]
+    clip = clip + v[:, 3:4] * mvp[:, 3]
+    return clip

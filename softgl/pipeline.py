@@ -87,12 +87,13 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
 
 def _triangles(ctx, mode, pos_clip, colors, rect, fs, fsf):
     st, fb = ctx.state, ctx.framebuffer
-    tris, provoking = assembly.triangles(mode, len(pos_clip))
+    codes = clip.outcodes(pos_clip)
+    tris, provoking = assembly.triangles(mode, len(pos_clip), any_clipped=bool(codes.any()))
     if len(tris) == 0:
         return
     flat = st.shade_model == C.GL_FLAT
     flat_colors = colors[provoking]                  # per triangle, before clipping
-    pos, attrs, tris, parent = clip.triangles(pos_clip, colors, tris)
+    pos, attrs, tris, parent = clip.triangles(pos_clip, colors, tris, codes)
     if len(tris) == 0:
         return
     win = viewport.to_window(pos, st.viewport, st.depth_range)

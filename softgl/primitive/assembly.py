@@ -30,8 +30,11 @@ def lines(mode, n):
     return seg, seg[:, 1].copy()        # provoking: the second vertex of each segment
 
 
-def triangles(mode, n):
-    """-> (T, 3) vertex indices, (T,) provoking vertex of each triangle."""
+def triangles(mode, n, any_clipped=False):
+    """-> (T, 3) vertex indices, (T,) provoking vertex of each triangle.
+
+    ``any_clipped``: some vertex of the draw lies outside the view volume.  Mesa then sends the
+    whole draw through its clipping pipeline, which splits quads along the other diagonal."""
     empty = (np.zeros((0, 3), np.int64), np.zeros(0, np.int64))
     if n < 3:
         return empty
@@ -52,19 +55,22 @@ def triangles(mode, n):
         q = np.arange(n // 4) * 4
         if q.size == 0:
             return empty
-        # Mesa (provoking vertex last): (v0, v1, v3) and (v1, v2, v3).
         t = np.empty((2 * q.size, 3), np.int64)
-        t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
-        t[1::2] = np.stack([q + 1, q + 2, q + 3], axis=1)
+        if any_clipped:      # Mesa's clipping pipeline: (v0, v1, v3), (v1, v2, v3)
+            t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
+            t[1::2] = np.stack([q + 1, q + 2, q + 3], axis=1)
+        else:                # Mesa's direct path: (v0, v1, v2), (v0, v2, v3)
+            t[0::2] = np.stack([q, q + 1, q + 2], axis=1)
+            t[1::2] = np.stack([q, q + 2, q + 3], axis=1)
         return t, np.repeat(q + 3, 2)
     if mode == C.GL_QUAD_STRIP:
         q = np.arange((n - 2) // 2) * 2
         if q.size == 0:
             return empty
-        # Quad k is v2k, v2k+1, v2k+3, v2k+2; Mesa: (v2k+2, v2k, v2k+3), (v2k, v2k+1, v2k+3).
+        # Quad k is v2k, v2k+1, v2k+3, v2k+2; Mesa: (v2k, v2k+1, v2k+3), (v2k, v2k+3, v2k+2).
         t = np.empty((2 * q.size, 3), np.int64)
-        t[0::2] = np.stack([q + 2, q, q + 3], axis=1)
-        t[1::2] = np.stack([q, q + 1, q + 3], axis=1)
+        t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
+        t[1::2] = np.stack([q, q + 3, q + 2], axis=1)
         return t, np.repeat(q + 3, 2)
     if mode == C.GL_POLYGON:
         # A convex polygon as a fan; its provoking vertex is the *first* one.

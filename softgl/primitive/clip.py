@@ -8,7 +8,7 @@ import numpy as np
 from ._clip_kernels import MAX_POLY, W_MIN, clip_triangles
 
 
-def _outcodes(clip):
+def outcodes(clip):
     """(N, 4) -> (N,) bit mask of the planes each vertex is outside of (bit 7: non-finite)."""
     x, y, z, w = clip.T
     with np.errstate(invalid="ignore"):
@@ -20,13 +20,14 @@ def _outcodes(clip):
 
 def points(clip):
     """Boolean mask of the points that survive: a point is kept when its vertex is inside."""
-    return _outcodes(clip) == 0
+    return outcodes(clip) == 0
 
 
-def triangles(clip, attrs, tris):
-    """Clip triangles.  Returns (clip, attrs, tris, parent): new vertex arrays with all survivors
+def triangles(clip, attrs, tris, codes=None):
+    """Clip triangles (``codes``: the vertices' outcodes, if already known).  Returns (clip, attrs, tris, parent): new vertex arrays with all survivors
     indexed by ``tris``; ``parent`` gives, per output triangle, its row in the input ``tris``."""
-    codes = _outcodes(clip)
+    if codes is None:
+        codes = outcodes(clip)
     c = codes[tris]                                    # (T, 3)
     inside = (c[:, 0] | c[:, 1] | c[:, 2]) == 0
     outside = ((c[:, 0] & c[:, 1] & c[:, 2]) != 0) | (((c[:, 0] | c[:, 1] | c[:, 2]) >> 7) != 0)

@@ -1,22 +1,63 @@
-"""The one jit decorator every kernel uses, and the one-time "compiling kernels" notice.
+"""The one jit decorator every kernel uses, where compiled kernels are cached, and the one-time
+"compiling kernels" notice.
 
-Kernels are compiled by Numba on first use and cached on disk (``cache=True``), so only the very
-first run of a machine pays for compilation.  ``announce_compile`` prints a single line the first
-time a kernel is about to be compiled in a process whose cache is cold.
+Kernels are compiled by Numba on first use and cached on disk, so only the first run on a
+machine pays for compilation.  Numba keys its cache on the timestamp of the file that defines a
+kernel, not on the files of the functions it inlines (the fragment operations live in another
+module than the rasterizers), so softgl keeps its cache in a directory named after a hash of its
+own sources: any change to softgl gives a fresh cache.  ``SOFTGL_CACHE_DIR`` overrides the base
+directory (default: ``$XDG_CACHE_HOME/softgl`` or ``~/.cache/softgl``).
 """
+import hashlib
 import os
 import sys
 import threading
 
 import numba
+from numba.core import config as _numba_config
 
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 _announced = False
 _lock = threading.Lock()
 
-kernel = numba.njit(cache=True, nogil=True, fastmath=False)
+
+def _source_hash():
+    h = hashlib.sha1()
+    for root, dirs, files in os.walk(_PACKAGE_DIR):
+        dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+        for name in sorted(files):
+            if name.endswith(".py"):
+                with open(os.path.join(root, name), "rb") as f:
+                    h.update(name.encode() + f.read())
+    return h.hexdigest()[:12]
+
+
+def cache_dir():
+    base = os.environ.get("SOFTGL_CACHE_DIR") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "softgl")
+    return os.path.join(base, f"kernels-{numba.__version__}-{_source_hash()}")
+
+
+CACHE_DIR = cache_dir()
+
+
+def _cached(**options):
+    def decorate(fn):
+        # Numba picks a function's cache directory when caching is enabled, i.e. here; point it
+        # at softgl's directory for this decoration only, leaving the user's own settings alone.
+        saved = _numba_config.CACHE_DIR
+        _numba_config.CACHE_DIR = CACHE_DIR
+        try:
+            return numba.njit(cache=True, nogil=True, **options)(fn)
+        finally:
+            _numba_config.CACHE_DIR = saved
+    return decorate
+
+
+kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
-kernel_parallel = numba.njit(cache=True, nogil=True, parallel=True)
+kernel_parallel = _cached(parallel=True)
 
 
 def _cache_is_cold(dispatcher):
@@ -24,9 +65,7 @@ def _cache_is_cold(dispatcher):
     if dispatcher.signatures:
         return False
     try:
-        cache = dispatcher._cache
-        index = cache._cache_file._load_index()
-        return not index
+        return not dispatcher._cache._cache_file._load_index()
     except Exception:
         return True
 
@@ -40,5 +79,6 @@ def announce_compile(*dispatchers):
         if _announced:
             return
         if any(_cache_is_cold(d) for d in dispatchers):
-            print("softgl: compiling kernels, first run only ...", file=sys.stderr, flush=True)
+            print("softgl: compiling kernels, first run only (a few seconds) ...", file=sys.stderr,
+                  flush=True)
         _announced = True

@@ -31,6 +31,12 @@ class Batch:
 
 
 def draw(ctx, batch):
+    # Hostile input (NaN, inf, w = 0) is handled stage by stage; NumPy need not warn about it.
+    with np.errstate(all="ignore"):
+        _draw(ctx, batch)
+
+
+def _draw(ctx, batch):
     st, fb = ctx.state, ctx.framebuffer
     if len(batch.pos_obj) == 0:
         return

@@ -105,6 +105,14 @@ def _factor(f, sr, sg, sb, sa, dr, dg, db, da, fsf, c):
 
 
 @kernel
+def unorm8(c):
+    """[0, 1] -> 8-bit unorm exactly as llvmpipe converts it: c * (255/256) rounded to float32,
+    then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick)."""
+    t = np.float32(np.float32(c) * np.float32(0.99609375))
+    return np.uint8(np.rint(np.float64(t) * 256.0))
+
+
+@kernel
 def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
     if fs[FS_ALPHA_TEST] != 0:
@@ -158,10 +166,10 @@ def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
         b = min(max(nb, 0.0), 1.0)
         a = min(max(na, 0.0), 1.0)
     if fs[FS_MASK_R] != 0:
-        color[y, x, 0] = np.uint8(r * 255.0 + 0.5)
+        color[y, x, 0] = unorm8(r)
     if fs[FS_MASK_R + 1] != 0:
-        color[y, x, 1] = np.uint8(g * 255.0 + 0.5)
+        color[y, x, 1] = unorm8(g)
     if fs[FS_MASK_R + 2] != 0:
-        color[y, x, 2] = np.uint8(b * 255.0 + 0.5)
+        color[y, x, 2] = unorm8(b)
     if fs[FS_MASK_R + 3] != 0:
-        color[y, x, 3] = np.uint8(a * 255.0 + 0.5)
+        color[y, x, 3] = unorm8(a)

@@ -12,8 +12,10 @@ def to_clip(clip_from_eye, pos_eye):
 
 
 def colors_unlit(color):
-    """Without lighting the vertex colour is the current/array colour, clamped to [0, 1] (2.14.6)."""
-    return np.clip(color, 0.0, 1.0)
+    """Without lighting the vertex colour is the current/array colour, clamped to [0, 1] (2.14.6).
+    GL keeps colours in single precision; so does softgl, so that values such as 0.3 round to
+    the same 8-bit value as in Mesa."""
+    return np.clip(color.astype(np.float32), 0.0, 1.0).astype(np.float64)
 
 
 def to_clip_direct(clip_from_eye, eye_from_object, pos_obj):

@@ -587,3 +587,9 @@ def smooth_sphere_perspective(gl, glu, w, h):
         gl.glColor3f(0, 1, k % 2); gl.glVertex3f(2, -1.2, z1)
         gl.glColor3f(1, 1, 1); gl.glVertex3f(-2, -1.2, z1)
     gl.glEnd()
+
+
+@scene("demo_scene", 320, 180)
+def demo_scene(gl, glu, w, h):
+    from softgl.demo import lecture_scene
+    lecture_scene(gl, glu, w, h)

@@ -1,0 +1,104 @@
+"""Matrix stacks and the projection / transform matrices, against the formulas of 2.11."""
+import math
+
+import numpy as np
+import pytest
+
+import softgl
+from softgl.gl import *
+from softgl.glu import *
+
+
+def current(mode=GL_MODELVIEW_MATRIX):
+    return glGetDoublev(mode).T                 # GL returns column-major: transpose to row-major
+
+
+def test_frustum_matches_formula(ctx):
+    glMatrixMode(GL_PROJECTION)
+    glFrustum(-1, 3, -2, 1, 1, 10)
+    l, r, b, t, n, f = -1, 3, -2, 1, 1, 10
+    expected = np.array([[2 * n / (r - l), 0, (r + l) / (r - l), 0],
+                         [0, 2 * n / (t - b), (t + b) / (t - b), 0],
+                         [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)],
+                         [0, 0, -1, 0]])
+    np.testing.assert_allclose(current(GL_PROJECTION_MATRIX), expected)
+
+
+def test_ortho_matches_formula(ctx):
+    glMatrixMode(GL_PROJECTION)
+    glOrtho(-2, 6, -1, 3, 0.5, 4)
+    expected = np.array([[2 / 8, 0, 0, -4 / 8], [0, 2 / 4, 0, -2 / 4],
+                         [0, 0, -2 / 3.5, -4.5 / 3.5], [0, 0, 0, 1]])
+    np.testing.assert_allclose(current(GL_PROJECTION_MATRIX), expected)
+
+
+def test_perspective_is_a_symmetric_frustum(ctx):
+    glMatrixMode(GL_PROJECTION)
+    gluPerspective(60, 2.0, 1, 100)
+    p = current(GL_PROJECTION_MATRIX)
+    f = 1 / math.tan(math.radians(30))
+    np.testing.assert_allclose(np.diag(p)[:2], [f / 2, f])
+    np.testing.assert_allclose(p[2:, 2:], [[-101 / 99, -200 / 99], [-1, 0]])
+
+
+def test_lookat_maps_eye_to_origin_and_center_to_minus_z(ctx):
+    gluLookAt(1, 2, 3, 1, 2, -7, 0, 1, 0)
+    m = current()
+    np.testing.assert_allclose(m @ [1, 2, 3, 1], [0, 0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(m @ [1, 2, -7, 1], [0, 0, -10, 1], atol=1e-12)
+
+
+def test_get_returns_column_major_and_load_reads_memory_order(ctx):
+    glTranslatef(1, 2, 3)
+    got = glGetFloatv(GL_MODELVIEW_MATRIX)
+    assert got.dtype == np.float32 and got.shape == (4, 4)
+    np.testing.assert_array_equal(got[3], [1, 2, 3, 1])         # translation in the last row
+    glLoadIdentity()
+    glLoadMatrixf(got)                                           # round trip through memory order
+    np.testing.assert_array_equal(glGetFloatv(GL_MODELVIEW_MATRIX), got)
+    glLoadIdentity()
+    glMultMatrixd(list(got.reshape(-1)))
+    np.testing.assert_array_equal(glGetFloatv(GL_MODELVIEW_MATRIX), got)
+
+
+def test_transforms_compose_right_to_left(ctx):
+    glTranslatef(10, 0, 0)
+    glRotatef(90, 0, 0, 1)
+    glScalef(2, 3, 4)
+    m = current()
+    np.testing.assert_allclose(m @ [1, 0, 0, 1], [10, 2, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(m @ [0, 1, 0, 1], [7, 0, 0, 1], atol=1e-12)
+
+
+def test_push_pop_and_depths(ctx):
+    assert glGetIntegerv(GL_MAX_MODELVIEW_STACK_DEPTH) == 32
+    assert glGetIntegerv(GL_MAX_PROJECTION_STACK_DEPTH) == 32
+    glTranslatef(1, 0, 0)
+    glPushMatrix()
+    glScalef(5, 5, 5)
+    assert glGetIntegerv(GL_MODELVIEW_STACK_DEPTH) == 2
+    glPopMatrix()
+    np.testing.assert_allclose(current()[:3, 3], [1, 0, 0])
+    for _ in range(31):
+        glPushMatrix()
+    with pytest.raises(softgl.GLError) as e:
+        glPushMatrix()
+    assert e.value.err == GL_STACK_OVERFLOW
+    assert glGetIntegerv(GL_MODELVIEW_STACK_DEPTH) == 32
+    for _ in range(31):
+        glPopMatrix()
+    with pytest.raises(softgl.GLError) as e:
+        glPopMatrix()
+    assert e.value.err == GL_STACK_UNDERFLOW
+
+
+def test_project_unproject_round_trip(ctx):
+    glMatrixMode(GL_PROJECTION)
+    gluPerspective(45, 8 / 6, 0.5, 20)
+    glMatrixMode(GL_MODELVIEW)
+    gluLookAt(0, 1, 4, 0, 0, 0, 0, 1, 0)
+    win = gluProject(0.3, -0.2, 0.5)
+    obj = gluUnProject(*win)
+    np.testing.assert_allclose(obj, [0.3, -0.2, 0.5], atol=1e-9)
+    x, y, z = gluProject(0, 0, 0)                                 # the look-at centre
+    assert (x, y) == pytest.approx((4.0, 3.0))

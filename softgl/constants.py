@@ -777,3 +777,10 @@ GL_CLIENT_ALL_ATTRIB_BITS = 0xFFFFFFFF
 # --- extensions softgl implements -------------------------------------------------
 GL_PHONG_WIN = 0x80EA          # GL_WIN_phong_shading: glShadeModel(GL_PHONG_WIN)
 GL_PHONG_HINT_WIN = 0x80EB
+
+# GL_SOFTGL_specular_model: glLightModeli(GL_LIGHT_MODEL_SPECULAR_SOFTGL, GL_PHONG_SOFTGL | GL_BLINN_SOFTGL).
+# The values lie above every range the Khronos registry has allocated (which ends below 0xA000),
+# so they cannot collide with a real GL token.
+GL_LIGHT_MODEL_SPECULAR_SOFTGL = 0xA5F0
+GL_BLINN_SOFTGL = 0xA5F1       # OpenGL's Blinn-Phong N.H (the default)
+GL_PHONG_SOFTGL = 0xA5F2       # Phong's (R.V)^n with R = 2(N.L)N - L

@@ -15,19 +15,22 @@ from ._jit import announce_compile
 from .fragment import ops
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
-from .vertex import transform
+from .vertex import lighting, transform
 
 
 class Batch:
     """One draw's vertices as structure-of-arrays; stages add fields as they go."""
 
-    def __init__(self, mode, pos_obj, color, normal):
+    def __init__(self, mode, pos_obj, color, normal, materials=None):
         self.mode = mode
         self.pos_obj = pos_obj          # (N, 4) object space
         self.color = color              # (N, 4) current / array colour
         self.normal = normal            # (N, 3) object-space normals
-        self.pos_eye = None
-        self.pos_clip = None
+        # glMaterial calls between glBegin and glEnd: ((front, back) at glBegin, changes)
+        self.materials = materials
+        self.pos_eye = None             # (N, 4) eye space
+        self.pos_clip = None            # (N, 4) clip space
+        self.normal_eye = None          # (N, 3), when lighting
 
 
 def draw(ctx, batch):
@@ -41,9 +44,11 @@ def _draw(ctx, batch):
     if len(batch.pos_obj) == 0:
         return
     # --- vertex stage -------------------------------------------------------------------
-    batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
     batch.pos_clip = transform.to_clip_direct(st.clip_from_eye, st.eye_from_object, batch.pos_obj)
-    colors = transform.colors_unlit(batch.color)
+    if st.enabled[C.GL_LIGHTING]:
+        colors, back = _light(st, batch)
+    else:
+        colors, back = transform.colors_unlit(batch.color), None
 
     rect = setup.clip_rect(st.viewport, st.scissor, st.enabled[C.GL_SCISSOR_TEST],
                            fb.width, fb.height)
@@ -57,7 +62,30 @@ def _draw(ctx, batch):
     elif mode in assembly.LINE_MODES:
         _lines(ctx, mode, batch.pos_clip, colors, rect, fs, fsf)
     else:
-        _triangles(ctx, mode, batch.pos_clip, colors, rect, fs, fsf)
+        _triangles(ctx, mode, batch.pos_clip, colors, back, rect, fs, fsf)
+
+
+def _light(st, batch):
+    """The vertex stage's lighting: lit front colours, and back colours for two-sided lighting."""
+    lm = st.lighting
+    batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
+    batch.normal_eye = lighting.eye_normals(batch.normal, st.eye_from_object,
+                                            st.enabled[C.GL_NORMALIZE],
+                                            st.enabled[C.GL_RESCALE_NORMAL])
+    start, changes = batch.materials if batch.materials else ((lm.front, lm.back), [])
+    n = len(batch.pos_obj)
+    faces = [(start[0], C.GL_FRONT)] + ([(start[1], C.GL_BACK)] if lm.two_side else [])
+    mats = []
+    for material, bit in faces:
+        m = lighting.material_arrays(material, changes, n, bit)
+        if st.enabled[C.GL_COLOR_MATERIAL]:
+            m = lighting.apply_color_material(m, batch.color, lm, bit)
+        mats.append(m)
+    lights = lighting.PackedLights(lm, st.enabled)
+    front, back = lighting.light_vertices(batch.pos_eye, batch.normal_eye, mats[0],
+                                          mats[1] if lm.two_side else None, lights)
+    single = lambda c: None if c is None else c.astype(np.float32).astype(np.float64)  # noqa: E731
+    return single(front), single(back)
 
 
 def _points(ctx, pos_clip, colors, rect, fs, fsf):
@@ -91,15 +119,17 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
                               flat, fs, fsf)
 
 
-def _triangles(ctx, mode, pos_clip, colors, rect, fs, fsf):
+def _triangles(ctx, mode, pos_clip, colors, back, rect, fs, fsf):
     st, fb = ctx.state, ctx.framebuffer
     codes = clip.outcodes(pos_clip)
     tris, provoking = assembly.triangles(mode, len(pos_clip), any_clipped=bool(codes.any()))
     if len(tris) == 0:
         return
     flat = st.shade_model == C.GL_FLAT
-    flat_colors = colors[provoking]                  # per triangle, before clipping
-    pos, attrs, tris, parent = clip.triangles(pos_clip, colors, tris, codes)
+    # Two-sided lighting carries both colours through clipping and picks one per triangle.
+    both = colors if back is None else np.hstack([colors, back])
+    flat_colors = both[provoking]                    # per triangle, before clipping
+    pos, attrs, tris, parent = clip.triangles(pos_clip, both, tris, codes)
     if len(tris) == 0:
         return
     win = viewport.to_window(pos, st.viewport, st.depth_range)
@@ -109,8 +139,14 @@ def _triangles(ctx, mode, pos_clip, colors, rect, fs, fsf):
     tris, parent = tris[keep], parent[keep]
     if len(tris) == 0:
         return
+    tri_colors = attrs[tris]                         # (T, 3, 4 or 8)
+    flat_colors = flat_colors[parent]
+    if back is not None:                             # facing decides which colour applies
+        f = front[keep]
+        tri_colors = np.where(f[:, None, None], tri_colors[..., :4], tri_colors[..., 4:])
+        flat_colors = np.where(f[:, None], flat_colors[:, :4], flat_colors[:, 4:])
     offset = st.polygon_offset if st.enabled[C.GL_POLYGON_OFFSET_FILL] else None
-    fixed, bias, bbox, planes, flat_c = setup.triangles(win, attrs, tris, flat_colors[parent],
+    fixed, bias, bbox, planes, flat_c = setup.triangles(win, tri_colors, tris, flat_colors,
                                                         rect, offset)
     _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes, flat_c,
                               flat, fs, fsf)

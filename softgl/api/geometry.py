@@ -9,6 +9,7 @@ from .. import constants as C
 from .. import pipeline
 from ..context import current
 from ._entry import as_enum, as_int, entry, reject
+from .lighting import track_color_material
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
 
 _GL_DTYPES = {
@@ -29,7 +30,10 @@ def _num(v):
 
 
 def _set_color(r, g, b, a=1.0):
-    current().state.color = (_num(r), _num(g), _num(b), _num(a))
+    st = current().state
+    st.color = (_num(r), _num(g), _num(b), _num(a))
+    if st.enabled[C.GL_COLOR_MATERIAL] and st.begin_mode is None:
+        track_color_material(st)
 
 
 def _set_normal(x, y, z):
@@ -129,6 +133,9 @@ def glBegin(ctx, mode):
     st = ctx.state
     st.begin_mode = mode
     st.imm_pos, st.imm_col, st.imm_nrm = [], [], []
+    st.imm_materials = []                     # glMaterial calls until glEnd
+    lm = st.lighting
+    st.imm_material_start = (lm.front.copy(), lm.back.copy())
 
 
 @entry(in_begin=True)
@@ -137,12 +144,15 @@ def glEnd(ctx):
     if st.begin_mode is None:
         reject(C.GL_INVALID_OPERATION)
     mode, pos, col, nrm = st.begin_mode, st.imm_pos, st.imm_col, st.imm_nrm
+    materials = (st.imm_material_start, st.imm_materials) if st.imm_materials else None
     st.begin_mode = None
-    st.imm_pos = st.imm_col = st.imm_nrm = None
+    st.imm_pos = st.imm_col = st.imm_nrm = st.imm_materials = None
+    track_color_material(st)                  # the material follows the last colour
     if not pos:
         return
     batch = pipeline.Batch(mode, np.array(pos, dtype=np.float64),
-                           np.array(col, dtype=np.float64), np.array(nrm, dtype=np.float64))
+                           np.array(col, dtype=np.float64), np.array(nrm, dtype=np.float64),
+                           materials)
     pipeline.draw(ctx, batch)
 
 

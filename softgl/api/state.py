@@ -29,6 +29,9 @@ def glEnable(ctx, cap):
     if cap not in CAPABILITIES:
         reject(C.GL_INVALID_ENUM)
     ctx.state.enabled[cap] = True
+    if cap == C.GL_COLOR_MATERIAL:
+        from .lighting import track_color_material
+        track_color_material(ctx.state)
 
 
 @entry

@@ -84,8 +84,9 @@ def plane_equations(xy, q):
     return planes
 
 
-def triangles(win, colors, tris, flat_colors, rect, offset=None):
-    """win (N, 4): window x, y, z, 1/w; colors (N, 4); tris (T, 3); flat_colors (T, 4).
+def triangles(win, tri_colors, tris, flat_colors, rect, offset=None):
+    """win (N, 4): window x, y, z, 1/w; tri_colors (T, 3, 4): the colour of each triangle's
+    vertices; tris (T, 3); flat_colors (T, 4).
 
     Returns the kernel inputs (fixed, bias, bbox, planes, flat) for the triangles that cover any
     area; offset = (factor, units) applies polygon offset."""
@@ -95,7 +96,7 @@ def triangles(win, colors, tris, flat_colors, rect, offset=None):
     q = np.empty(v.shape[:2] + (6,))
     q[..., 0] = oow
     q[..., 1] = v[..., 2]
-    q[..., 2:6] = colors[tris[keep]] * oow[..., None]
+    q[..., 2:6] = tri_colors[keep] * oow[..., None]
     q[cw, 1], q[cw, 2] = q[cw, 2], q[cw, 1].copy()         # follow coverage()'s reordering
     # Plane equations from the snapped positions, so that every covered pixel has a finite one.
     planes = plane_equations(fixed.reshape(-1, 3, 2).astype(np.float64) / SUBPIXEL + 0.5, q)

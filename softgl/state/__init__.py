@@ -105,6 +105,9 @@ class State:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
 
+        from .lighting import Lighting
+        self.lighting = Lighting()
+
         # glBegin/glEnd
         self.begin_mode = None     # the mode between glBegin and glEnd, else None
         self.pending_error = C.GL_NO_ERROR

@@ -22,22 +22,24 @@ class PackedLights:
     def __init__(self, lighting, enabled):
         lights = [lt for i, lt in enumerate(lighting.lights) if enabled[C.GL_LIGHT0 + i]]
         self.count = len(lights)
-        f = lambda attr: np.array([getattr(lt, attr) for lt in lights], np.float64).reshape(len(lights), -1)  # noqa: E731
-        self.ambient, self.diffuse, self.specular = f("ambient"), f("diffuse"), f("specular")
-        pos = f("position").reshape(-1, 4)
+
+        def f(attr, size):
+            return np.array([getattr(lt, attr) for lt in lights], np.float64).reshape(len(lights), size)
+        self.ambient, self.diffuse, self.specular = f("ambient", 4), f("diffuse", 4), f("specular", 4)
+        pos = f("position", 4)
         self.positional = pos[:, 3] != 0
         w = np.where(self.positional, pos[:, 3], 1.0)
         self.position = pos[:, :3] / w[:, None]                 # positional: a point
         norm = np.linalg.norm(pos[:, :3], axis=1)
         self.direction = pos[:, :3] / np.where(norm > 0, norm, 1.0)[:, None]   # directional: L
-        d = f("spot_direction").reshape(-1, 3)
+        d = f("spot_direction", 3)
         dn = np.linalg.norm(d, axis=1)
         self.spot_direction = d / np.where(dn > 0, dn, 1.0)[:, None]
-        cutoff = f("spot_cutoff").reshape(-1)
+        cutoff = f("spot_cutoff", 1)[:, 0]
         self.spot = self.positional & (cutoff != 180.0)
         self.cos_cutoff = np.cos(np.radians(np.where(cutoff == 180.0, 0.0, cutoff)))
-        self.spot_exponent = f("spot_exponent").reshape(-1)
-        self.attenuation = f("attenuation").reshape(-1, 3)
+        self.spot_exponent = f("spot_exponent", 1)[:, 0]
+        self.attenuation = f("attenuation", 3)
         self.model_ambient = np.array(lighting.model_ambient, np.float64)
         self.local_viewer = lighting.local_viewer
         self.phong = lighting.specular_model == C.GL_PHONG_SOFTGL

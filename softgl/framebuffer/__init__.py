@@ -20,6 +20,13 @@ class Framebuffer:
         self.color = np.zeros((height, width, 4), dtype=np.uint8)
         self.depth = np.full((height, width), DEPTH_MAX, dtype=np.uint32)
         self.stencil = np.zeros((height, width), dtype=np.uint8)
+        self._ids = None
+
+    def triangle_ids(self):
+        """Scratch (H, W) int32 buffer: which triangle of a draw won each pixel's depth test."""
+        if self._ids is None:
+            self._ids = np.full((self.height, self.width), -1, np.int32)
+        return self._ids
 
     def clear(self, box, color=None, color_mask=(True,) * 4, depth=None, stencil=None,
               stencil_writemask=0xFF):

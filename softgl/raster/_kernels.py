@@ -8,7 +8,8 @@ buffers whatever the input was.
 import numpy as np
 
 from .._jit import kernel
-from ..fragment._ops import fragment
+from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
+from ..fragment._shading import shade
 
 DEPTH_MAX = (1 << 24) - 1
 SUBPIXEL = 256                       # 8 bits of sub-pixel precision, as llvmpipe
@@ -23,13 +24,32 @@ def _z24(z):
     return np.int64(z * DEPTH_MAX + 0.5)
 
 
+# What raster_triangles does with a covered pixel.
+COLOR, PHONG, VISIBILITY = 0, 1, 2
+
+
 @kernel
-def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use_flat, fs, fsf):
-    """fixed (T, 6): snapped window x, y of the three vertices (CCW), pixel centres at multiples
-    of SUBPIXEL; bias (T, 3): 0 where an edge owns the pixels on it, else 1; bbox (T, 4): x0, y0,
-    x1, y1 (exclusive) within the buffers; planes (T, 6, 3): a + b*x + c*y for 1/w, z and
-    rgba/w at window position (x, y); flat (T, 4): the provoking colour used when use_flat."""
+def _plane(planes, t, k, wx, wy):
+    return planes[t, k, 0] + planes[t, k, 1] * wx + planes[t, k, 2] * wy
+
+
+@kernel
+def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use_flat, fs, fsf,
+                     mode, ids, back, lights, nlights, material, model):
+    """Walk the pixels of each triangle in order and hand the covered ones on.
+
+    fixed (T, 6): snapped window x, y of the three vertices (CCW), pixel centres at multiples of
+    SUBPIXEL; bias (T, 3): 0 where an edge owns the pixels on it, else 1; bbox (T, 4): x0, y0,
+    x1, y1 (exclusive) within the buffers; planes (T, K, 3): a + b*x + c*y at window (x, y) for
+    1/w, z, rgba/w and, for PHONG, eye position/w and normal/w; flat (T, 4): the provoking
+    colour used when use_flat.
+
+    mode COLOR: interpolated (or flat) colour through the fragment operations;
+    PHONG: the lighting equation per fragment (lights, material, model as packed by
+    softgl.fragment.shading; back (T,) marks back-facing two-sided triangles);
+    VISIBILITY: depth test and write only, recording the winning triangle in ``ids``."""
     h, w = depth.shape
+    rgba = np.empty(4)
     for t in range(fixed.shape[0]):
         x0 = max(bbox[t, 0], 0)
         y0 = max(bbox[t, 1], 0)
@@ -66,23 +86,60 @@ def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use
             for px in range(x0, x1):
                 if E0 >= b0 and E1 >= b1 and E2 >= b2:
                     wx = px + 0.5
-                    z = planes[t, 1, 0] + planes[t, 1, 1] * wx + planes[t, 1, 2] * wy
-                    if use_flat:
-                        r = flat[t, 0]
-                        g = flat[t, 1]
-                        b = flat[t, 2]
-                        a = flat[t, 3]
+                    z24 = _z24(_plane(planes, t, 1, wx, wy))
+                    if mode == VISIBILITY:
+                        if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                            depth[py, px] = np.uint32(z24)
+                            ids[py, px] = t
+                    elif use_flat and mode == COLOR:
+                        fragment(px, py, z24, flat[t, 0], flat[t, 1], flat[t, 2], flat[t, 3],
+                                 color, depth, stencil, fs, fsf)
                     else:
-                        oow = planes[t, 0, 0] + planes[t, 0, 1] * wx + planes[t, 0, 2] * wy
+                        oow = _plane(planes, t, 0, wx, wy)
                         inv = 1.0 / oow if oow != 0.0 else 0.0
-                        r = (planes[t, 2, 0] + planes[t, 2, 1] * wx + planes[t, 2, 2] * wy) * inv
-                        g = (planes[t, 3, 0] + planes[t, 3, 1] * wx + planes[t, 3, 2] * wy) * inv
-                        b = (planes[t, 4, 0] + planes[t, 4, 1] * wx + planes[t, 4, 2] * wy) * inv
-                        a = (planes[t, 5, 0] + planes[t, 5, 1] * wx + planes[t, 5, 2] * wy) * inv
-                    fragment(px, py, _z24(z), r, g, b, a, color, depth, stencil, fs, fsf)
+                        if mode == PHONG:
+                            _phong(planes, t, wx, wy, inv, back[t], lights, nlights, material,
+                                   model, rgba)
+                        else:
+                            for c in range(4):
+                                rgba[c] = _plane(planes, t, 2 + c, wx, wy) * inv
+                        fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                                 color, depth, stencil, fs, fsf)
                 E0 += s0
                 E1 += s1
                 E2 += s2
+
+
+@kernel
+def _phong(planes, t, wx, wy, inv, back, lights, nlights, material, model, out):
+    """Interpolate eye position, normal and colour perspective-correctly; light them."""
+    shade(_plane(planes, t, 6, wx, wy) * inv, _plane(planes, t, 7, wx, wy) * inv,
+          _plane(planes, t, 8, wx, wy) * inv, _plane(planes, t, 9, wx, wy) * inv,
+          _plane(planes, t, 10, wx, wy) * inv, _plane(planes, t, 11, wx, wy) * inv,
+          _plane(planes, t, 2, wx, wy) * inv, _plane(planes, t, 3, wx, wy) * inv,
+          _plane(planes, t, 4, wx, wy) * inv, _plane(planes, t, 5, wx, wy) * inv,
+          back, lights, nlights, material, model, out)
+
+
+@kernel
+def shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs):
+    """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
+    that won its depth test, and write it (no blending, stencil or alpha test on this path)."""
+    rgba = np.empty(4)
+    h, w = ids.shape
+    for py in range(max(rect[1], 0), min(rect[3], h)):
+        wy = py + 0.5
+        for px in range(max(rect[0], 0), min(rect[2], w)):
+            t = ids[py, px]
+            if t < 0 or t >= planes.shape[0]:
+                continue
+            wx = px + 0.5
+            oow = _plane(planes, t, 0, wx, wy)
+            inv = 1.0 / oow if oow != 0.0 else 0.0
+            _phong(planes, t, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+            for c in range(4):
+                if fs[FS_MASK_R + c] != 0:
+                    color[py, px, c] = unorm8(rgba[c])
 
 
 @kernel

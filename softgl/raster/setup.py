@@ -84,19 +84,20 @@ def plane_equations(xy, q):
     return planes
 
 
-def triangles(win, tri_colors, tris, flat_colors, rect, offset=None):
-    """win (N, 4): window x, y, z, 1/w; tri_colors (T, 3, 4): the colour of each triangle's
-    vertices; tris (T, 3); flat_colors (T, 4).
+def triangles(win, tri_varyings, tris, flat_colors, rect, offset=None):
+    """win (N, 4): window x, y, z, 1/w; tri_varyings (T, 3, V): what each triangle's vertices
+    carry (the colour first, then e.g. eye position and normal); tris (T, 3); flat_colors (T, 4).
 
-    Returns the kernel inputs (fixed, bias, bbox, planes, flat) for the triangles that cover any
-    area; offset = (factor, units) applies polygon offset."""
+    Returns the kernel inputs (keep, fixed, bias, bbox, planes, flat) for the triangles that cover
+    any area (``keep`` selects them); planes hold 1/w, z and every varying / w, in that order;
+    offset = (factor, units) applies polygon offset."""
     keep, cw, fixed, bias, bbox = coverage(snap(win[:, :2])[tris], rect)
     v = win[tris[keep]]                                    # (T, 3, 4)
     oow = v[..., 3]
-    q = np.empty(v.shape[:2] + (6,))
+    q = np.empty(v.shape[:2] + (2 + tri_varyings.shape[2],))
     q[..., 0] = oow
     q[..., 1] = v[..., 2]
-    q[..., 2:6] = tri_colors[keep] * oow[..., None]
+    q[..., 2:] = tri_varyings[keep] * oow[..., None]
     q[cw, 1], q[cw, 2] = q[cw, 2], q[cw, 1].copy()         # follow coverage()'s reordering
     # Plane equations from the snapped positions, so that every covered pixel has a finite one.
     planes = plane_equations(fixed.reshape(-1, 3, 2).astype(np.float64) / SUBPIXEL + 0.5, q)
@@ -104,7 +105,7 @@ def triangles(win, tri_colors, tris, flat_colors, rect, offset=None):
         factor, units = offset
         m = np.maximum(np.abs(planes[:, 1, 1]), np.abs(planes[:, 1, 2]))   # max depth slope
         planes[:, 1, 0] += m * factor + units * DEPTH_MRD
-    return fixed, bias, bbox, planes, np.ascontiguousarray(flat_colors[keep], dtype=np.float64)
+    return keep, fixed, bias, bbox, planes, np.ascontiguousarray(flat_colors[keep], dtype=np.float64)
 
 
 def _sign(x):

@@ -32,6 +32,12 @@ def _parser():
                    help="image size (default 1280x720)")
     d.add_argument("--output", default="demo.png", metavar="PATH",
                    help="where to write the PNG (default demo.png)")
+    d.add_argument("--shading", choices=("flat", "gouraud", "phong"), default="phong",
+                   help="flat, gouraud (per vertex) or phong (per fragment, the default)")
+    d.add_argument("--specular", choices=("blinn", "phong"), default="blinn",
+                   help="Blinn's N.H (OpenGL's, the default) or Phong's R.V highlights")
+    d.add_argument("--compare", action="store_true",
+                   help="write one labelled sheet of the lecture's comparisons instead")
     return p
 
 
@@ -46,19 +52,26 @@ def _check_writable(path):
 def demo(args):
     import softgl
     from softgl import gl, glu
-    from softgl.demo import lecture_scene
+    from softgl.demo import comparison_sheet, lecture_scene
 
     _check_writable(args.output)
     w, h = args.size
     start = time.perf_counter()
-    ctx = softgl.Context(w, h)
-    lecture_scene(gl, glu, w, h)
-    gl.glFinish()
+    if args.compare:
+        image = comparison_sheet(w, h)
+    else:
+        ctx = softgl.Context(w, h)
+        lecture_scene(gl, glu, w, h, shading=args.shading, specular=args.specular)
+        gl.glFinish()
+        image = ctx.image()
     try:
-        ctx.save(args.output)
-    except OSError as e:
-        raise UsageError(f"cannot write {args.output}: {e.strerror or e}") from None
-    print(f"wrote {args.output} ({w}x{h}) in {time.perf_counter() - start:.2f} s")
+        from PIL import Image
+        Image.fromarray(image).save(args.output, format="PNG")
+    except (OSError, ValueError) as e:
+        raise UsageError(f"cannot write {args.output}: {getattr(e, 'strerror', None) or e}") from None
+    what = "comparison sheet" if args.compare else f"{args.shading} shading"
+    print(f"wrote {args.output} ({image.shape[1]}x{image.shape[0]}, {what}) in "
+          f"{time.perf_counter() - start:.2f} s")
 
 
 def main(argv=None):

@@ -1,4 +1,5 @@
 """`softgl demo` end to end in a subprocess."""
+import os
 import subprocess
 import sys
 
@@ -23,7 +24,26 @@ def test_demo_writes_a_png_of_the_requested_size(tmp_path):
         assert len(np.unique(pixels, axis=0)) > 20      # a scene, not a blank image
 
 
+@pytest.mark.parametrize("options", [("--shading", "flat"), ("--shading", "gouraud", "--specular", "phong"),
+                                     ("--compare",)])
+def test_demo_options(tmp_path, options):
+    out = tmp_path / "x.png"
+    r = run("demo", "--size", "240x150", "--output", str(out), *options)
+    assert r.returncode == 0, r.stderr
+    with Image.open(out) as im:
+        assert im.size == (240, 150)
+
+
+def test_console_script_is_installed(tmp_path):
+    import shutil
+    exe = shutil.which("softgl") or os.path.join(os.path.dirname(sys.executable), "softgl")
+    r = subprocess.run([exe, "demo", "--size", "64x48", "--output", str(tmp_path / "c.png")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+
+
 @pytest.mark.parametrize("args, message", [
+    (("demo", "--shading", "toon"), "invalid choice"), (("demo", "--specular", "x"), "invalid choice"),
     (("demo", "--size", "0x10"), "size"), (("demo", "--size", "big"), "size"),
     (("demo", "--output", "/nonexistent-dir/x.png"), "cannot write"),
     (("demo", "--bogus"), "unrecognized"), (("fly",), "invalid choice"),

@@ -589,7 +589,16 @@ def smooth_sphere_perspective(gl, glu, w, h):
     gl.glEnd()
 
 
-@scene("demo_scene", 320, 180)
-def demo_scene(gl, glu, w, h):
-    from softgl.demo import lecture_scene
-    lecture_scene(gl, glu, w, h)
+def _lecture(shading, specular="blinn"):
+    def render(gl, glu, w, h):
+        from softgl.demo import lecture_scene
+        from tests.reference import fixed_function, per_fragment, specular_model
+        lecture_scene(gl, glu, w, h, shading=shading, specular=specular,
+                      per_fragment=per_fragment, specular_model=specular_model,
+                      fixed_function=fixed_function)
+    return render
+
+
+for _shading in ("flat", "gouraud", "phong"):
+    scene(f"lecture_{_shading}", 320, 180)(_lecture(_shading))
+scene("lecture_phong_specular_phong", 320, 180)(_lecture("phong", "phong"))

@@ -370,3 +370,40 @@ def lit_material_between_begin_end(gl, glu, w, h):
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.0, 0.0, 0.3 * a, 1))   # from vertex 4 on
         gl.glVertex3f(x0, -0.5, -1)
     gl.glEnd()
+
+
+@scene("shadow_directional_overlapping_casters")
+def shadow_directional_overlapping_casters(gl, glu, w, h):
+    """Two casters whose shadows overlap: the stencil keeps the overlap from darkening twice."""
+    import softgl
+    _view(gl, glu, w, h, eye=(0, 4, 5))
+    light = (1.0, 2.0, 0.5, 0.0)                                    # directional
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, light)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    _material(gl, (0.7, 0.7, 0.7, 1))
+    floor(gl, 3, 6, 0.0)
+
+    def casters():
+        for x, y in ((-0.4, 1.0), (0.3, 1.6)):
+            gl.glPushMatrix()
+            gl.glTranslatef(x, y, 0)
+            sphere(gl, 0.5, 12, 8)
+            gl.glPopMatrix()
+    _material(gl, (0.8, 0.3, 0.2, 1))
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    casters()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_ZERO)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glDisable(gl.GL_DEPTH_TEST)                                  # the other way off the plane
+    gl.glColor4f(0, 0, 0.1, 0.6)
+    gl.glPushMatrix()
+    gl.glMultMatrixf(softgl.shadow_matrix(softgl.plane_from_point_normal((0, 0, 0), (0, 1, 0)), light))
+    casters()
+    gl.glPopMatrix()

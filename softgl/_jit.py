@@ -59,6 +59,9 @@ kernel = _cached()
 
 kernel_parallel = _cached(parallel=True)
 
+inline = _cached(inline="always")
+"""Decorator for the small per-fragment helpers the kernels call in their inner loops."""
+
 
 def _cache_is_cold(dispatcher):
     """True when the dispatcher has no compiled or cached signature yet."""

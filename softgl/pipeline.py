@@ -8,6 +8,7 @@
 ``draw`` takes one batch: the vertices of a glBegin/glEnd pair or of a glDraw* call, as
 structure-of-arrays in object space.
 """
+import numba
 import numpy as np
 
 from . import constants as C
@@ -21,8 +22,10 @@ from .vertex import lighting, transform
 class Batch:
     """One draw's vertices as structure-of-arrays; stages add fields as they go."""
 
-    def __init__(self, mode, pos_obj, color, normal, materials=None):
+    def __init__(self, mode, pos_obj, color, normal, materials=None, elements=None):
         self.mode = mode
+        # glDrawElements: the primitives' vertices, as indices into these arrays (else 0..N-1)
+        self.elements = elements
         self.pos_obj = pos_obj          # (N, 4) object space
         self.color = color              # (N, 4) current / array colour
         self.normal = normal            # (N, 3) object-space normals
@@ -60,15 +63,18 @@ def _draw(ctx, batch):
         return
     fs, fsf = ops.pack(st)
     announce_compile(_kernels.raster_triangles, _kernels.raster_points)
-    mode = batch.mode
-    if mode in assembly.POINT_MODES:
-        _points(ctx, batch.pos_clip, colors, rect, fs, fsf)
-    elif mode in assembly.LINE_MODES:
-        _lines(ctx, mode, batch.pos_clip, colors, rect, fs, fsf)
+    mode, el = batch.mode, batch.elements
+    if mode in assembly.POINT_MODES or mode in assembly.LINE_MODES:
+        pos_clip = batch.pos_clip if el is None else batch.pos_clip[el]
+        colors = colors if el is None else colors[el]
+        if mode in assembly.POINT_MODES:
+            _points(ctx, pos_clip, colors, rect, fs, fsf)
+        else:
+            _lines(ctx, mode, pos_clip, colors, rect, fs, fsf)
     elif per_fragment:
         _triangles_per_fragment(ctx, batch, rect, fs, fsf)
     else:
-        _triangles(ctx, mode, batch.pos_clip, colors, back, rect, fs, fsf)
+        _triangles(ctx, mode, batch.pos_clip, colors, back, rect, fs, fsf, el)
 
 
 def _eye_space(st, batch):
@@ -130,55 +136,64 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
                               *_NO_LIGHTS)
 
 
-def _assemble_clip_cull(st, mode, pos_clip, attrs):
-    """Assembly -> clipping -> viewport -> culling for triangles carrying ``attrs`` (N, K).
+def _assemble_clip(st, mode, pos_clip, attrs, elements=None):
+    """Assembly and homogeneous clipping of triangles carrying ``attrs`` (N, K); ``elements``
+    maps the primitives' vertices to rows of the arrays (glDrawElements).
 
-    Returns (win, tris, tri_attrs (T, 3, K), provoking attrs (T, K), front (T,)) or None."""
+    Returns (win (N', 4), attrs (N', K), tris (T, 3), provoking vertex (T,)) in primitive
+    order, clipped pieces taking their triangle's place; or None when nothing is left."""
     codes = clip.outcodes(pos_clip)
-    tris, provoking = assembly.triangles(mode, len(pos_clip), any_clipped=bool(codes.any()))
+    n = len(pos_clip) if elements is None else len(elements)
+    tris, provoking = assembly.triangles(mode, n, any_clipped=bool(codes.any()))
     if len(tris) == 0:
         return None
-    flat_attrs = attrs[provoking]                    # per triangle, before clipping
+    if elements is not None:
+        tris, provoking = elements[tris], elements[provoking]
     pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes)
     if len(tris) == 0:
         return None
+    if len(pos) != len(pos_clip):                     # some were clipped: restore the order
+        order = np.argsort(parent, kind="stable")
+        tris, parent = tris[order], parent[order]
     win = viewport.to_window(pos, st.viewport, st.depth_range)
-    area = viewport.signed_area(win, tris)
-    front = viewport.front_facing(area, st.front_face)
-    keep = viewport.cull_mask(front, st.enabled[C.GL_CULL_FACE], st.cull_face)
-    if not keep.any():
-        return None
-    tris, parent = tris[keep], parent[keep]
-    return win, tris, attrs[tris], flat_attrs[parent], front[keep]
+    return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking[parent])
 
 
-def _offset(st):
-    return st.polygon_offset if st.enabled[C.GL_POLYGON_OFFSET_FILL] else None
-
-
+_CULL = {C.GL_FRONT: 1, C.GL_BACK: 2, C.GL_FRONT_AND_BACK: 3}
 _NO_LIGHTS = (np.zeros((8, shading.K.LIGHT_COLS)), 0, np.zeros((2, shading.K.MAT_COLS)),
               np.zeros(shading.K.MODEL_COLS))
+_NO_IDS = np.zeros((1, 1), np.int32)
 
 
-def _triangles(ctx, mode, pos_clip, colors, back, rect, fs, fsf):
+def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, two_side,
+                    ids=_NO_IDS, store=0, shading_state=_NO_LIGHTS):
+    """Run the fused setup + raster kernel; returns the stored (planes, back) when ``store``."""
     st, fb = ctx.state, ctx.framebuffer
-    # Two-sided lighting carries both colours through clipping and picks one per triangle.
+    win, _, tris, provoking = prims
+    factor, units = st.polygon_offset if st.enabled[C.GL_POLYGON_OFFSET_FILL] else (0.0, 0.0)
+    cull = _CULL[st.cull_face] if st.enabled[C.GL_CULL_FACE] else 0
+    planes = np.empty((store, 2 + vary.shape[1], 3))
+    back = np.zeros(store, np.bool_)
+    _kernels.draw_triangles(fb.color, fb.depth, fb.stencil, win, vary, vary_back, tris,
+                            provoking, rect, cull, st.front_face == C.GL_CCW, two_side, use_flat,
+                            factor, units * setup.DEPTH_MRD, fs, fsf, mode, ids, planes, back,
+                            *shading_state, numba.get_num_threads())
+    return planes, back
+
+
+def _triangles(ctx, mode, pos_clip, colors, back, rect, fs, fsf, elements=None):
+    st = ctx.state
+    # Two-sided lighting carries both colours through clipping; the kernel picks one per
+    # triangle from its facing.
     both = colors if back is None else np.hstack([colors, back])
-    prims = _assemble_clip_cull(st, mode, pos_clip, both)
+    prims = _assemble_clip(st, mode, pos_clip, both, elements)
     if prims is None:
         return
-    win, tris, tri_colors, flat_colors, front = prims
-    if back is not None:                             # facing decides which colour applies
-        tri_colors = np.where(front[:, None, None], tri_colors[..., :4], tri_colors[..., 4:])
-        flat_colors = np.where(front[:, None], flat_colors[:, :4], flat_colors[:, 4:])
-    keep, fixed, bias, bbox, planes, flat_c = setup.triangles(win, tri_colors, tris, flat_colors,
-                                                              rect, _offset(st))
-    _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes, flat_c,
-                              st.shade_model == C.GL_FLAT, fs, fsf, _kernels.COLOR,
-                              _NO_IDS, np.zeros(len(fixed), np.bool_), *_NO_LIGHTS)
-
-
-_NO_IDS = np.zeros((1, 1), np.int32)
+    attrs = prims[1]
+    vary = np.ascontiguousarray(attrs[:, :4])
+    vary_back = np.ascontiguousarray(attrs[:, 4:8]) if back is not None else vary
+    _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, _kernels.COLOR,
+                    st.shade_model == C.GL_FLAT, back is not None)
 
 
 def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
@@ -191,35 +206,25 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     _eye_space(st, batch)
     color = np.clip(batch.color.astype(np.float32), 0, 1).astype(np.float64)
     attrs = np.hstack([color, batch.pos_eye[:, :3], batch.normal_eye])
-    prims = _assemble_clip_cull(st, batch.mode, batch.pos_clip, attrs)
+    prims = _assemble_clip(st, batch.mode, batch.pos_clip, attrs, batch.elements)
     if prims is None:
         return
-    win, tris, tri_attrs, flat_attrs, front = prims
-    keep, fixed, bias, bbox, planes, _ = setup.triangles(win, tri_attrs, tris, flat_attrs[:, :4],
-                                                         rect, _offset(st))
-    if len(fixed) == 0:
-        return
-    back = (~front[keep]) & lm.two_side
+    vary = np.ascontiguousarray(prims[1])
     start = batch.materials[0] if batch.materials else (lm.front, lm.back)
     lights, n, material, model = shading.pack(lm, lighting.PackedLights(lm, st.enabled), start)
     model[7], model[8] = shading.color_material_bits(lm, st.enabled[C.GL_COLOR_MATERIAL])
+    state = (lights, n, material, model)
     en = st.enabled
     two_pass = en[C.GL_DEPTH_TEST] and st.depth_mask and \
         st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
             en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST])
     if not two_pass:
-        _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes,
-                                  np.zeros((len(fixed), 4)), False, fs, fsf, _kernels.PHONG, _NO_IDS, back,
-                                  lights, n, material, model)
-        return
-    x0, y0 = bbox[:, :2].min(axis=0)
-    x1, y1 = bbox[:, 2:].max(axis=0)
-    box = np.array([max(x0, rect[0]), max(y0, rect[1]), min(x1, rect[2]), min(y1, rect[3])])
-    if box[2] <= box[0] or box[3] <= box[1]:
+        _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.PHONG, False,
+                        lm.two_side, shading_state=state)
         return
     ids = fb.triangle_ids()
-    ids[box[1]:box[3], box[0]:box[2]] = -1
-    _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes,
-                              np.zeros((len(fixed), 4)), False, fs, fsf, _kernels.VISIBILITY, ids, back,
-                              lights, n, material, model)
-    _kernels.shade_visible(fb.color, ids, box, planes, back, lights, n, material, model, fs)
+    x0, y0, x1, y1 = rect
+    ids[y0:y1, x0:x1] = -1
+    planes, back = _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.VISIBILITY,
+                                   False, lm.two_side, ids, len(prims[2]), state)
+    _kernels.shade_visible(fb.color, ids, rect, planes, back, lights, n, material, model, fs)

@@ -281,14 +281,24 @@ def _gather(ctx, indices):
     return pos4, color, normal
 
 
-def _draw_indices(ctx, mode, indices):
+def _draw_indices(ctx, mode, indices, elements=False):
+    """Draw the array elements ``indices``.  For glDrawElements (``elements``), each referenced
+    vertex is fetched, transformed and lit once, and primitives index them."""
     st = ctx.state
     if not st.client_enabled[C.GL_VERTEX_ARRAY] or indices.size == 0:
         return
     if st.arrays[C.GL_VERTEX_ARRAY].data is None:
         reject(C.GL_INVALID_OPERATION)
+    order = None
+    if elements:
+        lo, hi = int(indices.min()), int(indices.max())
+        if hi - lo + 1 <= 2 * indices.size + 1024:      # dense: the range
+            order = indices - lo
+            indices = np.arange(lo, hi + 1, dtype=np.int64)
+        else:                                           # sparse: the distinct ones
+            indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal = _gather(ctx, indices)
-    pipeline.draw(ctx, pipeline.Batch(mode, pos, color, normal))
+    pipeline.draw(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
 
 
 def _check_mode(mode):
@@ -338,7 +348,7 @@ def glDrawElements(ctx, mode, count, type, indices):
         reject(C.GL_INVALID_ENUM)
     if count < 0:
         reject(C.GL_INVALID_VALUE)
-    _draw_indices(ctx, mode, _as_indices(indices, gltype, count))
+    _draw_indices(ctx, mode, _as_indices(indices, gltype, count), elements=True)
 
 
 def glDrawElementsub(mode, indices):

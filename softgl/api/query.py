@@ -156,6 +156,11 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     if w < 0 or h < 0:
         reject(C.GL_INVALID_VALUE)
     fb = ctx.framebuffer
+    if typ == C.GL_UNSIGNED_BYTE and fmt in (C.GL_RGBA, C.GL_RGB) and outputType is bytes and \
+            0 <= x and 0 <= y and x + w <= fb.width and y + h <= fb.height:
+        # the common case, straight from the colour buffer
+        block = fb.color[y:y + h, x:x + w]
+        return (block if fmt == C.GL_RGBA else block[..., :3]).tobytes()
     if fmt == C.GL_DEPTH_COMPONENT:
         src, scale = fb.depth, 1.0 / DEPTH_MAX
     elif fmt == C.GL_STENCIL_INDEX:

@@ -7,7 +7,9 @@ buffers whatever the input was.
 """
 import numpy as np
 
-from .._jit import kernel
+from numba import prange
+
+from .._jit import inline, kernel, kernel_parallel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
 from ..fragment._shading import shade
 
@@ -15,7 +17,7 @@ DEPTH_MAX = (1 << 24) - 1
 SUBPIXEL = 256                       # 8 bits of sub-pixel precision, as llvmpipe
 
 
-@kernel
+@inline
 def _z24(z):
     if not (z > 0.0):                # also catches NaN
         return np.int64(0)
@@ -29,114 +31,279 @@ COLOR, PHONG, VISIBILITY = 0, 1, 2
 
 
 @kernel
-def _plane(planes, t, k, wx, wy):
-    return planes[t, k, 0] + planes[t, k, 1] * wx + planes[t, k, 2] * wy
-
-
-@kernel
 def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use_flat, fs, fsf,
                      mode, ids, back, lights, nlights, material, model):
-    """Walk the pixels of each triangle in order and hand the covered ones on.
-
-    fixed (T, 6): snapped window x, y of the three vertices (CCW), pixel centres at multiples of
-    SUBPIXEL; bias (T, 3): 0 where an edge owns the pixels on it, else 1; bbox (T, 4): x0, y0,
-    x1, y1 (exclusive) within the buffers; planes (T, K, 3): a + b*x + c*y at window (x, y) for
+    """Rasterize triangles whose setup is done (softgl.raster.setup: lines, and the general
+    path).  fixed (T, 6): snapped window x, y of the three vertices (CCW), pixel centres at
+    multiples of SUBPIXEL; bias (T, 3): 0 where an edge owns the pixels on it, else 1; bbox
+    (T, 4): x0, y0, x1, y1 (exclusive); planes (T, K, 3): a + b*x + c*y at window (x, y) for
     1/w, z, rgba/w and, for PHONG, eye position/w and normal/w; flat (T, 4): the provoking
-    colour used when use_flat.
-
-    mode COLOR: interpolated (or flat) colour through the fragment operations;
-    PHONG: the lighting equation per fragment (lights, material, model as packed by
-    softgl.fragment.shading; back (T,) marks back-facing two-sided triangles);
-    VISIBILITY: depth test and write only, recording the winning triangle in ``ids``."""
-    h, w = depth.shape
+    colour used when use_flat.  See _raster_one for ``mode``."""
     rgba = np.empty(4)
     for t in range(fixed.shape[0]):
-        x0 = max(bbox[t, 0], 0)
-        y0 = max(bbox[t, 1], 0)
-        x1 = min(bbox[t, 2], w)
-        y1 = min(bbox[t, 3], h)
+        _raster_one(color, depth, stencil, fixed[t, 0], fixed[t, 1], fixed[t, 2], fixed[t, 3],
+                    fixed[t, 4], fixed[t, 5], bias[t, 0], bias[t, 1], bias[t, 2], bbox[t, 0],
+                    bbox[t, 1], bbox[t, 2], bbox[t, 3], planes[t], flat[t], use_flat, fs, fsf,
+                    mode, ids, t, back[t], lights, nlights, material, model, rgba, 0, 1)
+
+
+BAND_ROWS = 16            # rows are dealt to threads in interleaved bands of this many
+
+
+@inline
+def _span_start(E, s, b, x0, x1):
+    """First px >= x0 with E + s * (px - x0) >= b (x1 when none)."""
+    if s > 0:
+        if E >= b:
+            return x0
+        return min(x0 - ((E - b) // s), x1)      # ceil((b - E) / s)
+    return x0 if E >= b else x1
+
+
+@inline
+def _span_end(E, s, b, x0, x1):
+    """One past the last px < x1 with E + s * (px - x0) >= b (x0 when none)."""
+    if s < 0:
+        if E < b:
+            return x0
+        return min(x0 + (E - b) // (-s) + 1, x1)
+    if s > 0:
+        return x1                                 # rising: no upper bound in the row
+    return x1 if E >= b else x0
+
+
+@kernel
+def _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy, b0, b1, b2, x0, y0, x1, y1, pl,
+                flat, use_flat, fs, fsf, mode, ids, t, back, lights, nlights, material, model,
+                rgba, band, nbands):
+    """Walk the pixels of one counter-clockwise triangle and hand the covered ones on, in the
+    rows of this thread's ``band`` (rows r with (r // BAND_ROWS) % nbands == band).
+
+    Each row's covered span comes exactly from the integer edge functions
+    E = dx * (py - ya) - dy * (px - xa) >= bias, so only covered pixels are visited.
+    mode COLOR: interpolated (or flat) colour through the fragment operations;
+    PHONG: the lighting equation per fragment (lights, material, model as packed by
+    softgl.fragment.shading; ``back``: a back-facing two-sided triangle);
+    VISIBILITY: depth test and write only, recording triangle ``t`` in ``ids``."""
+    h, w = depth.shape
+    x0 = max(x0, 0)
+    y0 = max(y0, 0)
+    x1 = min(x1, w)
+    y1 = min(y1, h)
+    if x0 >= x1 or y0 >= y1:
+        return
+    e0dx = bx - ax
+    e0dy = by - ay
+    e1dx = cx - bx
+    e1dy = cy - by
+    e2dx = ax - cx
+    e2dy = ay - cy
+    s0 = -e0dy * SUBPIXEL
+    s1 = -e1dy * SUBPIXEL
+    s2 = -e2dy * SUBPIXEL
+    fx = np.int64(x0) * SUBPIXEL
+    for py in range(y0, y1):
+        if (py // BAND_ROWS) % nbands != band:
+            continue
+        fy = np.int64(py) * SUBPIXEL
+        E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
+        E1 = e1dx * (fy - by) - e1dy * (fx - bx)
+        E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
+        xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
+                                                      _span_start(E2, s2, b2, x0, x1)))
+        xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
+                                                    _span_end(E2, s2, b2, x0, x1)))
+        wy = py + 0.5
+        for px in range(xs, xe):
+            wx = px + 0.5
+            z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
+            if mode == VISIBILITY:
+                if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                    depth[py, px] = np.uint32(z24)
+                    ids[py, px] = t
+            elif use_flat and mode == COLOR:
+                fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
+                         color, depth, stencil, fs, fsf)
+            else:
+                oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                inv = 1.0 / oow if oow != 0.0 else 0.0
+                if mode == PHONG:
+                    _phong(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                else:
+                    for c in range(4):
+                        rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
+                fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                         color, depth, stencil, fs, fsf)
+
+
+COORD_LIMIT = float(1 << 24)
+
+
+@inline
+def _snap(v):
+    v = min(max(v, -COORD_LIMIT), COORD_LIMIT)
+    return np.int64(np.rint((v - 0.5) * SUBPIXEL))
+
+
+@inline
+def _owns(dx, dy):
+    """The tie rule (see softgl.raster.setup.edge_owns): left and bottom edges own their pixels."""
+    return dy < 0 or (dy == 0 and dx > 0)
+
+
+@kernel_parallel
+def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+                   front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
+                   ids, out_planes, out_back, lights, nlights, material, model, nbands):
+    """Setup and rasterization of a batch of triangles, in primitive order, on ``nbands``
+    threads: each owns interleaved bands of rows and walks every triangle over its rows, so
+    no two threads touch a pixel and every pixel sees the triangles in order."""
+    for band in prange(nbands):
+        _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+                   front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
+                   ids, out_planes, out_back, lights, nlights, material, model, band, nbands)
+
+
+@kernel
+def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+               front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
+               ids, out_planes, out_back, lights, nlights, material, model, band, nbands):
+    """Setup and rasterization of a batch of triangles in one pass, in primitive order.
+
+    win (N, 4): window x, y, z, 1/w; vary (N, V): what the vertices carry (colour first, then
+    for PHONG eye position and normal); vary_back (N, 4): back colours when ``two_side`` (COLOR
+    mode); tris (T, 3); flat_idx (T,): the provoking vertex (row of vary) of each triangle;
+    rect: clip rectangle x0, y0, x1, y1; cull: 0 none, 1 front, 2 back, 3 both; offset_*:
+    polygon offset (factor, units in depth units).  When out_planes has a row per triangle the
+    planes and facing are stored there (for shade_visible after a VISIBILITY pass), by band 0."""
+    k = 2 + vary.shape[1]
+    pl = np.empty((k, 3))
+    q = np.empty((3, k))
+    rgba = np.empty(4)
+    flat = np.empty(4)
+    store = out_planes.shape[0] == tris.shape[0] and band == 0
+    for t in range(tris.shape[0]):
+        i0 = tris[t, 0]
+        i1 = tris[t, 1]
+        i2 = tris[t, 2]
+        # Leave the triangles that miss this band's rows to the other threads (conservatively
+        # from the unsnapped y range), before any setup work.  Band 0 sees them all when it
+        # has to store the planes.
+        if not store and nbands > 1:
+            ylo = min(win[i0, 1], min(win[i1, 1], win[i2, 1]))
+            yhi = max(win[i0, 1], max(win[i1, 1], win[i2, 1]))
+            if not (ylo == ylo and yhi == yhi):
+                continue
+            c0 = int(max(ylo - 1.0, -1.0)) // BAND_ROWS
+            c1 = int(min(max(yhi + 1.0, 0.0), 65536.0)) // BAND_ROWS
+            if c1 - c0 + 1 < nbands:
+                mine = False
+                for c in range(c0, c1 + 1):
+                    if c % nbands == band:
+                        mine = True
+                if not mine:
+                    continue
+        # facing from the window-space signed area (2.14.1), then culling
+        area_f = (win[i1, 0] - win[i0, 0]) * (win[i2, 1] - win[i0, 1]) - \
+            (win[i2, 0] - win[i0, 0]) * (win[i1, 1] - win[i0, 1])
+        if not (area_f == area_f):                         # NaN: nothing to draw
+            continue
+        front = (area_f > 0) == front_ccw
+        if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
+            continue
+        ax = _snap(win[i0, 0])
+        ay = _snap(win[i0, 1])
+        bx = _snap(win[i1, 0])
+        by = _snap(win[i1, 1])
+        cx = _snap(win[i2, 0])
+        cy = _snap(win[i2, 1])
+        area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+        if area == 0:
+            continue
+        if area < 0:                                       # make it counter-clockwise
+            i1, i2 = i2, i1
+            bx, cx = cx, bx
+            by, cy = cy, by
+        # bounding box of pixel centres, within the clip rectangle
+        x0 = max(-((-min(ax, min(bx, cx))) // SUBPIXEL), rect[0])
+        y0 = max(-((-min(ay, min(by, cy))) // SUBPIXEL), rect[1])
+        x1 = min(max(ax, max(bx, cx)) // SUBPIXEL + 1, rect[2])
+        y1 = min(max(ay, max(by, cy)) // SUBPIXEL + 1, rect[3])
         if x0 >= x1 or y0 >= y1:
             continue
-        # Edge e goes from vertex e to vertex e+1: E = dx*(py - ya) - dy*(px - xa) >= bias.
-        ax = fixed[t, 0]
-        ay = fixed[t, 1]
-        bx = fixed[t, 2]
-        by = fixed[t, 3]
-        cx = fixed[t, 4]
-        cy = fixed[t, 5]
-        e0dx = bx - ax
-        e0dy = by - ay
-        e1dx = cx - bx
-        e1dy = cy - by
-        e2dx = ax - cx
-        e2dy = ay - cy
-        b0 = bias[t, 0]
-        b1 = bias[t, 1]
-        b2 = bias[t, 2]
-        for py in range(y0, y1):
-            fy = np.int64(py) * SUBPIXEL
-            fx = np.int64(x0) * SUBPIXEL
-            E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
-            E1 = e1dx * (fy - by) - e1dy * (fx - bx)
-            E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
-            s0 = -e0dy * SUBPIXEL
-            s1 = -e1dy * SUBPIXEL
-            s2 = -e2dy * SUBPIXEL
-            wy = py + 0.5
-            for px in range(x0, x1):
-                if E0 >= b0 and E1 >= b1 and E2 >= b2:
-                    wx = px + 0.5
-                    z24 = _z24(_plane(planes, t, 1, wx, wy))
-                    if mode == VISIBILITY:
-                        if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                            depth[py, px] = np.uint32(z24)
-                            ids[py, px] = t
-                    elif use_flat and mode == COLOR:
-                        fragment(px, py, z24, flat[t, 0], flat[t, 1], flat[t, 2], flat[t, 3],
-                                 color, depth, stencil, fs, fsf)
-                    else:
-                        oow = _plane(planes, t, 0, wx, wy)
-                        inv = 1.0 / oow if oow != 0.0 else 0.0
-                        if mode == PHONG:
-                            _phong(planes, t, wx, wy, inv, back[t], lights, nlights, material,
-                                   model, rgba)
-                        else:
-                            for c in range(4):
-                                rgba[c] = _plane(planes, t, 2 + c, wx, wy) * inv
-                        fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
-                                 color, depth, stencil, fs, fsf)
-                E0 += s0
-                E1 += s1
-                E2 += s2
+        back = two_side and not front
+        # plane equations of 1/w, z and varying/w, from the snapped positions
+        for j in range(3):
+            i = i0 if j == 0 else (i1 if j == 1 else i2)
+            oow = win[i, 3]
+            q[j, 0] = oow
+            q[j, 1] = win[i, 2]
+            for c in range(k - 2):
+                v = vary_back[i, c] if (back and mode == COLOR and c < 4) else vary[i, c]
+                q[j, 2 + c] = v * oow
+        fx0 = ax / SUBPIXEL + 0.5
+        fy0 = ay / SUBPIXEL + 0.5
+        dx1 = (bx - ax) / SUBPIXEL
+        dy1 = (by - ay) / SUBPIXEL
+        dx2 = (cx - ax) / SUBPIXEL
+        dy2 = (cy - ay) / SUBPIXEL
+        inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
+        for c in range(k):
+            dq1 = q[1, c] - q[0, c]
+            dq2 = q[2, c] - q[0, c]
+            dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
+            dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
+            pl[c, 0] = q[0, c] - dqdx * fx0 - dqdy * fy0
+            pl[c, 1] = dqdx
+            pl[c, 2] = dqdy
+        if offset_factor != 0.0 or offset_units != 0.0:
+            m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
+            pl[1, 0] += m * offset_factor + offset_units
+        if use_flat:
+            f = flat_idx[t]
+            for c in range(4):
+                flat[c] = vary_back[f, c] if back else vary[f, c]
+        if store:
+            out_planes[t] = pl
+            out_back[t] = back
+        _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy,
+                    1 - _owns(bx - ax, by - ay), 1 - _owns(cx - bx, cy - by),
+                    1 - _owns(ax - cx, ay - cy), x0, y0, x1, y1, pl, flat, use_flat, fs, fsf,
+                    mode, ids, t, back, lights, nlights, material, model, rgba, band, nbands)
+
+
+@inline
+def _at(pl, k, wx, wy):
+    return pl[k, 0] + pl[k, 1] * wx + pl[k, 2] * wy
 
 
 @kernel
-def _phong(planes, t, wx, wy, inv, back, lights, nlights, material, model, out):
+def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
     """Interpolate eye position, normal and colour perspective-correctly; light them."""
-    shade(_plane(planes, t, 6, wx, wy) * inv, _plane(planes, t, 7, wx, wy) * inv,
-          _plane(planes, t, 8, wx, wy) * inv, _plane(planes, t, 9, wx, wy) * inv,
-          _plane(planes, t, 10, wx, wy) * inv, _plane(planes, t, 11, wx, wy) * inv,
-          _plane(planes, t, 2, wx, wy) * inv, _plane(planes, t, 3, wx, wy) * inv,
-          _plane(planes, t, 4, wx, wy) * inv, _plane(planes, t, 5, wx, wy) * inv,
-          back, lights, nlights, material, model, out)
+    shade(_at(pl, 6, wx, wy) * inv, _at(pl, 7, wx, wy) * inv, _at(pl, 8, wx, wy) * inv,
+          _at(pl, 9, wx, wy) * inv, _at(pl, 10, wx, wy) * inv, _at(pl, 11, wx, wy) * inv,
+          _at(pl, 2, wx, wy) * inv, _at(pl, 3, wx, wy) * inv, _at(pl, 4, wx, wy) * inv,
+          _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out)
 
 
-@kernel
+@kernel_parallel
 def shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs):
     """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
     that won its depth test, and write it (no blending, stencil or alpha test on this path)."""
-    rgba = np.empty(4)
     h, w = ids.shape
-    for py in range(max(rect[1], 0), min(rect[3], h)):
+    y0 = max(rect[1], 0)
+    for py in prange(y0, min(rect[3], h)):
+        rgba = np.empty(4)
         wy = py + 0.5
         for px in range(max(rect[0], 0), min(rect[2], w)):
             t = ids[py, px]
             if t < 0 or t >= planes.shape[0]:
                 continue
             wx = px + 0.5
-            oow = _plane(planes, t, 0, wx, wy)
+            pl = planes[t]
+            oow = _at(pl, 0, wx, wy)
             inv = 1.0 / oow if oow != 0.0 else 0.0
-            _phong(planes, t, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+            _phong(pl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
             for c in range(4):
                 if fs[FS_MASK_R + c] != 0:
                     color[py, px, c] = unorm8(rgba[c])

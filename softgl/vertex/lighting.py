@@ -12,6 +12,7 @@ Where Mesa (ffvertex_prog.c) makes a choice the spec leaves open, this follows M
 import numpy as np
 
 from .. import constants as C
+from .transform import apply
 
 MATERIAL_KEYS = ("ambient", "diffuse", "specular", "emission", "shininess")
 
@@ -52,7 +53,7 @@ def eye_normals(normal_obj, eye_from_object, normalize, rescale):
         object_from_eye = np.linalg.inv(eye_from_object)
     except np.linalg.LinAlgError:
         object_from_eye = np.eye(4)                          # Mesa keeps identity for a singular one
-    n = normal_obj @ object_from_eye[:3, :3]                 # (M^-T n)^T = n^T M^-1
+    n = apply(object_from_eye[:3, :3].T, normal_obj)        # (M^-T n)^T = n^T M^-1
     if normalize:
         length = np.linalg.norm(n, axis=1, keepdims=True)
         n = n / np.where(length > 0, length, 1.0)
@@ -104,8 +105,9 @@ def shade(normal, L, att, E, material, lights):
     diff = np.maximum(ndl, 0.0)
     amb_m, dif_m, spc_m = material["ambient"], material["diffuse"], material["specular"]
     color = material["emission"] + amb_m * lights.model_ambient
-    color = color + amb_m * (att @ lights.ambient) + dif_m * ((att * diff) @ lights.diffuse) + \
-        spc_m * ((att * spec) @ lights.specular)
+    if lights.count:
+        color = color + amb_m * apply(lights.ambient.T, att) + \
+            dif_m * apply(lights.diffuse.T, att * diff) + spc_m * apply(lights.specular.T, att * spec)
     color = np.broadcast_to(color, (normal.shape[0], 4)).copy()
     color[:, 3] = np.broadcast_to(dif_m[:, 3], (normal.shape[0],))  # alpha: the diffuse alpha
     return np.clip(color, 0.0, 1.0)

@@ -2,13 +2,25 @@
 import numpy as np
 
 
+def apply(m, v):
+    """Rows of ``v`` (N, k) times the (r, k) matrix ``m``: (N, r) = v @ m.T.
+
+    Written as k broadcast multiply-adds rather than a BLAS matmul: for k <= 4 it is as fast,
+    and it leaves BLAS's worker threads asleep, which would otherwise spin on the same cores as
+    the rasterizer's threads right after."""
+    out = v[:, 0:1] * m[:, 0]
+    for j in range(1, m.shape[1]):
+        out += v[:, j:j + 1] * m[:, j]
+    return out
+
+
 def to_eye(eye_from_object, pos_obj):
     """(N, 4) object positions -> (N, 4) eye positions."""
-    return pos_obj @ eye_from_object.T
+    return apply(eye_from_object, pos_obj)
 
 
 def to_clip(clip_from_eye, pos_eye):
-    return pos_eye @ clip_from_eye.T
+    return apply(clip_from_eye, pos_eye)
 
 
 def colors_unlit(color):

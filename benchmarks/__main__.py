@@ -1,0 +1,214 @@
+"""softgl's speed suite, side by side with Mesa (llvmpipe through OSMesa and PyOpenGL) in one run.
+
+    python -m benchmarks [--frames N] [--only NAME ...] [--json PATH] [--no-memory]
+
+Each benchmark renders the same calls on both, alternating frame by frame after one warm-up
+frame each; a frame is the whole scene plus glFinish and glReadPixels.  Reports the median and
+the minimum milliseconds per frame, the ratio softgl / Mesa (of the medians), and the peak
+resident memory of a fresh process rendering two frames on each side.  The cold-start benchmark
+times a new process from import to the first PNG written, with the kernel cache warm and empty.
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, ROOT)
+os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+
+BENCHMARKS = [
+    # name, scene function, width, height, what
+    ("sphere-vga", "sphere_vga", 640, 480, "65,536-triangle sphere, positional light, Gouraud"),
+    ("phong-720p", "phong_720p", 1280, 720, "~100k triangles, 3 lights, per-fragment shading"),
+    ("million", "million", 640, 480, "~1M small triangles in 16 spheres, Gouraud"),
+    ("immediate", "immediate", 640, 480, "10,000 lit triangles through glBegin/glEnd"),
+]
+
+
+class MesaTarget:
+    """A persistent OSMesa context."""
+
+    def __init__(self, w, h):
+        from OpenGL import GL, GLU, arrays, osmesa
+        self.GL, self.GLU, self.osmesa = GL, GLU, osmesa
+        self.ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        self.buf = arrays.GLubyteArray.zeros((h, w, 4))
+        self.w, self.h = w, h
+
+    def frame(self, fn):
+        GL = self.GL
+        assert self.osmesa.OSMesaMakeCurrent(self.ctx, self.buf, GL.GL_UNSIGNED_BYTE, self.w, self.h)
+        fn(GL, self.GLU, self.w, self.h)
+        GL.glFinish()
+        GL.glReadPixels(0, 0, self.w, self.h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+
+    def close(self):
+        self.osmesa.OSMesaDestroyContext(self.ctx)
+
+
+class SoftglTarget:
+    def __init__(self, w, h):
+        import softgl
+        from softgl import gl, glu
+        self.gl, self.glu = gl, glu
+        self.ctx = softgl.Context(w, h)
+        self.w, self.h = w, h
+
+    def frame(self, fn):
+        gl = self.gl
+        self.ctx.make_current()
+        fn(gl, self.glu, self.w, self.h)
+        gl.glFinish()
+        gl.glReadPixels(0, 0, self.w, self.h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+
+    def close(self):
+        pass
+
+
+def scene_for(func_name, backend):
+    from benchmarks import scenes
+    fn = getattr(scenes, func_name)
+    if func_name == "phong_720p" and backend == "mesa":
+        from tests.reference import per_fragment
+        return lambda gl, glu, w, h: fn(gl, glu, w, h, per_fragment=per_fragment)
+    return fn
+
+
+def time_pair(func_name, w, h, frames):
+    mesa, soft = MesaTarget(w, h), SoftglTarget(w, h)
+    fm, fs = scene_for(func_name, "mesa"), scene_for(func_name, "softgl")
+    mesa.frame(fm)                                   # warm-up (shader compile, kernel compile)
+    soft.frame(fs)
+    tm, ts = [], []
+    for _ in range(frames):
+        t = time.perf_counter(); mesa.frame(fm); tm.append(time.perf_counter() - t)
+        t = time.perf_counter(); soft.frame(fs); ts.append(time.perf_counter() - t)
+    mesa.close()
+    return [1000 * x for x in tm], [1000 * x for x in ts]
+
+
+PEAK_SNIPPET = """
+import os, resource, sys
+sys.path.insert(0, {root!r})
+os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+from benchmarks.__main__ import MesaTarget, SoftglTarget, scene_for
+backend, func, w, h = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+import numpy  # noqa: imported before the baseline on both sides
+if backend == "mesa":
+    import OpenGL.GL  # noqa
+else:
+    import softgl  # noqa
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+t = (MesaTarget if backend == "mesa" else SoftglTarget)(w, h)
+fn = scene_for(func, backend)
+t.frame(fn); t.frame(fn)
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - base)
+"""
+
+
+def peak_mb(backend, func_name, w, h):
+    r = subprocess.run([sys.executable, "-c", PEAK_SNIPPET.format(root=ROOT), backend, func_name,
+                        str(w), str(h)], capture_output=True, text=True, timeout=900,
+                       env={**os.environ, "SOFTGL_QUIET": "1"})
+    if r.returncode != 0:
+        return None
+    return int(r.stdout.strip().splitlines()[-1]) / 1024.0
+
+
+COLD_SNIPPET = """
+import time; t = time.perf_counter()
+import softgl
+from softgl import gl, glu
+from softgl.demo import lecture_scene
+ctx = softgl.Context(640, 480)
+lecture_scene(gl, glu, 640, 480)
+ctx.save({out!r})
+print(time.perf_counter() - t)
+"""
+
+
+def cold_start(cache_dir, out):
+    env = {**os.environ, "SOFTGL_CACHE_DIR": cache_dir, "SOFTGL_QUIET": "1"}
+    t = time.perf_counter()
+    r = subprocess.run([sys.executable, "-c", COLD_SNIPPET.format(out=out)], env=env,
+                       capture_output=True, text=True, timeout=900)
+    wall = time.perf_counter() - t
+    if r.returncode != 0:
+        raise RuntimeError(r.stderr)
+    return wall * 1000
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    import numba
+    import numpy
+    from OpenGL import GL
+    mesa = "?"
+    try:
+        t = MesaTarget(4, 4)
+        assert t.osmesa.OSMesaMakeCurrent(t.ctx, t.buf, GL.GL_UNSIGNED_BYTE, 4, 4)
+        mesa = GL.glGetString(GL.GL_VERSION).decode() + ", " + GL.glGetString(GL.GL_RENDERER).decode()
+        t.close()
+    except Exception:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "numpy": numpy.__version__, "numba": numba.__version__, "mesa": mesa}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.split("\n")[0])
+    ap.add_argument("--frames", type=int, default=5)
+    ap.add_argument("--only", nargs="*", default=None, help="benchmark names to run")
+    ap.add_argument("--json", default=os.path.join(HERE, "results.json"))
+    ap.add_argument("--no-memory", action="store_true", help="skip the peak-memory processes")
+    args = ap.parse_args(argv)
+    if args.frames < 5:
+        ap.error("at least 5 frames")
+    info = machine()
+    print(f"machine: {info['cpu']}, {info['cores']} cores; Mesa {info['mesa']}")
+    rows = []
+    header = f"{'benchmark':14s} {'Mesa ms (med/min)':>18s} {'softgl ms (med/min)':>20s} {'ratio':>6s} {'peak MB Mesa/softgl':>20s}"
+    print(header)
+    for name, func, w, h, what in BENCHMARKS:
+        if args.only and name not in args.only:
+            continue
+        tm, ts = time_pair(func, w, h, args.frames)
+        row = {"benchmark": name, "what": what, "size": f"{w}x{h}", "frames": args.frames,
+               "mesa_ms_median": statistics.median(tm), "mesa_ms_min": min(tm),
+               "softgl_ms_median": statistics.median(ts), "softgl_ms_min": min(ts)}
+        row["ratio"] = row["softgl_ms_median"] / row["mesa_ms_median"]
+        if not args.no_memory:
+            row["mesa_peak_mb"] = peak_mb("mesa", func, w, h)
+            row["softgl_peak_mb"] = peak_mb("softgl", func, w, h)
+        rows.append(row)
+        mem = "" if args.no_memory else f"{row['mesa_peak_mb'] or 0:9.0f} / {row['softgl_peak_mb'] or 0:.0f}"
+        print(f"{name:14s} {row['mesa_ms_median']:9.1f} /{row['mesa_ms_min']:7.1f} "
+              f"{row['softgl_ms_median']:10.1f} /{row['softgl_ms_min']:7.1f} {row['ratio']:6.2f} {mem:>20s}",
+              flush=True)
+    if not args.only or "cold-start" in args.only:
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "cold.png")
+            empty = cold_start(os.path.join(tmp, "cache"), out)
+            warm = cold_start(os.path.join(tmp, "cache"), out)
+        rows.append({"benchmark": "cold-start", "what": "new process: import to first PNG (640x480 lecture scene)",
+                     "warm_cache_ms": warm, "empty_cache_ms": empty})
+        print(f"{'cold-start':14s} warm cache {warm:.0f} ms, empty cache {empty:.0f} ms")
+    with open(args.json, "w") as f:
+        json.dump({"machine": info, "date": time.strftime("%Y-%m-%d"), "results": rows}, f, indent=2)
+    print(f"wrote {args.json}")
+
+
+if __name__ == "__main__":
+    main()

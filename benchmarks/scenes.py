@@ -1,0 +1,120 @@
+"""The benchmark scenes: functions of the GL namespace, as the differential tests use."""
+import numpy as np
+
+from softgl.geometry import shapes
+
+_CACHE = {}
+
+
+def _sphere_arrays(slices, stacks, radius=1.0):
+    key = ("sphere", slices, stacks, radius)
+    if key not in _CACHE:
+        p, n, t = shapes.sphere(radius, slices, stacks)
+        _CACHE[key] = (p.astype(np.float32), n.astype(np.float32), t.reshape(-1).astype(np.uint32))
+    return _CACHE[key]
+
+
+def _draw_arrays(gl, p, n, idx):
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, p)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, n)
+    gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+def _camera(gl, glu, w, h, eye=(0, 0.5, 3.2), fovy=45):
+    gl.glViewport(0, 0, w, h)
+    gl.glClearColor(0.1, 0.1, 0.12, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(fovy, w / h, 0.5, 50)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(*eye, 0, 0, 0, 0, 1, 0)
+
+
+def sphere_vga(gl, glu, w, h):
+    """65,536 triangles (256 x 128 sphere), one positional light, Gouraud, specular, no culling."""
+    _camera(gl, glu, w, h)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 3, 4, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.8, 0.3, 0.2, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 40)
+    _draw_arrays(gl, *_sphere_arrays(256, 128))
+
+
+def million(gl, glu, w, h):
+    """About a million small triangles: 16 spheres of 65,536, one directional light, Gouraud."""
+    _camera(gl, glu, w, h, eye=(0, 0, 9), fovy=40)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0))
+    p, n, idx = _sphere_arrays(256, 128, 0.9)
+    for i in range(16):
+        gl.glPushMatrix()
+        gl.glTranslatef(-3 + 2 * (i % 4), -3 + 2 * (i // 4), 0)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.3 + 0.04 * i, 0.5, 0.9 - 0.04 * i, 1))
+        _draw_arrays(gl, p, n, idx)
+        gl.glPopMatrix()
+
+
+def immediate(gl, glu, w, h):
+    """10,000 lit triangles through glBegin / glNormal3f / glVertex3f / glEnd."""
+    _camera(gl, glu, w, h)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 3, 4, 1))
+    p, n, idx = _sphere_arrays(100, 50)
+    idx = idx[:30000]
+    pl, nl = p[idx].tolist(), n[idx].tolist()
+    glNormal3f, glVertex3f = gl.glNormal3f, gl.glVertex3f
+    gl.glBegin(gl.GL_TRIANGLES)
+    for (nx, ny, nz), (x, y, z) in zip(nl, pl):
+        glNormal3f(nx, ny, nz)
+        glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+def phong_720p(gl, glu, w, h, per_fragment=None):
+    """About 100,000 triangles (a floor and 25 spheres), an attenuated point light, a spot light
+    and a directional light, per-fragment shading."""
+    _camera(gl, glu, w, h, eye=(0, 5, 9), fovy=45)
+    gl.glEnable(gl.GL_LIGHTING)
+    for i in range(3):
+        gl.glEnable(gl.GL_LIGHT0 + i)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 3, 0, 1))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_LINEAR_ATTENUATION, 0.2)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (-3, 4, 2, 1))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (0.5, -1, -0.3))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 30)
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 5)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.9, 0.7, 0.4, 1))
+    gl.glLightfv(gl.GL_LIGHT2, gl.GL_POSITION, (1, 1, 0.5, 0))
+    gl.glLightfv(gl.GL_LIGHT2, gl.GL_DIFFUSE, (0.3, 0.3, 0.4, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 30)
+    if per_fragment is not None:
+        per_fragment(gl)
+    else:
+        gl.glShadeModel(gl.GL_PHONG_WIN)
+    key = "floor"
+    if key not in _CACHE:
+        fp, fn, ft = shapes.grid(14, 100, -1.0)       # 20,000 triangles
+        _CACHE[key] = (fp.astype(np.float32), fn.astype(np.float32), ft.reshape(-1).astype(np.uint32))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.6, 0.6, 0.6, 1))
+    _draw_arrays(gl, *_CACHE[key])
+    p, n, idx = _sphere_arrays(40, 40, 0.45)            # 3,200 triangles each
+    for i in range(25):
+        gl.glPushMatrix()
+        gl.glTranslatef(-4 + 2 * (i % 5), -0.5, -4 + 2 * (i // 5))
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2 + 0.03 * i, 0.4, 0.9 - 0.03 * i, 1))
+        _draw_arrays(gl, p, n, idx)
+        gl.glPopMatrix()

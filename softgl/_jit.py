@@ -65,7 +65,7 @@ inline = _cached(inline="always")
 
 def _cache_is_cold(dispatcher):
     """True when the dispatcher has no compiled or cached signature yet."""
-    if dispatcher.signatures:
+    if getattr(dispatcher, "signatures", True):        # compiled here (or not a dispatcher)
         return False
     try:
         return not dispatcher._cache._cache_file._load_index()

@@ -16,6 +16,7 @@ from ._jit import announce_compile
 from .fragment import ops, shading
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
+from .vertex import _kernels as _vertex_kernels
 from .vertex import lighting, transform
 
 
@@ -46,23 +47,24 @@ def _draw(ctx, batch):
     st, fb = ctx.state, ctx.framebuffer
     if len(batch.pos_obj) == 0:
         return
-    # --- vertex stage -------------------------------------------------------------------
-    batch.pos_clip = transform.to_clip_direct(st.clip_from_eye, st.eye_from_object, batch.pos_obj)
-    per_fragment = st.enabled[C.GL_LIGHTING] and st.shade_model == C.GL_PHONG_WIN and \
-        batch.mode in assembly.TRIANGLE_MODES
-    if per_fragment:
-        colors, back = None, None                    # lit per fragment, in the raster stage
-    elif st.enabled[C.GL_LIGHTING]:
-        colors, back = _light(st, batch)
-    else:
-        colors, back = transform.colors_unlit(batch.color), None
-
     rect = setup.clip_rect(st.viewport, st.scissor, st.enabled[C.GL_SCISSOR_TEST],
                            fb.width, fb.height)
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
+    # --- vertex stage -------------------------------------------------------------------
+    lit = st.enabled[C.GL_LIGHTING]
+    per_fragment = lit and st.shade_model == C.GL_PHONG_WIN and \
+        batch.mode in assembly.TRIANGLE_MODES
+    # glMaterial between glBegin and glEnd gives per-vertex materials: the NumPy lighting
+    # (softgl.vertex.lighting) handles those; everything else runs in the vertex kernel.
+    per_vertex_materials = lit and not per_fragment and bool(batch.materials)
+    colors, back = _vertex_stage(st, batch, lit and not per_fragment and not per_vertex_materials,
+                                 per_fragment)
+    if per_vertex_materials:
+        colors, back = _light(st, batch)
+
     fs, fsf = ops.pack(st)
-    announce_compile(_kernels.raster_triangles, _kernels.raster_points)
+    announce_compile(_kernels.draw_triangles, _vertex_kernels.vertex_stage)
     mode, el = batch.mode, batch.elements
     if mode in assembly.POINT_MODES or mode in assembly.LINE_MODES:
         pos_clip = batch.pos_clip if el is None else batch.pos_clip[el]
@@ -74,7 +76,54 @@ def _draw(ctx, batch):
     elif per_fragment:
         _triangles_per_fragment(ctx, batch, rect, fs, fsf)
     else:
-        _triangles(ctx, mode, batch.pos_clip, colors, back, rect, fs, fsf, el)
+        _triangles(ctx, batch, colors, back, rect, fs, fsf)
+
+
+def _vertex_stage(st, batch, lit, want_eye):
+    """Transform (and light, when ``lit``) every vertex of the batch in the vertex kernel.
+    Sets batch.pos_clip, .win, .codes (and .pos_eye / .normal_eye when ``want_eye``); returns
+    the front and back colours (back None unless two-sided lighting)."""
+    n = len(batch.pos_obj)
+    mv = st.eye_from_object
+    try:
+        object_from_eye = np.linalg.inv(mv)
+    except np.linalg.LinAlgError:
+        object_from_eye = np.eye(4)                  # Mesa keeps identity for a singular one
+    normalize = st.enabled[C.GL_NORMALIZE]
+    nscale = 0.0
+    if st.enabled[C.GL_RESCALE_NORMAL] and not normalize:
+        row = np.linalg.norm(object_from_eye[2, :3])
+        nscale = 1.0 / row if row > 0 else 0.0
+    vx, vy, vw, vh = st.viewport
+    near, far = st.depth_range
+    f32 = np.float32
+    vp_scale = np.array([vw * 0.5, vh * 0.5, (far - near) * 0.5], f32)
+    vp_trans = np.array([vx + vw * 0.5, vy + vh * 0.5, (near + far) * 0.5], f32)
+    lm = st.lighting
+    two_side = lit and lm.two_side
+    if lit:
+        lights, count, material, model = shading.pack(lm, lighting.PackedLights(lm, st.enabled),
+                                                      (lm.front, lm.back))
+        model[7], model[8] = shading.color_material_bits(lm, st.enabled[C.GL_COLOR_MATERIAL])
+    else:
+        lights, count, material, model = _NO_LIGHTS
+    clip_out = np.empty((n, 4))
+    win = np.empty((n, 4))
+    codes = np.empty(n, np.int64)
+    front = np.empty((n, 4))
+    back = np.empty((n, 4)) if two_side else _NO_ROWS
+    eye = np.empty((n, 3)) if want_eye else _NO_ROWS
+    normal_eye = np.empty((n, 3)) if want_eye else _NO_ROWS
+    _vertex_kernels.vertex_stage(
+        np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
+        np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
+        np.ascontiguousarray(mv), np.ascontiguousarray(object_from_eye[:3, :3].T), nscale, normalize,
+        vp_scale, vp_trans, lit, two_side, lights, count, material, model,
+        clip_out, win, codes, front, back, eye, normal_eye)
+    batch.pos_clip, batch.win, batch.codes = clip_out, win, codes
+    if want_eye:
+        batch.pos_eye, batch.normal_eye = eye, normal_eye
+    return front, (back if two_side else None)
 
 
 def _eye_space(st, batch):
@@ -136,26 +185,29 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
                               *_NO_LIGHTS)
 
 
-def _assemble_clip(st, mode, pos_clip, attrs, elements=None):
-    """Assembly and homogeneous clipping of triangles carrying ``attrs`` (N, K); ``elements``
-    maps the primitives' vertices to rows of the arrays (glDrawElements).
+def _assemble_clip(st, batch, attrs):
+    """Assembly and homogeneous clipping of the batch's triangles carrying ``attrs`` (N, K).
 
     Returns (win (N', 4), attrs (N', K), tris (T, 3), provoking vertex (T,)) in primitive
     order, clipped pieces taking their triangle's place; or None when nothing is left."""
-    codes = clip.outcodes(pos_clip)
+    pos_clip, codes, elements, mode = batch.pos_clip, batch.codes, batch.elements, batch.mode
     n = len(pos_clip) if elements is None else len(elements)
     tris, provoking = assembly.triangles(mode, n, any_clipped=bool(codes.any()))
     if len(tris) == 0:
         return None
     if elements is not None:
         tris, provoking = elements[tris], elements[provoking]
+    win = batch.win
+    if not codes.any():                              # everything inside: nothing to clip
+        return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)
     pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes)
     if len(tris) == 0:
         return None
     if len(pos) != len(pos_clip):                     # some were clipped: restore the order
         order = np.argsort(parent, kind="stable")
         tris, parent = tris[order], parent[order]
-    win = viewport.to_window(pos, st.viewport, st.depth_range)
+        win = np.vstack([win, viewport.to_window(pos[len(pos_clip):], st.viewport,
+                                                 st.depth_range)])
     return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking[parent])
 
 
@@ -163,6 +215,7 @@ _CULL = {C.GL_FRONT: 1, C.GL_BACK: 2, C.GL_FRONT_AND_BACK: 3}
 _NO_LIGHTS = (np.zeros((8, shading.K.LIGHT_COLS)), 0, np.zeros((2, shading.K.MAT_COLS)),
               np.zeros(shading.K.MODEL_COLS))
 _NO_IDS = np.zeros((1, 1), np.int32)
+_NO_ROWS = np.zeros((0, 4))
 
 
 def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, two_side,
@@ -181,12 +234,12 @@ def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, 
     return planes, back
 
 
-def _triangles(ctx, mode, pos_clip, colors, back, rect, fs, fsf, elements=None):
+def _triangles(ctx, batch, colors, back, rect, fs, fsf):
     st = ctx.state
     # Two-sided lighting carries both colours through clipping; the kernel picks one per
     # triangle from its facing.
     both = colors if back is None else np.hstack([colors, back])
-    prims = _assemble_clip(st, mode, pos_clip, both, elements)
+    prims = _assemble_clip(st, batch, both)
     if prims is None:
         return
     attrs = prims[1]
@@ -203,10 +256,9 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     fragment that survives is shaded."""
     st, fb = ctx.state, ctx.framebuffer
     lm = st.lighting
-    _eye_space(st, batch)
     color = np.clip(batch.color.astype(np.float32), 0, 1).astype(np.float64)
-    attrs = np.hstack([color, batch.pos_eye[:, :3], batch.normal_eye])
-    prims = _assemble_clip(st, batch.mode, batch.pos_clip, attrs, batch.elements)
+    attrs = np.hstack([color, batch.pos_eye, batch.normal_eye])
+    prims = _assemble_clip(st, batch, attrs)
     if prims is None:
         return
     vary = np.ascontiguousarray(prims[1])

@@ -63,7 +63,7 @@ def test_fragment_equation_matches_the_vertex_equation(seed):
     for i in range(n):
         for is_back, expected in ((False, front[i]), (True, back[i])):
             _shading.shade(*pos[i, :3], *normal[i], *color[i], is_back, packed, count, material,
-                           model, out)
+                           model, out, True)
             np.testing.assert_allclose(out, expected, atol=1e-9, err_msg=f"vertex {i} back={is_back}")
 
 

@@ -33,15 +33,18 @@ def _mat(material, face, col, cm_on, cm_bit, color_c, model):
 
 
 @kernel
-def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, material, model, out):
-    """Light one point: eye position (ex, ey, ez), normal (nx, ny, nz) (normalised here),
-    vertex colour (for colour material); ``back``: the back face of a two-sided polygon.
+def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, material, model, out,
+          renormalize):
+    """Light one point: eye position (ex, ey, ez), normal (nx, ny, nz), vertex colour (for
+    colour material); ``back``: the back face of a two-sided polygon; ``renormalize``: make the
+    normal unit length first (per fragment; per vertex GL uses the normal as it comes).
     Writes r, g, b, a clamped to [0, 1] into out[0:4]."""
-    length = math.sqrt(nx * nx + ny * ny + nz * nz)
-    if length > 0.0:
-        nx /= length
-        ny /= length
-        nz /= length
+    if renormalize:
+        length = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if length > 0.0:
+            nx /= length
+            ny /= length
+            nz /= length
     face = 0
     if back:
         face = 1

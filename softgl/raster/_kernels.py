@@ -283,7 +283,7 @@ def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
     shade(_at(pl, 6, wx, wy) * inv, _at(pl, 7, wx, wy) * inv, _at(pl, 8, wx, wy) * inv,
           _at(pl, 9, wx, wy) * inv, _at(pl, 10, wx, wy) * inv, _at(pl, 11, wx, wy) * inv,
           _at(pl, 2, wx, wy) * inv, _at(pl, 3, wx, wy) * inv, _at(pl, 4, wx, wy) * inv,
-          _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out)
+          _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out, True)
 
 
 @kernel_parallel

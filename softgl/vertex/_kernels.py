@@ -1,0 +1,104 @@
+"""Numba vertex kernel: transform, outcodes, window coordinates and lighting of every vertex of
+a draw in one parallel pass.
+
+It computes exactly what the NumPy stages compute (softgl.vertex.transform, clip.outcodes,
+viewport.to_window, and softgl.vertex.lighting, which stays as the oracle the tests compare it
+with): the clip position through one single-precision ModelViewProjection matrix, as Mesa does;
+window coordinates in single precision; the lighting equation by the same function the
+per-fragment path uses (softgl.fragment._shading.shade).
+"""
+import math
+
+import numpy as np
+from numba import prange
+
+from .._jit import kernel_parallel
+from ..fragment._shading import shade
+from ..primitive._clip_kernels import W_MIN
+
+
+@kernel_parallel
+def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
+                 lit, two_side, lights, nlights, material, model,
+                 out_clip, out_win, out_codes, out_front, out_back, out_eye, out_normal):
+    """pos (N, 4) object space; normal (N, 3); color (N, 4); mvp (4, 4) float32 clip_from_object;
+    mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
+    GL_RESCALE_NORMAL factor (0 for none); normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
+    float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), outcodes (N,)
+    and, when ``lit``, the lit front (and back) colours, else the clamped colour; out_eye /
+    out_normal (N, 3) receive eye-space position and normal when they have N rows."""
+    n = pos.shape[0]
+    want_eye = out_eye.shape[0] == n
+    f32 = np.float32
+    for i in prange(n):
+        # clip = MVP v in float32, summed left to right as Mesa's vertex program does
+        x, y, z, w = f32(pos[i, 0]), f32(pos[i, 1]), f32(pos[i, 2]), f32(pos[i, 3])
+        finite = True
+        code = 0
+        for r in range(4):
+            c = x * mvp[r, 0] + y * mvp[r, 1]
+            c = c + z * mvp[r, 2]
+            c = c + w * mvp[r, 3]
+            out_clip[i, r] = c
+            if not math.isfinite(c):
+                finite = False
+        cx, cy, cz, cw = out_clip[i, 0], out_clip[i, 1], out_clip[i, 2], out_clip[i, 3]
+        if not finite:
+            code = 1 << 7
+        else:
+            if cw + cx < 0:
+                code |= 1
+            if cw - cx < 0:
+                code |= 2
+            if cw + cy < 0:
+                code |= 4
+            if cw - cy < 0:
+                code |= 8
+            if cw + cz < 0:
+                code |= 16
+            if cw - cz < 0:
+                code |= 32
+            if cw - W_MIN < 0:
+                code |= 64
+        out_codes[i] = code
+        # window coordinates, float32 (ndc * scale + translate)
+        fcw = f32(cw)
+        oow = f32(1.0) / fcw if fcw != 0 else f32(np.inf)
+        out_win[i, 0] = f32(f32(cx) * oow) * vp_scale[0] + vp_trans[0]
+        out_win[i, 1] = f32(f32(cy) * oow) * vp_scale[1] + vp_trans[1]
+        out_win[i, 2] = f32(f32(cz) * oow) * vp_scale[2] + vp_trans[2]
+        out_win[i, 3] = oow
+        if not lit and not want_eye:
+            for c in range(4):
+                out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
+            continue
+        ex = mv[0, 0] * pos[i, 0] + mv[0, 1] * pos[i, 1] + mv[0, 2] * pos[i, 2] + mv[0, 3] * pos[i, 3]
+        ey = mv[1, 0] * pos[i, 0] + mv[1, 1] * pos[i, 1] + mv[1, 2] * pos[i, 2] + mv[1, 3] * pos[i, 3]
+        ez = mv[2, 0] * pos[i, 0] + mv[2, 1] * pos[i, 1] + mv[2, 2] * pos[i, 2] + mv[2, 3] * pos[i, 3]
+        nx = nmat[0, 0] * normal[i, 0] + nmat[0, 1] * normal[i, 1] + nmat[0, 2] * normal[i, 2]
+        ny = nmat[1, 0] * normal[i, 0] + nmat[1, 1] * normal[i, 1] + nmat[1, 2] * normal[i, 2]
+        nz = nmat[2, 0] * normal[i, 0] + nmat[2, 1] * normal[i, 1] + nmat[2, 2] * normal[i, 2]
+        if normalize:
+            length = math.sqrt(nx * nx + ny * ny + nz * nz)
+            if length > 0.0:
+                nx, ny, nz = nx / length, ny / length, nz / length
+        elif nscale != 0.0:
+            nx, ny, nz = nx * nscale, ny * nscale, nz * nscale
+        if want_eye:
+            out_eye[i, 0], out_eye[i, 1], out_eye[i, 2] = ex, ey, ez
+            out_normal[i, 0], out_normal[i, 1], out_normal[i, 2] = nx, ny, nz
+        if not lit:
+            for c in range(4):
+                out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
+            continue
+        rgba = out_front[i]
+        shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3], False,
+              lights, nlights, material, model, rgba, False)
+        for c in range(4):                       # colours are single precision in GL
+            rgba[c] = np.float64(f32(rgba[c]))
+        if two_side:
+            rgba = out_back[i]
+            shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3],
+                  True, lights, nlights, material, model, rgba, False)
+            for c in range(4):
+                rgba[c] = np.float64(f32(rgba[c]))

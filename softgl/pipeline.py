@@ -192,11 +192,15 @@ def _assemble_clip(st, batch, attrs):
     order, clipped pieces taking their triangle's place; or None when nothing is left."""
     pos_clip, codes, elements, mode = batch.pos_clip, batch.codes, batch.elements, batch.mode
     n = len(pos_clip) if elements is None else len(elements)
-    tris, provoking = assembly.triangles(mode, n, any_clipped=bool(codes.any()))
+    if mode == C.GL_TRIANGLES and elements is not None:      # the common indexed case
+        tris = elements[:n // 3 * 3].reshape(-1, 3)
+        provoking = tris[:, 2]
+    else:
+        tris, provoking = assembly.triangles(mode, n, any_clipped=bool(codes.any()))
+        if elements is not None:
+            tris, provoking = elements[tris], elements[provoking]
     if len(tris) == 0:
         return None
-    if elements is not None:
-        tris, provoking = elements[tris], elements[provoking]
     win = batch.win
     if not codes.any():                              # everything inside: nothing to clip
         return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)

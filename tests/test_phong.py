@@ -97,3 +97,40 @@ def test_visibility_pass_gives_the_single_pass_image():
     assert (fast[..., :3] > 0).any()
     np.testing.assert_array_equal(fast, slow)
     np.testing.assert_array_equal(fast_depth, slow_depth)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_vertex_kernel_matches_the_numpy_vertex_stage(seed):
+    """The vertex kernel (the fast path) against the NumPy stages it replaces (the oracle)."""
+    from softgl import pipeline
+    from softgl.vertex import transform
+    rng = np.random.default_rng(100 + seed)
+    ctx = softgl.Context(8, 8)
+    glMatrixMode(GL_PROJECTION)
+    glFrustum(-1, 1, -1, 1, 1, 20)
+    glMatrixMode(GL_MODELVIEW)
+    glTranslatef(0.2, -0.1, -5)
+    glRotatef(30 * seed, 1, 2, 0.5)
+    glScalef(1.0, 1.0 + 0.5 * seed, 0.7)
+    glEnable(GL_LIGHTING)
+    glEnable([GL_NORMALIZE, GL_RESCALE_NORMAL, GL_DITHER][seed % 3])
+    lm, enabled = random_lighting(rng, two_side=seed % 2 == 0, local=seed % 3 == 1,
+                                  phong=seed % 2 == 1, cm_mode=[None, GL_DIFFUSE][seed % 2])
+    ctx.state.lighting = lm
+    ctx.state.enabled.update(enabled)
+    ctx.state.enabled[GL_COLOR_MATERIAL] = seed % 2 == 1
+    n = 200
+    batch = pipeline.Batch(GL_TRIANGLES, np.hstack([rng.normal(0, 1, (n, 3)), np.ones((n, 1))]),
+                           rng.random((n, 4)), rng.normal(0, 1, (n, 3)))
+    front, back = pipeline._vertex_stage(ctx.state, batch, True, False)
+    ref_front, ref_back = pipeline._light(ctx.state, batch)
+    np.testing.assert_allclose(front, ref_front, atol=1e-6)
+    if lm.two_side:
+        np.testing.assert_allclose(back, ref_back, atol=1e-6)
+    clip = transform.to_clip_direct(ctx.state.clip_from_eye, ctx.state.eye_from_object, batch.pos_obj)
+    np.testing.assert_array_equal(batch.pos_clip, clip)
+    from softgl.primitive import clip as clipping, viewport
+    np.testing.assert_array_equal(batch.codes, clipping.outcodes(clip))
+    inside = batch.codes == 0
+    np.testing.assert_array_equal(batch.win[inside],
+                                  viewport.to_window(clip, ctx.state.viewport, ctx.state.depth_range)[inside])

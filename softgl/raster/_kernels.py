@@ -102,6 +102,7 @@ def _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy, b0, b1, b2, x0, y
     s1 = -e1dy * SUBPIXEL
     s2 = -e2dy * SUBPIXEL
     fx = np.int64(x0) * SUBPIXEL
+    narrow = x1 - x0 <= 8
     for py in range(y0, y1):
         if (py // BAND_ROWS) % nbands != band:
             continue
@@ -109,10 +110,23 @@ def _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy, b0, b1, b2, x0, y
         E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
         E1 = e1dx * (fy - by) - e1dy * (fx - bx)
         E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
-        xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
-                                                      _span_start(E2, s2, b2, x0, x1)))
-        xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
-                                                    _span_end(E2, s2, b2, x0, x1)))
+        if narrow:
+            # a few pixels wide: stepping the edge functions beats dividing for the span
+            xs = x1
+            xe = x0
+            for px in range(x0, x1):
+                if E0 >= b0 and E1 >= b1 and E2 >= b2:
+                    if px < xs:
+                        xs = px
+                    xe = px + 1
+                E0 += s0
+                E1 += s1
+                E2 += s2
+        else:
+            xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
+                                                          _span_start(E2, s2, b2, x0, x1)))
+            xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
+                                                        _span_end(E2, s2, b2, x0, x1)))
         wy = py + 0.5
         for px in range(xs, xe):
             wx = px + 0.5
@@ -233,20 +247,21 @@ def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect
             continue
         back = two_side and not front
         # plane equations of 1/w, z and varying/w, from the snapped positions
+        src = vary_back if (back and mode == COLOR) else vary
         for j in range(3):
             i = i0 if j == 0 else (i1 if j == 1 else i2)
             oow = win[i, 3]
             q[j, 0] = oow
             q[j, 1] = win[i, 2]
             for c in range(k - 2):
-                v = vary_back[i, c] if (back and mode == COLOR and c < 4) else vary[i, c]
-                q[j, 2 + c] = v * oow
-        fx0 = ax / SUBPIXEL + 0.5
-        fy0 = ay / SUBPIXEL + 0.5
-        dx1 = (bx - ax) / SUBPIXEL
-        dy1 = (by - ay) / SUBPIXEL
-        dx2 = (cx - ax) / SUBPIXEL
-        dy2 = (cy - ay) / SUBPIXEL
+                q[j, 2 + c] = src[i, c] * oow
+        inv_sub = 1.0 / SUBPIXEL
+        fx0 = ax * inv_sub + 0.5
+        fy0 = ay * inv_sub + 0.5
+        dx1 = (bx - ax) * inv_sub
+        dy1 = (by - ay) * inv_sub
+        dx2 = (cx - ax) * inv_sub
+        dy2 = (cy - ay) * inv_sub
         inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
         for c in range(k):
             dq1 = q[1, c] - q[0, c]

@@ -71,9 +71,11 @@ def immediate(gl, glu, w, h):
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 3, 4, 1))
-    p, n, idx = _sphere_arrays(100, 50)
-    idx = idx[:30000]
-    pl, nl = p[idx].tolist(), n[idx].tolist()
+    if "immediate" not in _CACHE:                  # Python floats, prepared once
+        p, n, idx = _sphere_arrays(100, 50)
+        idx = idx[:30000]
+        _CACHE["immediate"] = (p[idx].tolist(), n[idx].tolist())
+    pl, nl = _CACHE["immediate"]
     glNormal3f, glVertex3f = gl.glNormal3f, gl.glVertex3f
     gl.glBegin(gl.GL_TRIANGLES)
     for (nx, ny, nz), (x, y, z) in zip(nl, pl):

@@ -278,9 +278,18 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
         _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.PHONG, False,
                         lm.two_side, shading_state=state)
         return
+    # The shading pass only needs the pixels the draw can cover.
+    win = prims[0]
+    box = rect.copy()
+    if np.isfinite(win[:, :2]).all():
+        lo = np.floor(win[:, :2].min(axis=0)).astype(np.int64) - 1
+        hi = np.ceil(win[:, :2].max(axis=0)).astype(np.int64) + 1
+        box = np.array([max(rect[0], lo[0]), max(rect[1], lo[1]),
+                        min(rect[2], hi[0]), min(rect[3], hi[1])], np.int64)
+    if box[2] <= box[0] or box[3] <= box[1]:
+        return
     ids = fb.triangle_ids()
-    x0, y0, x1, y1 = rect
-    ids[y0:y1, x0:x1] = -1
-    planes, back = _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.VISIBILITY,
+    ids[box[1]:box[3], box[0]:box[2]] = -1
+    planes, back = _draw_triangles(ctx, prims, vary, vary, box, fs, fsf, _kernels.VISIBILITY,
                                    False, lm.two_side, ids, len(prims[2]), state)
-    _kernels.shade_visible(fb.color, ids, rect, planes, back, lights, n, material, model, fs)
+    _kernels.shade_visible(fb.color, ids, box, planes, back, lights, n, material, model, fs)

@@ -3,6 +3,8 @@
 glVertex/glColor/glNormal are the hot path of immediate mode: they only append to Python lists,
 and glEnd turns those into one batch for the pipeline.
 """
+from array import array
+
 import numpy as np
 
 from .. import constants as C
@@ -45,9 +47,9 @@ def _vertex(x, y, z=0.0, w=1.0):
     v = (_num(x), _num(y), _num(z), _num(w))
     if st.begin_mode is None:
         return                         # a vertex outside glBegin/glEnd has no effect
-    st.imm_pos.append(v)
-    st.imm_col.append(st.color)
-    st.imm_nrm.append(st.normal)
+    st.imm_pos.extend(v)
+    st.imm_col.extend(st.color)
+    st.imm_nrm.extend(st.normal)
 
 
 # Integer colour components map to [0, 1] (signed: [-1, 1]) as table 2.9 of the spec gives.
@@ -123,6 +125,72 @@ def _short(v, n):
 globals().update(_make_attr_functions())
 
 
+# The hot calls of immediate mode, written out: one thread-local lookup, no helper calls.
+from ..context import _tls  # noqa: E402
+
+
+def _no_context():
+    current()                                     # raises the clear NoContextError
+
+
+def glVertex3f(x, y, z):
+    ctx = getattr(_tls, "context", None)
+    if ctx is None:
+        return _no_context()
+    st = ctx.state
+    try:
+        v = (x + 0.0, y + 0.0, z + 0.0, 1.0)
+    except TypeError:
+        raise TypeError(f"glVertex3f expects numbers, got {(x, y, z)!r}") from None
+    if st.begin_mode is None:
+        return
+    st.imm_pos.extend(v)
+    st.imm_col.extend(st.color)
+    st.imm_nrm.extend(st.normal)
+
+
+def glVertex2f(x, y):
+    ctx = getattr(_tls, "context", None)
+    if ctx is None:
+        return _no_context()
+    st = ctx.state
+    try:
+        v = (x + 0.0, y + 0.0, 0.0, 1.0)
+    except TypeError:
+        raise TypeError(f"glVertex2f expects numbers, got {(x, y)!r}") from None
+    if st.begin_mode is None:
+        return
+    st.imm_pos.extend(v)
+    st.imm_col.extend(st.color)
+    st.imm_nrm.extend(st.normal)
+
+
+def glNormal3f(x, y, z):
+    ctx = getattr(_tls, "context", None)
+    if ctx is None:
+        return _no_context()
+    try:
+        ctx.state.normal = (x + 0.0, y + 0.0, z + 0.0)
+    except TypeError:
+        raise TypeError(f"glNormal3f expects numbers, got {(x, y, z)!r}") from None
+
+
+def glColor3f(r, g, b):
+    ctx = getattr(_tls, "context", None)
+    if ctx is None:
+        return _no_context()
+    st = ctx.state
+    try:
+        st.color = (r + 0.0, g + 0.0, b + 0.0, 1.0)
+    except TypeError:
+        raise TypeError(f"glColor3f expects numbers, got {(r, g, b)!r}") from None
+    if st.begin_mode is None and st.enabled[C.GL_COLOR_MATERIAL]:
+        track_color_material(st)
+
+
+glVertex3d, glVertex2d, glNormal3d, glColor3d = glVertex3f, glVertex2f, glNormal3f, glColor3f
+
+
 # --- glBegin / glEnd ----------------------------------------------------------------------
 
 @entry
@@ -132,7 +200,8 @@ def glBegin(ctx, mode):
         reject(C.GL_INVALID_ENUM)
     st = ctx.state
     st.begin_mode = mode
-    st.imm_pos, st.imm_col, st.imm_nrm = [], [], []
+    # flat float arrays: appending is cheap and glEnd hands their memory to NumPy as is
+    st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
     st.imm_materials = []                     # glMaterial calls until glEnd
     lm = st.lighting
     st.imm_material_start = (lm.front.copy(), lm.back.copy())
@@ -150,9 +219,9 @@ def glEnd(ctx):
     track_color_material(st)                  # the material follows the last colour
     if not pos:
         return
-    batch = pipeline.Batch(mode, np.array(pos, dtype=np.float64),
-                           np.array(col, dtype=np.float64), np.array(nrm, dtype=np.float64),
-                           materials)
+    batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
+                           np.frombuffer(col, np.float64).reshape(-1, 4),
+                           np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
     pipeline.draw(ctx, batch)
 
 

@@ -216,7 +216,7 @@ def _material(ctx, face, pname, values, integer):
             setattr(m, k, val)
     if st.begin_mode is not None and update:
         # Between glBegin and glEnd: the change applies from the next vertex on.
-        st.imm_materials.append((len(st.imm_pos), face, update))
+        st.imm_materials.append((len(st.imm_pos) // 4, face, update))
 
 
 @entry(in_begin=True)

@@ -49,9 +49,22 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     if back:
         face = 1
         nx, ny, nz = -nx, -ny, -nz
-    cm_faces = int(model[8])
-    cm_on = (cm_faces & (1 << face)) != 0
-    color = (cr, cg, cb, ca)
+    cm_on = (int(model[8]) & (1 << face)) != 0
+    # the material of this face, colour material applied (r, g, b of each property)
+    ar = _mat(material, face, 0, cm_on, 1, cr, model)
+    ag = _mat(material, face, 1, cm_on, 1, cg, model)
+    ab = _mat(material, face, 2, cm_on, 1, cb, model)
+    dr = _mat(material, face, 4, cm_on, 2, cr, model)
+    dg = _mat(material, face, 5, cm_on, 2, cg, model)
+    db = _mat(material, face, 6, cm_on, 2, cb, model)
+    sr = _mat(material, face, 8, cm_on, 4, cr, model)
+    sg = _mat(material, face, 9, cm_on, 4, cg, model)
+    sb = _mat(material, face, 10, cm_on, 4, cb, model)
+    alpha = _mat(material, face, 7, cm_on, 2, ca, model)      # alpha: the diffuse alpha
+    shininess = material[face, 16]
+    r = _mat(material, face, 12, cm_on, 8, cr, model) + ar * model[0]
+    g = _mat(material, face, 13, cm_on, 8, cg, model) + ag * model[1]
+    b = _mat(material, face, 14, cm_on, 8, cb, model) + ab * model[2]
     if model[4] != 0.0:                                   # local viewer: towards the eye
         vl = math.sqrt(ex * ex + ey * ey + ez * ez)
         if vl > 0.0:
@@ -60,10 +73,7 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             vx, vy, vz = 0.0, 0.0, 0.0
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
-    shininess = material[face, 16]
-    for c in range(3):
-        amb_m = _mat(material, face, c, cm_on, 1, color[c], model)
-        out[c] = _mat(material, face, 12 + c, cm_on, 8, color[c], model) + amb_m * model[c]
+    phong = model[5] != 0.0
     for i in range(nlights):
         if lights[i, 3] != 0.0:
             lx = lights[i, 0] - ex
@@ -78,34 +88,32 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             if lights[i, 9] != 0.0:
                 cs = -(lx * lights[i, 4] + ly * lights[i, 5] + lz * lights[i, 6])
                 if cs > lights[i, 7]:
-                    att *= max(cs, 0.0) ** lights[i, 8]
+                    e = lights[i, 8]
+                    if e != 0.0:
+                        att *= max(cs, 0.0) ** e
                 else:
                     att = 0.0
         else:
             lx, ly, lz = lights[i, 0], lights[i, 1], lights[i, 2]
             att = 1.0
+        if att == 0.0:
+            continue
         ndl = nx * lx + ny * ly + nz * lz
-        if model[5] != 0.0:                               # Phong: R = 2 (n.L) n - L
-            rx = 2.0 * ndl * nx - lx
-            ry = 2.0 * ndl * ny - ly
-            rz = 2.0 * ndl * nz - lz
-            s = rx * vx + ry * vy + rz * vz
-        else:                                             # Blinn: n . normalize(L + V)
-            hx, hy, hz = lx + vx, ly + vy, lz + vz
-            hl = math.sqrt(hx * hx + hy * hy + hz * hz)
-            if hl > 0.0:
-                hx /= hl
-                hy /= hl
-                hz /= hl
-            s = nx * hx + ny * hy + nz * hz
-        spec = max(s, 0.0) ** shininess if ndl > 0.0 else 0.0     # f_i; 0^0 = 1
+        spec = 0.0
+        if ndl > 0.0:                                     # f_i: no highlight facing away
+            if phong:                                     # Phong: R = 2 (n.L) n - L
+                s = (2.0 * ndl * nx - lx) * vx + (2.0 * ndl * ny - ly) * vy + \
+                    (2.0 * ndl * nz - lz) * vz
+            else:                                         # Blinn: n . normalize(L + V)
+                hx, hy, hz = lx + vx, ly + vy, lz + vz
+                hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+                s = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
+            spec = 1.0 if shininess == 0.0 else max(s, 0.0) ** shininess      # x^0 = 1
         diff = max(ndl, 0.0)
-        for c in range(3):
-            amb_m = _mat(material, face, c, cm_on, 1, color[c], model)
-            dif_m = _mat(material, face, 4 + c, cm_on, 2, color[c], model)
-            spc_m = _mat(material, face, 8 + c, cm_on, 4, color[c], model)
-            out[c] += att * (amb_m * lights[i, 13 + c] + diff * dif_m * lights[i, 17 + c]
-                             + spec * spc_m * lights[i, 21 + c])
-    out[3] = _mat(material, face, 7, cm_on, 2, ca, model)          # alpha: the diffuse alpha
-    for c in range(4):
-        out[c] = min(max(out[c], 0.0), 1.0)
+        r += att * (ar * lights[i, 13] + diff * dr * lights[i, 17] + spec * sr * lights[i, 21])
+        g += att * (ag * lights[i, 14] + diff * dg * lights[i, 18] + spec * sg * lights[i, 22])
+        b += att * (ab * lights[i, 15] + diff * db * lights[i, 19] + spec * sb * lights[i, 23])
+    out[0] = min(max(r, 0.0), 1.0)
+    out[1] = min(max(g, 0.0), 1.0)
+    out[2] = min(max(b, 0.0), 1.0)
+    out[3] = min(max(alpha, 0.0), 1.0)

@@ -200,16 +200,34 @@ def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect
         i0 = tris[t, 0]
         i1 = tris[t, 1]
         i2 = tris[t, 2]
-        # Leave the triangles that miss this band's rows to the other threads (conservatively
-        # from the unsnapped y range), before any setup work.  Band 0 sees them all when it
-        # has to store the planes.
+        wx0 = win[i0, 0]
+        wy0 = win[i0, 1]
+        wx1 = win[i1, 0]
+        wy1 = win[i1, 1]
+        wx2 = win[i2, 0]
+        wy2 = win[i2, 1]
+        if not (wx0 - wx0 == 0.0 and wy0 - wy0 == 0.0 and wx1 - wx1 == 0.0 and
+                wy1 - wy1 == 0.0 and wx2 - wx2 == 0.0 and wy2 - wy2 == 0.0):
+            continue                                       # NaN or infinite: nothing to draw
+        ax = _snap(wx0)
+        ay = _snap(wy0)
+        bx = _snap(wx1)
+        by = _snap(wy1)
+        cx = _snap(wx2)
+        cy = _snap(wy2)
+        # bounding box of pixel centres, within the clip rectangle: most small triangles of a
+        # dense mesh hold no pixel centre and end here
+        x0 = max(-((-min(ax, min(bx, cx))) // SUBPIXEL), rect[0])
+        y0 = max(-((-min(ay, min(by, cy))) // SUBPIXEL), rect[1])
+        x1 = min(max(ax, max(bx, cx)) // SUBPIXEL + 1, rect[2])
+        y1 = min(max(ay, max(by, cy)) // SUBPIXEL + 1, rect[3])
+        if x0 >= x1 or y0 >= y1:
+            continue
+        # leave the triangles that miss this band's rows to the other threads (band 0 sees
+        # them all when it has to store the planes)
         if not store and nbands > 1:
-            ylo = min(win[i0, 1], min(win[i1, 1], win[i2, 1]))
-            yhi = max(win[i0, 1], max(win[i1, 1], win[i2, 1]))
-            if not (ylo == ylo and yhi == yhi):
-                continue
-            c0 = int(max(ylo - 1.0, -1.0)) // BAND_ROWS
-            c1 = int(min(max(yhi + 1.0, 0.0), 65536.0)) // BAND_ROWS
+            c0 = y0 // BAND_ROWS
+            c1 = (y1 - 1) // BAND_ROWS
             if c1 - c0 + 1 < nbands:
                 mine = False
                 for c in range(c0, c1 + 1):
@@ -217,34 +235,20 @@ def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect
                         mine = True
                 if not mine:
                     continue
-        # facing from the window-space signed area (2.14.1), then culling
-        area_f = (win[i1, 0] - win[i0, 0]) * (win[i2, 1] - win[i0, 1]) - \
-            (win[i2, 0] - win[i0, 0]) * (win[i1, 1] - win[i0, 1])
-        if not (area_f == area_f):                         # NaN: nothing to draw
-            continue
-        front = (area_f > 0) == front_ccw
-        if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
-            continue
-        ax = _snap(win[i0, 0])
-        ay = _snap(win[i0, 1])
-        bx = _snap(win[i1, 0])
-        by = _snap(win[i1, 1])
-        cx = _snap(win[i2, 0])
-        cy = _snap(win[i2, 1])
         area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
         if area == 0:
             continue
+        # facing from the window-space signed area (2.14.1), then culling
+        front = True
+        if cull != 0 or two_side:
+            area_f = (wx1 - wx0) * (wy2 - wy0) - (wx2 - wx0) * (wy1 - wy0)
+            front = (area_f > 0) == front_ccw
+            if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
+                continue
         if area < 0:                                       # make it counter-clockwise
             i1, i2 = i2, i1
             bx, cx = cx, bx
             by, cy = cy, by
-        # bounding box of pixel centres, within the clip rectangle
-        x0 = max(-((-min(ax, min(bx, cx))) // SUBPIXEL), rect[0])
-        y0 = max(-((-min(ay, min(by, cy))) // SUBPIXEL), rect[1])
-        x1 = min(max(ax, max(bx, cx)) // SUBPIXEL + 1, rect[2])
-        y1 = min(max(ay, max(by, cy)) // SUBPIXEL + 1, rect[3])
-        if x0 >= x1 or y0 >= y1:
-            continue
         back = two_side and not front
         # plane equations of 1/w, z and varying/w, from the snapped positions
         src = vary_back if (back and mode == COLOR) else vary

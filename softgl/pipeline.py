@@ -202,7 +202,7 @@ def _assemble_clip(st, batch, attrs):
     if len(tris) == 0:
         return None
     win = batch.win
-    if not codes.any():                              # everything inside: nothing to clip
+    if not (codes & clip.NEEDS_CLIPPING).any():      # nothing crosses near, far or the guard band
         return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)
     pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes)
     if len(tris) == 0:

@@ -4,6 +4,13 @@ import numpy as np
 from .._jit import kernel
 
 W_MIN = 1e-30          # an extra plane w >= W_MIN keeps the perspective divide finite
+GUARD_BAND = 64.0      # |x|, |y| <= GUARD_BAND * w: the rasterizer's clip rectangle is enough
+
+# Outcode bits: 0-5 the six planes (-x, +x, -y, +y, -z, +z), 6 the w plane, 7 a non-finite
+# coordinate, 8 outside the guard band.  Triangles whose vertices only leave the x/y planes
+# inside the guard band need no geometric clipping (as in llvmpipe): the rasterizer bounds
+# them by the viewport.
+NEEDS_CLIPPING = (1 << 4) | (1 << 5) | (1 << 6) | (1 << 7) | (1 << 8)
 
 # Up to 6 frustum planes + the w plane each add at most one vertex to a triangle.
 MAX_POLY = 3 + 7

@@ -5,15 +5,18 @@ Numba clipping kernel.  Primitives with a non-finite coordinate are dropped.
 """
 import numpy as np
 
-from ._clip_kernels import MAX_POLY, W_MIN, clip_triangles
+from ._clip_kernels import GUARD_BAND, MAX_POLY, NEEDS_CLIPPING, W_MIN, clip_triangles
 
 
 def outcodes(clip):
-    """(N, 4) -> (N,) bit mask of the planes each vertex is outside of (bit 7: non-finite)."""
+    """(N, 4) -> (N,) bit mask of the planes each vertex is outside of (bit 7: non-finite;
+    bit 8: outside the guard band).  The vertex kernel computes the same codes."""
     x, y, z, w = clip.T
     with np.errstate(invalid="ignore"):
         planes = np.stack([w + x, w - x, w + y, w - y, w + z, w - z, w - W_MIN])
         codes = ((planes < 0) << np.arange(7)[:, None]).sum(axis=0)
+        guard = (np.abs(x) > GUARD_BAND * w) | (np.abs(y) > GUARD_BAND * w)
+    codes = codes | (guard << 8)
     codes[~np.isfinite(clip).all(axis=1)] = 1 << 7
     return codes.astype(np.int64)
 
@@ -29,8 +32,9 @@ def triangles(clip, attrs, tris, codes=None):
     if codes is None:
         codes = outcodes(clip)
     c = codes[tris]                                    # (T, 3)
-    inside = (c[:, 0] | c[:, 1] | c[:, 2]) == 0
-    outside = ((c[:, 0] & c[:, 1] & c[:, 2]) != 0) | (((c[:, 0] | c[:, 1] | c[:, 2]) >> 7) != 0)
+    any_code = c[:, 0] | c[:, 1] | c[:, 2]
+    inside = (any_code & NEEDS_CLIPPING) == 0          # the rasterizer bounds the rest
+    outside = ((c[:, 0] & c[:, 1] & c[:, 2] & 0x7F) != 0) | ((any_code & (1 << 7)) != 0)
     partial = ~inside & ~outside
     keep = np.nonzero(inside)[0]
     if not partial.any():

@@ -14,7 +14,7 @@ from numba import prange
 
 from .._jit import kernel_parallel
 from ..fragment._shading import shade
-from ..primitive._clip_kernels import W_MIN
+from ..primitive._clip_kernels import GUARD_BAND, W_MIN
 
 
 @kernel_parallel
@@ -60,6 +60,8 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
                 code |= 32
             if cw - W_MIN < 0:
                 code |= 64
+            if abs(cx) > GUARD_BAND * cw or abs(cy) > GUARD_BAND * cw:
+                code |= 256
         out_codes[i] = code
         # window coordinates, float32 (ndc * scale + translate)
         fcw = f32(cw)

@@ -48,7 +48,9 @@ def _cached(**options):
         saved = _numba_config.CACHE_DIR
         _numba_config.CACHE_DIR = CACHE_DIR
         try:
-            return numba.njit(cache=True, nogil=True, **options)(fn)
+            # error_model="numpy": IEEE results for a division by zero instead of a check and a
+            # Python exception at every division (the kernels guard their divisors themselves)
+            return numba.njit(cache=True, nogil=True, error_model="numpy", **options)(fn)
         finally:
             _numba_config.CACHE_DIR = saved
     return decorate
@@ -58,9 +60,6 @@ kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
 kernel_parallel = _cached(parallel=True)
-
-inline = _cached(inline="always")
-"""Decorator for the small per-fragment helpers the kernels call in their inner loops."""
 
 
 def _cache_is_cold(dispatcher):

@@ -8,12 +8,13 @@
 ``draw`` takes one batch: the vertices of a glBegin/glEnd pair or of a glDraw* call, as
 structure-of-arrays in object space.
 """
-import numba
 import numpy as np
 
 from . import constants as C
 from ._jit import announce_compile
+from ._parallel import launch, parts_for
 from .fragment import ops, shading
+from .geometry import matrices
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
 from .vertex import _kernels as _vertex_kernels
@@ -85,9 +86,8 @@ def _vertex_stage(st, batch, lit, want_eye):
     the front and back colours (back None unless two-sided lighting)."""
     n = len(batch.pos_obj)
     mv = st.eye_from_object
-    try:
-        object_from_eye = np.linalg.inv(mv)
-    except np.linalg.LinAlgError:
+    object_from_eye = matrices.inverse(mv)
+    if object_from_eye is None:
         object_from_eye = np.eye(4)                  # Mesa keeps identity for a singular one
     normalize = st.enabled[C.GL_NORMALIZE]
     nscale = 0.0
@@ -114,12 +114,12 @@ def _vertex_stage(st, batch, lit, want_eye):
     back = np.empty((n, 4)) if two_side else _NO_ROWS
     eye = np.empty((n, 3)) if want_eye else _NO_ROWS
     normal_eye = np.empty((n, 3)) if want_eye else _NO_ROWS
-    _vertex_kernels.vertex_stage(
+    launch(_vertex_kernels.vertex_stage_parallel, _vertex_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
         np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
         np.ascontiguousarray(mv), np.ascontiguousarray(object_from_eye[:3, :3].T), nscale, normalize,
         vp_scale, vp_trans, lit, two_side, lights, count, material, model,
-        clip_out, win, codes, front, back, eye, normal_eye)
+        clip_out, win, codes, front, back, eye, normal_eye), parts_for(n))
     batch.pos_clip, batch.win, batch.codes = clip_out, win, codes
     if want_eye:
         batch.pos_eye, batch.normal_eye = eye, normal_eye
@@ -173,16 +173,14 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
     a, b, ca, cb, kept = clip.lines(pos_clip, colors, segs)
     if len(kept) == 0:
         return
-    flat = st.shade_model == C.GL_FLAT                 # the provoking vertex colours the line
-    flat_colors = colors[provoking[kept]]
+    if st.shade_model == C.GL_FLAT:                    # the provoking vertex colours the line
+        ca = cb = colors[provoking[kept]]
     wa = viewport.to_window(a, st.viewport, st.depth_range)
     wb = viewport.to_window(b, st.viewport, st.depth_range)
     width = float(min(max(np.ceil(st.line_width - 0.5), 1.0), setup.MAX_WIDTH))
-    fixed, bias, bbox, planes, flat_c = setup.line_setup(wa, wb, ca, cb, flat_colors, width, rect,
-                                                         fb.height)
-    _kernels.raster_triangles(fb.color, fb.depth, fb.stencil, fixed, bias, bbox, planes, flat_c,
-                              flat, fs, fsf, _kernels.COLOR, _NO_IDS, np.zeros(len(fixed), np.bool_),
-                              *_NO_LIGHTS)
+    win, vary, tris = setup.line_setup(wa, wb, ca, cb, width, fb.height)
+    _draw_triangles(ctx, (win, vary, tris, tris[:, 0].copy()), vary, vary, rect, fs, fsf,
+                    _kernels.COLOR, False, False, polygon=False)
 
 
 def _assemble_clip(st, batch, attrs):
@@ -223,18 +221,20 @@ _NO_ROWS = np.zeros((0, 4))
 
 
 def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, two_side,
-                    ids=_NO_IDS, store=0, shading_state=_NO_LIGHTS):
-    """Run the fused setup + raster kernel; returns the stored (planes, back) when ``store``."""
+                    ids=_NO_IDS, store=0, shading_state=_NO_LIGHTS, polygon=True):
+    """Run the fused setup + raster kernel; returns the stored (planes, back) when ``store``.
+    ``polygon``: culling and polygon offset apply (not to the triangles lines are drawn as)."""
     st, fb = ctx.state, ctx.framebuffer
     win, _, tris, provoking = prims
-    factor, units = st.polygon_offset if st.enabled[C.GL_POLYGON_OFFSET_FILL] else (0.0, 0.0)
-    cull = _CULL[st.cull_face] if st.enabled[C.GL_CULL_FACE] else 0
+    offset_on = polygon and st.enabled[C.GL_POLYGON_OFFSET_FILL]
+    factor, units = st.polygon_offset if offset_on else (0.0, 0.0)
+    cull = _CULL[st.cull_face] if polygon and st.enabled[C.GL_CULL_FACE] else 0
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
-    _kernels.draw_triangles(fb.color, fb.depth, fb.stencil, win, vary, vary_back, tris,
-                            provoking, rect, cull, st.front_face == C.GL_CCW, two_side, use_flat,
-                            factor, units * setup.DEPTH_MRD, fs, fsf, mode, ids, planes, back,
-                            *shading_state, numba.get_num_threads())
+    launch(_kernels.draw_triangles_parallel, _kernels.draw_triangles,
+           (fb.color, fb.depth, fb.stencil, win, vary, vary_back, tris, provoking, rect, cull,
+            st.front_face == C.GL_CCW, two_side, use_flat, factor, units * setup.DEPTH_MRD, fs,
+            fsf, mode, ids, planes, back, *shading_state), parts_for(len(tris)))
     return planes, back
 
 
@@ -292,4 +292,6 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     ids[box[1]:box[3], box[0]:box[2]] = -1
     planes, back = _draw_triangles(ctx, prims, vary, vary, box, fs, fsf, _kernels.VISIBILITY,
                                    False, lm.two_side, ids, len(prims[2]), state)
-    _kernels.shade_visible(fb.color, ids, box, planes, back, lights, n, material, model, fs)
+    launch(_kernels.shade_visible_parallel, _kernels.shade_visible,
+           (fb.color, ids, box, planes, back, lights, n, material, model, fs),
+           parts_for((box[2] - box[0]) * (box[3] - box[1]) // 8))

@@ -7,7 +7,7 @@ fragment outside the clip rectangle.)  ``fs``/``fsf`` hold the state packed by
 """
 import numpy as np
 
-from .._jit import inline, kernel
+from .._jit import kernel
 
 # fs (int64) layout
 FS_DEPTH_TEST, FS_DEPTH_FUNC, FS_DEPTH_MASK = 0, 1, 2
@@ -26,7 +26,7 @@ FSF_SIZE = 5
 # of softgl.api.state (STENCIL_OPS, BLEND_FACTORS).
 
 
-@inline
+@kernel
 def compare(func, a, b):
     """GL compare function ``func`` (0 = NEVER .. 7 = ALWAYS) applied as ``a func b``."""
     if func == 0:
@@ -46,7 +46,7 @@ def compare(func, a, b):
     return True
 
 
-@inline
+@kernel
 def _stencil_op(op, s, ref):
     if op == 0:
         return s
@@ -66,45 +66,43 @@ def _stencil_op(op, s, ref):
 
 
 @kernel
-def _factor(f, sr, sg, sb, sa, dr, dg, db, da, fsf, c):
-    """Blend factor ``f`` (index into BLEND_FACTORS) for channel c (0..3)."""
-    s = sr if c == 0 else (sg if c == 1 else (sb if c == 2 else sa))
-    d = dr if c == 0 else (dg if c == 1 else (db if c == 2 else da))
+def _factor4(f, sr, sg, sb, sa, dr, dg, db, da, fsf):
+    """Blend factor ``f`` (index into BLEND_FACTORS) for the four channels."""
     if f == 0:
-        return 0.0
+        return 0.0, 0.0, 0.0, 0.0
     if f == 1:
-        return 1.0
+        return 1.0, 1.0, 1.0, 1.0
     if f == 2:
-        return s
+        return sr, sg, sb, sa
     if f == 3:
-        return 1.0 - s
+        return 1.0 - sr, 1.0 - sg, 1.0 - sb, 1.0 - sa
     if f == 4:
-        return d
+        return dr, dg, db, da
     if f == 5:
-        return 1.0 - d
+        return 1.0 - dr, 1.0 - dg, 1.0 - db, 1.0 - da
     if f == 6:
-        return sa
+        return sa, sa, sa, sa
     if f == 7:
-        return 1.0 - sa
+        return 1.0 - sa, 1.0 - sa, 1.0 - sa, 1.0 - sa
     if f == 8:
-        return da
+        return da, da, da, da
     if f == 9:
-        return 1.0 - da
+        return 1.0 - da, 1.0 - da, 1.0 - da, 1.0 - da
+    c = FSF_BLEND_COLOR
     if f == 10:
-        return fsf[FSF_BLEND_COLOR + c]
+        return fsf[c], fsf[c + 1], fsf[c + 2], fsf[c + 3]
     if f == 11:
-        return 1.0 - fsf[FSF_BLEND_COLOR + c]
+        return 1.0 - fsf[c], 1.0 - fsf[c + 1], 1.0 - fsf[c + 2], 1.0 - fsf[c + 3]
     if f == 12:
-        return fsf[FSF_BLEND_COLOR + 3]
+        return fsf[c + 3], fsf[c + 3], fsf[c + 3], fsf[c + 3]
     if f == 13:
-        return 1.0 - fsf[FSF_BLEND_COLOR + 3]
-    # GL_SRC_ALPHA_SATURATE: min(As, 1 - Ad) for RGB, 1 for alpha
-    if c == 3:
-        return 1.0
-    return min(sa, 1.0 - da)
+        k = 1.0 - fsf[c + 3]
+        return k, k, k, k
+    k = min(sa, 1.0 - da)                  # GL_SRC_ALPHA_SATURATE: (f, f, f, 1)
+    return k, k, k, 1.0
 
 
-@inline
+@kernel
 def unorm8(c):
     """[0, 1] -> 8-bit unorm exactly as llvmpipe converts it: c * (255/256) rounded to float32,
     then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick)."""
@@ -112,7 +110,7 @@ def unorm8(c):
     return np.uint8(np.rint(np.float64(t) * 256.0))
 
 
-@inline
+@kernel
 def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
     if fs[FS_ALPHA_TEST] != 0:
@@ -151,20 +149,12 @@ def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
         dg = color[y, x, 1] / 255.0
         db = color[y, x, 2] / 255.0
         da = color[y, x, 3] / 255.0
-        src = fs[FS_BLEND_SRC]
-        dst = fs[FS_BLEND_DST]
-        nr = r * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 0) + \
-            dr * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 0)
-        ng = g * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 1) + \
-            dg * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 1)
-        nb = b * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 2) + \
-            db * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 2)
-        na = a * _factor(src, r, g, b, a, dr, dg, db, da, fsf, 3) + \
-            da * _factor(dst, r, g, b, a, dr, dg, db, da, fsf, 3)
-        r = min(max(nr, 0.0), 1.0)
-        g = min(max(ng, 0.0), 1.0)
-        b = min(max(nb, 0.0), 1.0)
-        a = min(max(na, 0.0), 1.0)
+        s0, s1, s2, s3 = _factor4(fs[FS_BLEND_SRC], r, g, b, a, dr, dg, db, da, fsf)
+        d0, d1, d2, d3 = _factor4(fs[FS_BLEND_DST], r, g, b, a, dr, dg, db, da, fsf)
+        r = min(max(r * s0 + dr * d0, 0.0), 1.0)
+        g = min(max(g * s1 + dg * d1, 0.0), 1.0)
+        b = min(max(b * s2 + db * d2, 0.0), 1.0)
+        a = min(max(a * s3 + da * d3, 0.0), 1.0)
     if fs[FS_MASK_R] != 0:
         color[y, x, 0] = unorm8(r)
     if fs[FS_MASK_R + 1] != 0:

@@ -76,3 +76,35 @@ def from_gl(values):
 def to_gl(m):
     """The row-major matrix -> the 4x4 array whose memory order is GL's (the transpose)."""
     return np.ascontiguousarray(np.asarray(m).T)
+
+
+def inverse(m):
+    """Inverse of a 4x4 matrix from its 2x2 sub-determinants (Laplace expansion), or None when
+    it is singular or not finite.  No LAPACK call: that would wake BLAS's worker threads, which
+    then spin on the cores the rasterizer is about to use."""
+    m = np.asarray(m, dtype=np.float64)
+    s0 = m[0, 0] * m[1, 1] - m[1, 0] * m[0, 1]
+    s1 = m[0, 0] * m[1, 2] - m[1, 0] * m[0, 2]
+    s2 = m[0, 0] * m[1, 3] - m[1, 0] * m[0, 3]
+    s3 = m[0, 1] * m[1, 2] - m[1, 1] * m[0, 2]
+    s4 = m[0, 1] * m[1, 3] - m[1, 1] * m[0, 3]
+    s5 = m[0, 2] * m[1, 3] - m[1, 2] * m[0, 3]
+    c5 = m[2, 2] * m[3, 3] - m[3, 2] * m[2, 3]
+    c4 = m[2, 1] * m[3, 3] - m[3, 1] * m[2, 3]
+    c3 = m[2, 1] * m[3, 2] - m[3, 1] * m[2, 2]
+    c2 = m[2, 0] * m[3, 3] - m[3, 0] * m[2, 3]
+    c1 = m[2, 0] * m[3, 2] - m[3, 0] * m[2, 2]
+    c0 = m[2, 0] * m[3, 1] - m[3, 0] * m[2, 1]
+    det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
+    if det == 0 or not np.isfinite(det):
+        return None
+    inv = np.array([
+        [m[1, 1] * c5 - m[1, 2] * c4 + m[1, 3] * c3, -m[0, 1] * c5 + m[0, 2] * c4 - m[0, 3] * c3,
+         m[3, 1] * s5 - m[3, 2] * s4 + m[3, 3] * s3, -m[2, 1] * s5 + m[2, 2] * s4 - m[2, 3] * s3],
+        [-m[1, 0] * c5 + m[1, 2] * c2 - m[1, 3] * c1, m[0, 0] * c5 - m[0, 2] * c2 + m[0, 3] * c1,
+         -m[3, 0] * s5 + m[3, 2] * s2 - m[3, 3] * s1, m[2, 0] * s5 - m[2, 2] * s2 + m[2, 3] * s1],
+        [m[1, 0] * c4 - m[1, 1] * c2 + m[1, 3] * c0, -m[0, 0] * c4 + m[0, 1] * c2 - m[0, 3] * c0,
+         m[3, 0] * s4 - m[3, 1] * s2 + m[3, 3] * s0, -m[2, 0] * s4 + m[2, 1] * s2 - m[2, 3] * s0],
+        [-m[1, 0] * c3 + m[1, 1] * c1 - m[1, 2] * c0, m[0, 0] * c3 - m[0, 1] * c1 + m[0, 2] * c0,
+         -m[3, 0] * s3 + m[3, 1] * s1 - m[3, 2] * s0, m[2, 0] * s3 - m[2, 1] * s1 + m[2, 2] * s0]])
+    return inv / det

@@ -9,7 +9,7 @@ import numpy as np
 
 from numba import prange
 
-from .._jit import inline, kernel, kernel_parallel
+from .._jit import kernel, kernel_parallel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
 from ..fragment._shading import shade
 
@@ -17,7 +17,7 @@ DEPTH_MAX = (1 << 24) - 1
 SUBPIXEL = 256                       # 8 bits of sub-pixel precision, as llvmpipe
 
 
-@inline
+@kernel
 def _z24(z):
     if not (z > 0.0):                # also catches NaN
         return np.int64(0)
@@ -26,31 +26,14 @@ def _z24(z):
     return np.int64(z * DEPTH_MAX + 0.5)
 
 
-# What raster_triangles does with a covered pixel.
+# What draw_triangles does with a covered pixel.
 COLOR, PHONG, VISIBILITY = 0, 1, 2
-
-
-@kernel
-def raster_triangles(color, depth, stencil, fixed, bias, bbox, planes, flat, use_flat, fs, fsf,
-                     mode, ids, back, lights, nlights, material, model):
-    """Rasterize triangles whose setup is done (softgl.raster.setup: lines, and the general
-    path).  fixed (T, 6): snapped window x, y of the three vertices (CCW), pixel centres at
-    multiples of SUBPIXEL; bias (T, 3): 0 where an edge owns the pixels on it, else 1; bbox
-    (T, 4): x0, y0, x1, y1 (exclusive); planes (T, K, 3): a + b*x + c*y at window (x, y) for
-    1/w, z, rgba/w and, for PHONG, eye position/w and normal/w; flat (T, 4): the provoking
-    colour used when use_flat.  See _raster_one for ``mode``."""
-    rgba = np.empty(4)
-    for t in range(fixed.shape[0]):
-        _raster_one(color, depth, stencil, fixed[t, 0], fixed[t, 1], fixed[t, 2], fixed[t, 3],
-                    fixed[t, 4], fixed[t, 5], bias[t, 0], bias[t, 1], bias[t, 2], bbox[t, 0],
-                    bbox[t, 1], bbox[t, 2], bbox[t, 3], planes[t], flat[t], use_flat, fs, fsf,
-                    mode, ids, t, back[t], lights, nlights, material, model, rgba, 0, 1)
 
 
 BAND_ROWS = 16            # rows are dealt to threads in interleaved bands of this many
 
 
-@inline
+@kernel
 def _span_start(E, s, b, x0, x1):
     """First px >= x0 with E + s * (px - x0) >= b (x1 when none)."""
     if s > 0:
@@ -60,7 +43,7 @@ def _span_start(E, s, b, x0, x1):
     return x0 if E >= b else x1
 
 
-@inline
+@kernel
 def _span_end(E, s, b, x0, x1):
     """One past the last px < x1 with E + s * (px - x0) >= b (x0 when none)."""
     if s < 0:
@@ -72,124 +55,47 @@ def _span_end(E, s, b, x0, x1):
     return x1 if E >= b else x0
 
 
-@kernel
-def _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy, b0, b1, b2, x0, y0, x1, y1, pl,
-                flat, use_flat, fs, fsf, mode, ids, t, back, lights, nlights, material, model,
-                rgba, band, nbands):
-    """Walk the pixels of one counter-clockwise triangle and hand the covered ones on, in the
-    rows of this thread's ``band`` (rows r with (r // BAND_ROWS) % nbands == band).
-
-    Each row's covered span comes exactly from the integer edge functions
-    E = dx * (py - ya) - dy * (px - xa) >= bias, so only covered pixels are visited.
-    mode COLOR: interpolated (or flat) colour through the fragment operations;
-    PHONG: the lighting equation per fragment (lights, material, model as packed by
-    softgl.fragment.shading; ``back``: a back-facing two-sided triangle);
-    VISIBILITY: depth test and write only, recording triangle ``t`` in ``ids``."""
-    h, w = depth.shape
-    x0 = max(x0, 0)
-    y0 = max(y0, 0)
-    x1 = min(x1, w)
-    y1 = min(y1, h)
-    if x0 >= x1 or y0 >= y1:
-        return
-    e0dx = bx - ax
-    e0dy = by - ay
-    e1dx = cx - bx
-    e1dy = cy - by
-    e2dx = ax - cx
-    e2dy = ay - cy
-    s0 = -e0dy * SUBPIXEL
-    s1 = -e1dy * SUBPIXEL
-    s2 = -e2dy * SUBPIXEL
-    fx = np.int64(x0) * SUBPIXEL
-    narrow = x1 - x0 <= 8
-    for py in range(y0, y1):
-        if (py // BAND_ROWS) % nbands != band:
-            continue
-        fy = np.int64(py) * SUBPIXEL
-        E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
-        E1 = e1dx * (fy - by) - e1dy * (fx - bx)
-        E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
-        if narrow:
-            # a few pixels wide: stepping the edge functions beats dividing for the span
-            xs = x1
-            xe = x0
-            for px in range(x0, x1):
-                if E0 >= b0 and E1 >= b1 and E2 >= b2:
-                    if px < xs:
-                        xs = px
-                    xe = px + 1
-                E0 += s0
-                E1 += s1
-                E2 += s2
-        else:
-            xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
-                                                          _span_start(E2, s2, b2, x0, x1)))
-            xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
-                                                        _span_end(E2, s2, b2, x0, x1)))
-        wy = py + 0.5
-        for px in range(xs, xe):
-            wx = px + 0.5
-            z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
-            if mode == VISIBILITY:
-                if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                    depth[py, px] = np.uint32(z24)
-                    ids[py, px] = t
-            elif use_flat and mode == COLOR:
-                fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
-                         color, depth, stencil, fs, fsf)
-            else:
-                oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-                inv = 1.0 / oow if oow != 0.0 else 0.0
-                if mode == PHONG:
-                    _phong(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-                else:
-                    for c in range(4):
-                        rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
-                fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
-                         color, depth, stencil, fs, fsf)
-
-
 COORD_LIMIT = float(1 << 24)
 
 
-@inline
+@kernel
 def _snap(v):
     v = min(max(v, -COORD_LIMIT), COORD_LIMIT)
     return np.int64(np.rint((v - 0.5) * SUBPIXEL))
 
 
-@inline
+@kernel
 def _owns(dx, dy):
-    """The tie rule (see softgl.raster.setup.edge_owns): left and bottom edges own their pixels."""
+    """The tie rule: does an edge of a counter-clockwise triangle (window y up) own the pixel
+    centres exactly on it?  llvmpipe draws GL window-system buffers y-flipped with the top-left
+    rule, which in GL's y-up window coordinates owns left edges and bottom edges."""
     return dy < 0 or (dy == 0 and dx > 0)
 
 
-@kernel_parallel
+@kernel
 def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
                    front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
-                   ids, out_planes, out_back, lights, nlights, material, model, nbands):
-    """Setup and rasterization of a batch of triangles, in primitive order, on ``nbands``
-    threads: each owns interleaved bands of rows and walks every triangle over its rows, so
-    no two threads touch a pixel and every pixel sees the triangles in order."""
-    for band in prange(nbands):
-        _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
-                   front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
-                   ids, out_planes, out_back, lights, nlights, material, model, band, nbands)
-
-
-@kernel
-def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
-               front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
-               ids, out_planes, out_back, lights, nlights, material, model, band, nbands):
-    """Setup and rasterization of a batch of triangles in one pass, in primitive order.
+                   ids, out_planes, out_back, lights, nlights, material, model, band, nbands):
+    """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
+    the rows of ``band`` of ``nbands`` (rows r with (r // BAND_ROWS) % nbands == band): the
+    bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
+    sees the triangles in order.
 
     win (N, 4): window x, y, z, 1/w; vary (N, V): what the vertices carry (colour first, then
     for PHONG eye position and normal); vary_back (N, 4): back colours when ``two_side`` (COLOR
     mode); tris (T, 3); flat_idx (T,): the provoking vertex (row of vary) of each triangle;
     rect: clip rectangle x0, y0, x1, y1; cull: 0 none, 1 front, 2 back, 3 both; offset_*:
     polygon offset (factor, units in depth units).  When out_planes has a row per triangle the
-    planes and facing are stored there (for shade_visible after a VISIBILITY pass), by band 0."""
+    planes and facing are stored there (for shade_visible after a VISIBILITY pass), by band 0.
+
+    What happens to a covered pixel, by ``mode``: COLOR, the interpolated (or flat) colour goes
+    through the fragment operations; PHONG, the lighting equation per fragment (lights,
+    material, model as packed by softgl.fragment.shading); VISIBILITY, the depth test and write
+    only, recording the triangle in ``ids``.
+
+    The whole walk is written out in this one function: called per triangle, a helper taking
+    this many arrays cost more than the pixels of a small triangle."""
+    height, width = depth.shape
     k = 2 + vary.shape[1]
     pl = np.empty((k, 3))
     q = np.empty((3, k))
@@ -285,13 +191,78 @@ def _draw_band(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect
         if store:
             out_planes[t] = pl
             out_back[t] = back
-        _raster_one(color, depth, stencil, ax, ay, bx, by, cx, cy,
-                    1 - _owns(bx - ax, by - ay), 1 - _owns(cx - bx, cy - by),
-                    1 - _owns(ax - cx, ay - cy), x0, y0, x1, y1, pl, flat, use_flat, fs, fsf,
-                    mode, ids, t, back, lights, nlights, material, model, rgba, band, nbands)
+        # --- rasterization: the covered pixels of this band's rows -------------------------
+        # Edge e runs from vertex e to e+1; E = dx * (py - ya) - dy * (px - xa) >= bias, the
+        # bias 0 where the edge owns the pixel centres on it (the tie rule), else 1.  Each
+        # row's covered span comes exactly from these integer functions.
+        b0 = 1 - _owns(bx - ax, by - ay)
+        b1 = 1 - _owns(cx - bx, cy - by)
+        b2 = 1 - _owns(ax - cx, ay - cy)
+        x0 = max(x0, 0)                                    # rect lies inside the buffers;
+        y0 = max(y0, 0)                                    # this keeps any rect in bounds
+        x1 = min(x1, width)
+        y1 = min(y1, height)
+        if x0 >= x1 or y0 >= y1:
+            continue
+        e0dx = bx - ax
+        e0dy = by - ay
+        e1dx = cx - bx
+        e1dy = cy - by
+        e2dx = ax - cx
+        e2dy = ay - cy
+        s0 = -e0dy * SUBPIXEL
+        s1 = -e1dy * SUBPIXEL
+        s2 = -e2dy * SUBPIXEL
+        fx = np.int64(x0) * SUBPIXEL
+        narrow = x1 - x0 <= 8
+        for py in range(y0, y1):
+            if (py // BAND_ROWS) % nbands != band:
+                continue
+            fy = np.int64(py) * SUBPIXEL
+            E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
+            E1 = e1dx * (fy - by) - e1dy * (fx - bx)
+            E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
+            if narrow:
+                # a few pixels wide: stepping the edge functions beats dividing for the span
+                xs = x1
+                xe = x0
+                for px in range(x0, x1):
+                    if E0 >= b0 and E1 >= b1 and E2 >= b2:
+                        if px < xs:
+                            xs = px
+                        xe = px + 1
+                    E0 += s0
+                    E1 += s1
+                    E2 += s2
+            else:
+                xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
+                                                              _span_start(E2, s2, b2, x0, x1)))
+                xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
+                                                            _span_end(E2, s2, b2, x0, x1)))
+            wy = py + 0.5
+            for px in range(xs, xe):
+                wx = px + 0.5
+                z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
+                if mode == VISIBILITY:
+                    if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                        depth[py, px] = np.uint32(z24)
+                        ids[py, px] = t
+                elif use_flat and mode == COLOR:
+                    fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
+                             color, depth, stencil, fs, fsf)
+                else:
+                    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                    inv = 1.0 / oow if oow != 0.0 else 0.0
+                    if mode == PHONG:
+                        _phong(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                    else:
+                        for c in range(4):
+                            rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
+                    fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                             color, depth, stencil, fs, fsf)
 
 
-@inline
+@kernel
 def _at(pl, k, wx, wy):
     return pl[k, 0] + pl[k, 1] * wx + pl[k, 2] * wy
 
@@ -305,14 +276,16 @@ def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
           _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out, True)
 
 
-@kernel_parallel
-def shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs):
+@kernel
+def shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs,
+                  band, nbands):
     """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
     that won its depth test, and write it (no blending, stencil or alpha test on this path)."""
     h, w = ids.shape
-    y0 = max(rect[1], 0)
-    for py in prange(y0, min(rect[3], h)):
-        rgba = np.empty(4)
+    rgba = np.empty(4)
+    for py in range(max(rect[1], 0), min(rect[3], h)):
+        if (py // BAND_ROWS) % nbands != band:
+            continue
         wy = py + 0.5
         for px in range(max(rect[0], 0), min(rect[2], w)):
             t = ids[py, px]
@@ -356,3 +329,24 @@ def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
             for px in range(int(px0), int(px1)):
                 fragment(px, py, z24, rgba[i, 0], rgba[i, 1], rgba[i, 2], rgba[i, 3],
                          color, depth, stencil, fs, fsf)
+
+
+# --- the parallel wrappers (see softgl._parallel) -------------------------------------------
+
+@kernel_parallel
+def draw_triangles_parallel(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect,
+                            cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs,
+                            fsf, mode, ids, out_planes, out_back, lights, nlights, material,
+                            model, nbands):
+    for band in prange(nbands):
+        draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+                       front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
+                       ids, out_planes, out_back, lights, nlights, material, model, band, nbands)
+
+
+@kernel_parallel
+def shade_visible_parallel(color, ids, rect, planes, back, lights, nlights, material, model, fs,
+                           nbands):
+    for band in prange(nbands):
+        shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs,
+                      band, nbands)

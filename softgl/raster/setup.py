@@ -1,15 +1,12 @@
-"""Primitive setup, vectorised across the primitives of a draw.
-
-Triangles: snap to llvmpipe's 1/256-pixel grid, orient counter-clockwise, derive the tie-rule bias
-of each edge, the bounding box clamped to the clip rectangle, and the plane equations of 1/w,
-depth (with polygon offset) and colour/w.  The kernels in _kernels only evaluate what is set up
-here.
+"""Setup that happens before the triangle kernel, vectorised across the primitives of a draw:
+the clip rectangle, and lines turned into the parallelograms llvmpipe draws them as.  (The
+triangles' own setup - snapping to the 1/256-pixel grid, orientation, tie rule, bounding box,
+plane equations - happens per triangle inside softgl.raster._kernels.draw_triangles.)
 """
 import numpy as np
 
 from ._kernels import DEPTH_MAX, SUBPIXEL
 
-COORD_LIMIT = float(1 << 24)       # window coordinates are clamped here before snapping
 MAX_WIDTH = 255.0                  # largest point size / line width (as Mesa's llvmpipe)
 # Smallest resolvable depth difference of the 24-bit buffer, as llvmpipe scales polygon offset
 # units (lp_setup: mrd of a unorm24 buffer).
@@ -24,88 +21,6 @@ def clip_rect(viewport, scissor, scissor_on, width, height):
         sx, sy, sw, sh = scissor
         x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
     return np.array([x0, y0, max(x1, x0), max(y1, y0)], np.int64)
-
-
-def edge_owns(dx, dy):
-    """Tie rule: does an edge of a counter-clockwise triangle (window y up) own the pixel centres
-    exactly on it?  llvmpipe draws GL window-system buffers y-flipped with the top-left rule, which
-    in GL's y-up window coordinates owns left edges and bottom edges."""
-    return (dy < 0) | ((dy == 0) & (dx > 0))
-
-
-def snap(xy):
-    """Window x, y -> fixed point with pixel centres at integer multiples of SUBPIXEL."""
-    xy = np.clip(xy, -COORD_LIMIT, COORD_LIMIT)
-    return np.rint((xy - 0.5) * SUBPIXEL).astype(np.int64)
-
-
-def coverage(fixed, rect):
-    """Coverage setup of snapped triangles (T, 3, 2): drop zero-area ones, orient the rest
-    counter-clockwise, derive each edge's tie-rule bias and the bounding box clamped to ``rect``.
-
-    Returns (keep, cw, fixed (T', 6), bias (T', 3), bbox (T', 4)): ``keep`` selects the survivors,
-    ``cw`` marks those whose vertices 1 and 2 were swapped."""
-    e1 = fixed[:, 1] - fixed[:, 0]
-    e2 = fixed[:, 2] - fixed[:, 0]
-    area = e1[:, 0] * e2[:, 1] - e2[:, 0] * e1[:, 1]
-    keep = area != 0
-    fixed, area = fixed[keep], area[keep]
-    cw = area < 0                                          # make every triangle counter-clockwise
-    fixed = fixed.copy()
-    fixed[cw, 1], fixed[cw, 2] = fixed[cw, 2], fixed[cw, 1].copy()
-
-    d = np.roll(fixed, -1, axis=1) - fixed                 # edge e: vertex e -> e+1
-    bias = (~edge_owns(d[..., 0], d[..., 1])).astype(np.int64)
-
-    lo = fixed.min(axis=1)
-    hi = fixed.max(axis=1)
-    bbox = np.empty((len(fixed), 4), np.int64)
-    bbox[:, 0:2] = -((-lo) // SUBPIXEL)                    # ceil: first pixel centre >= min
-    bbox[:, 2:4] = hi // SUBPIXEL + 1                      # floor + 1: exclusive end
-    bbox[:, 0:2] = np.maximum(bbox[:, 0:2], rect[0:2])
-    bbox[:, 2:4] = np.minimum(bbox[:, 2:4], rect[2:4])
-    return keep, cw, np.ascontiguousarray(fixed.reshape(-1, 6)), bias, bbox
-
-
-def plane_equations(xy, q):
-    """Planes q(x, y) = a + b x + c y through three points: xy (T, 3, 2) window positions, q (T, 3,
-    K) values -> (T, K, 3) holding a, b, c per quantity."""
-    x0, y0 = xy[:, 0, 0, None], xy[:, 0, 1, None]
-    dx1, dy1 = xy[:, 1, 0, None] - x0, xy[:, 1, 1, None] - y0
-    dx2, dy2 = xy[:, 2, 0, None] - x0, xy[:, 2, 1, None] - y0
-    inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
-    dq1, dq2 = q[:, 1] - q[:, 0], q[:, 2] - q[:, 0]
-    dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
-    dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
-    planes = np.empty((len(q), q.shape[2], 3))
-    planes[..., 1] = dqdx
-    planes[..., 2] = dqdy
-    planes[..., 0] = q[:, 0] - dqdx * x0 - dqdy * y0
-    return planes
-
-
-def triangles(win, tri_varyings, tris, flat_colors, rect, offset=None):
-    """win (N, 4): window x, y, z, 1/w; tri_varyings (T, 3, V): what each triangle's vertices
-    carry (the colour first, then e.g. eye position and normal); tris (T, 3); flat_colors (T, 4).
-
-    Returns the kernel inputs (keep, fixed, bias, bbox, planes, flat) for the triangles that cover
-    any area (``keep`` selects them); planes hold 1/w, z and every varying / w, in that order;
-    offset = (factor, units) applies polygon offset."""
-    keep, cw, fixed, bias, bbox = coverage(snap(win[:, :2])[tris], rect)
-    v = win[tris[keep]]                                    # (T, 3, 4)
-    oow = v[..., 3]
-    q = np.empty(v.shape[:2] + (2 + tri_varyings.shape[2],))
-    q[..., 0] = oow
-    q[..., 1] = v[..., 2]
-    q[..., 2:] = tri_varyings[keep] * oow[..., None]
-    q[cw, 1], q[cw, 2] = q[cw, 2], q[cw, 1].copy()         # follow coverage()'s reordering
-    # Plane equations from the snapped positions, so that every covered pixel has a finite one.
-    planes = plane_equations(fixed.reshape(-1, 3, 2).astype(np.float64) / SUBPIXEL + 0.5, q)
-    if offset is not None:
-        factor, units = offset
-        m = np.maximum(np.abs(planes[:, 1, 1]), np.abs(planes[:, 1, 2]))   # max depth slope
-        planes[:, 1, 0] += m * factor + units * DEPTH_MRD
-    return keep, fixed, bias, bbox, planes, np.ascontiguousarray(flat_colors[keep], dtype=np.float64)
 
 
 def _sign(x):
@@ -217,24 +132,28 @@ def lines(wa, wb, width, height, flip_y=True):
     return q, xmajor
 
 
-def line_setup(wa, wb, ca, cb, flat_colors, width, rect, height):
-    """Lines (window endpoints wa, wb (L, 4) and their colours) -> triangle-kernel inputs: each
-    line's parallelogram as two triangles (the tie rule gives every pixel to exactly one), with
-    attributes varying along the major axis only (llvmpipe's "wide lines formula")."""
+def line_setup(wa, wb, ca, cb, width, height):
+    """Lines (window endpoints wa, wb (L, 4) and their colours) -> vertices and triangles for
+    the triangle kernel: each line's parallelogram as two triangles (the tie rule gives every
+    pixel to exactly one).  Attributes vary along the major axis only (llvmpipe's "wide lines
+    formula"): each corner gets the value of that linear function at the corner, so the plane
+    through the corners is that function.
+
+    Returns (win (4L, 4), colors (4L, 4), tris (2L, 3))."""
     quads, xmajor = lines(wa, wb, width, height)
-    tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])      # (2L, 3, 2)
-    keep, cw, fixed, bias, bbox = coverage(tri, rect)
-    # attribute planes along the major axis
-    oa, ob = wa[:, 3:4], wb[:, 3:4]
-    qa = np.concatenate([oa, wa[:, 2:3], ca * oa], axis=1)               # (L, 6)
-    qb = np.concatenate([ob, wb[:, 2:3], cb * ob], axis=1)
+    xy = quads.astype(np.float64) / SUBPIXEL + 0.5                      # (L, 4, 2), exact
     ma = np.where(xmajor, wa[:, 0], wa[:, 1])[:, None]
     mb = np.where(xmajor, wb[:, 0], wb[:, 1])[:, None]
-    slope = (qb - qa) / (mb - ma)
-    planes = np.zeros((len(wa), 6, 3))
-    planes[..., 0] = qa - slope * ma
-    planes[xmajor, :, 1] = slope[xmajor]
-    planes[~xmajor, :, 2] = slope[~xmajor]
-    planes = np.concatenate([planes, planes])[keep]
-    flat = np.concatenate([flat_colors, flat_colors])[keep]
-    return fixed, bias, bbox, np.ascontiguousarray(planes), np.ascontiguousarray(flat)
+    m = np.where(xmajor[:, None], xy[..., 0], xy[..., 1])              # (L, 4)
+    t = (m - ma) / (mb - ma)                                           # along the line
+    oow = wa[:, 3:4] + t * (wb[:, 3:4] - wa[:, 3:4])
+    z = wa[:, 2:3] + t * (wb[:, 2:3] - wa[:, 2:3])
+    # colour / w is the linear quantity; the kernel multiplies the colour by the corner's 1/w
+    cw = (ca * wa[:, 3:4])[:, None, :] + t[..., None] * (cb * wb[:, 3:4] - ca * wa[:, 3:4])[:, None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        colors = np.where(oow[..., None] != 0, cw / oow[..., None], ca[:, None, :])
+    win = np.concatenate([xy, z[..., None], oow[..., None]], axis=-1).reshape(-1, 4)
+    base = np.arange(len(wa))[:, None] * 4
+    tris = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
+    return (np.ascontiguousarray(win), np.ascontiguousarray(colors.reshape(-1, 4)),
+            np.ascontiguousarray(tris.astype(np.int64)))

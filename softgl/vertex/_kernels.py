@@ -12,25 +12,28 @@ import math
 import numpy as np
 from numba import prange
 
-from .._jit import kernel_parallel
+from .._jit import kernel, kernel_parallel
 from ..fragment._shading import shade
 from ..primitive._clip_kernels import GUARD_BAND, W_MIN
 
 
-@kernel_parallel
+@kernel
 def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
                  lit, two_side, lights, nlights, material, model,
-                 out_clip, out_win, out_codes, out_front, out_back, out_eye, out_normal):
+                 out_clip, out_win, out_codes, out_front, out_back, out_eye, out_normal,
+                 part, parts):
     """pos (N, 4) object space; normal (N, 3); color (N, 4); mvp (4, 4) float32 clip_from_object;
     mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
     GL_RESCALE_NORMAL factor (0 for none); normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
     float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), outcodes (N,)
     and, when ``lit``, the lit front (and back) colours, else the clamped colour; out_eye /
-    out_normal (N, 3) receive eye-space position and normal when they have N rows."""
+    out_normal (N, 3) receive eye-space position and normal when they have N rows.  Works on
+    the vertices of ``part`` of ``parts`` equal slices (one per thread)."""
     n = pos.shape[0]
     want_eye = out_eye.shape[0] == n
     f32 = np.float32
-    for i in prange(n):
+    rgba = np.empty(4)
+    for i in range(part * n // parts, (part + 1) * n // parts):
         # clip = MVP v in float32, summed left to right as Mesa's vertex program does
         x, y, z, w = f32(pos[i, 0]), f32(pos[i, 1]), f32(pos[i, 2]), f32(pos[i, 3])
         finite = True
@@ -93,14 +96,23 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
             for c in range(4):
                 out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
             continue
-        rgba = out_front[i]
         shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3], False,
               lights, nlights, material, model, rgba, False)
         for c in range(4):                       # colours are single precision in GL
-            rgba[c] = np.float64(f32(rgba[c]))
+            out_front[i, c] = np.float64(f32(rgba[c]))
         if two_side:
-            rgba = out_back[i]
             shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3],
                   True, lights, nlights, material, model, rgba, False)
             for c in range(4):
-                rgba[c] = np.float64(f32(rgba[c]))
+                out_back[i, c] = np.float64(f32(rgba[c]))
+
+
+@kernel_parallel
+def vertex_stage_parallel(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
+                          vp_trans, lit, two_side, lights, nlights, material, model, out_clip,
+                          out_win, out_codes, out_front, out_back, out_eye, out_normal, parts):
+    """vertex_stage over ``parts`` slices in parallel (see softgl._parallel)."""
+    for part in prange(parts):
+        vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
+                     lit, two_side, lights, nlights, material, model, out_clip, out_win,
+                     out_codes, out_front, out_back, out_eye, out_normal, part, parts)

@@ -12,6 +12,7 @@ Where Mesa (ffvertex_prog.c) makes a choice the spec leaves open, this follows M
 import numpy as np
 
 from .. import constants as C
+from ..geometry.matrices import inverse
 from .transform import apply
 
 MATERIAL_KEYS = ("ambient", "diffuse", "specular", "emission", "shininess")
@@ -49,9 +50,8 @@ class PackedLights:
 def eye_normals(normal_obj, eye_from_object, normalize, rescale):
     """Normals to eye space by the inverse transpose of the modelview (2.11.3), then
     GL_RESCALE_NORMAL (by 1/|third row of the inverse|) or GL_NORMALIZE."""
-    try:
-        object_from_eye = np.linalg.inv(eye_from_object)
-    except np.linalg.LinAlgError:
+    object_from_eye = inverse(eye_from_object)
+    if object_from_eye is None:
         object_from_eye = np.eye(4)                          # Mesa keeps identity for a singular one
     n = apply(object_from_eye[:3, :3].T, normal_obj)        # (M^-T n)^T = n^T M^-1
     if normalize:

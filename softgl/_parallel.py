@@ -1,0 +1,54 @@
+"""How softgl's kernels use several cores, safely.
+
+The serial kernels (draw_triangles, vertex_stage, shade_visible) each take a ``part`` of
+``parts``; small parallel wrappers run the parts in a Numba ``prange``, which compiles the
+serial body into a gufunc whose arrays are known not to alias - several times faster than the
+same loop compiled alone.
+
+Safety: Numba's portable "workqueue" threading layer is fork-safe (a forked GNU OpenMP runtime
+hangs) but aborts the process when two threads enter parallel kernels at once, so softgl picks
+it unless the user chose a layer (NUMBA_THREADING_LAYER) and serialises its own parallel
+launches with one lock: any number of threads may render, each on its own context, and a
+process pool may fork after rendering.  ``SOFTGL_THREADS`` caps the number of threads.
+"""
+import os
+import threading
+
+from numba.core import config as _numba_config
+
+if not os.environ.get("NUMBA_THREADING_LAYER"):
+    _numba_config.THREADING_LAYER = "workqueue"
+
+launch_lock = threading.Lock()
+
+
+def _reset_after_fork():
+    global launch_lock
+    launch_lock = threading.Lock()       # a lock held by another thread at fork stays held
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_reset_after_fork)
+
+
+def thread_count():
+    try:
+        n = int(os.environ.get("SOFTGL_THREADS", "0"))
+    except ValueError:
+        n = 0
+    return n if n > 0 else max(1, min(os.cpu_count() or 1, 8))
+
+
+def parts_for(work, grain=4096):
+    """How many parts a piece of work is worth: one per ``grain`` items, at most the threads."""
+    return int(max(1, min(thread_count(), work // grain)))
+
+
+def launch(parallel_kernel, serial_kernel, args, parts):
+    """Run ``kernel(*args, part, parts)`` for every part: one part directly, several through
+    the prange wrapper under the launch lock."""
+    if parts <= 1:
+        serial_kernel(*args, 0, 1)
+        return
+    with launch_lock:
+        parallel_kernel(*args, parts)

@@ -5,7 +5,7 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 
-.PHONY: demo test install install-test mesa bench clean-cache
+.PHONY: demo test install install-test mesa bench fuzz clean-cache
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -37,8 +37,12 @@ mesa:
 demo: install
 	$(BIN)/softgl demo --output demo.png
 
+# The fuzz suite runs a subset here (about 16,000 random call sequences); make fuzz runs 100,000.
 test: install-test
-	$(BIN)/python -m pytest -q
+	SOFTGL_FUZZ_CASES=16000 $(BIN)/python -m pytest -q
+
+fuzz: install-test
+	$(BIN)/python -m tests.fuzz --cases 100000
 
 bench: install-test
 	$(BIN)/python -m benchmarks

@@ -41,7 +41,12 @@ class Context:
         self.width = int(width)
         self.height = int(height)
         self.state = State(self.width, self.height)
-        self.framebuffer = Framebuffer(self.width, self.height)
+        try:
+            self.framebuffer = Framebuffer(self.width, self.height)
+        except MemoryError:
+            need = self.width * self.height * 9 / 2 ** 20       # RGBA8 + 24/8 depth-stencil
+            raise MemoryError(f"cannot allocate a {width}x{height} context: its buffers need "
+                              f"{need:.0f} MiB") from None
         self.make_current()
 
     def make_current(self):

@@ -55,9 +55,11 @@ def _set_light(ctx, light, pname, values, integer):
         setattr(lt, {C.GL_AMBIENT: "ambient", C.GL_DIFFUSE: "diffuse",
                      C.GL_SPECULAR: "specular"}[pname], tuple(v.tolist()))
     elif pname == C.GL_POSITION:
-        lt.position = tuple((mv @ v).tolist())            # the modelview current at the call
+        with np.errstate(all="ignore"):
+            lt.position = tuple((mv @ v).tolist())        # the modelview current at the call
     elif pname == C.GL_SPOT_DIRECTION:
-        lt.spot_direction = tuple((mv[:3, :3] @ v).tolist())  # upper-left 3x3 only
+        with np.errstate(all="ignore"):
+            lt.spot_direction = tuple((mv[:3, :3] @ v).tolist())  # upper-left 3x3 only
     elif pname == C.GL_SPOT_EXPONENT:
         e = _scalar(v)
         if not 0 <= e <= 128:

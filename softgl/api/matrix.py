@@ -8,7 +8,8 @@ from ._entry import as_enum, as_float, as_vector, entry, reject
 
 def _mult(ctx, m):
     stack = ctx.state.current_stack
-    stack.top = stack.top @ m
+    with np.errstate(all="ignore"):              # NaN / inf matrices are the user's to make
+        stack.top = stack.top @ m
 
 
 @entry

@@ -1,0 +1,189 @@
+"""Random GL call sequences against a fresh context (hypothesis).
+
+Every case checks: the process survives; only documented exceptions escape (softgl.GLError,
+TypeError, ValueError); nothing is written outside the viewport and scissor boxes the draws
+used (a canary in the colour, depth and stencil buffers); the buffers keep their shapes and
+dtypes; a call that raises leaves the GL state as it was.
+
+    python -m tests.fuzz [--cases N]      # make fuzz: at least 100,000 sequences
+"""
+import copy
+import sys
+from array import array
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import softgl
+from softgl import gl
+
+W, H = 24, 20
+NASTY = [float("nan"), float("inf"), -float("inf"), 1e30, -1e30, 1e-310, 0.0, -0.0, 5e5, 1.0,
+         -1.0, 0.5]
+MODES = [gl.GL_POINTS, gl.GL_LINES, gl.GL_LINE_STRIP, gl.GL_LINE_LOOP, gl.GL_TRIANGLES,
+         gl.GL_TRIANGLE_STRIP, gl.GL_TRIANGLE_FAN, gl.GL_QUADS, gl.GL_QUAD_STRIP, gl.GL_POLYGON]
+ENUMS = MODES + [gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_CULL_FACE, gl.GL_LIGHTING, gl.GL_LIGHT0,
+                 gl.GL_LIGHT7, gl.GL_STENCIL_TEST, gl.GL_SCISSOR_TEST, gl.GL_NORMALIZE,
+                 gl.GL_COLOR_MATERIAL, gl.GL_POLYGON_OFFSET_FILL, gl.GL_FRONT, gl.GL_BACK,
+                 gl.GL_LESS, gl.GL_GREATER, gl.GL_ALWAYS, gl.GL_SRC_ALPHA, gl.GL_ONE,
+                 gl.GL_INCR, gl.GL_INVERT, gl.GL_FLAT, gl.GL_SMOOTH, gl.GL_PHONG_WIN,
+                 gl.GL_MODELVIEW, gl.GL_PROJECTION, 0, 1, 0x1234, 0xFFFF, -1]
+
+number = st.one_of(st.sampled_from(NASTY), st.floats(-4, 4, allow_nan=False, width=32))
+small_int = st.integers(-40, 60)
+enum = st.sampled_from(ENUMS)
+
+
+def _call(name, *args):
+    return (name, args)
+
+
+ops = st.one_of(
+    st.builds(lambda c: _call("glEnable", c), enum),
+    st.builds(lambda c: _call("glDisable", c), enum),
+    st.builds(lambda m: _call("glBegin", m), enum),
+    st.just(_call("glEnd")),
+    st.builds(lambda x, y, z, w: _call("glVertex4f", x, y, z, w), number, number, number,
+              st.sampled_from([1.0, 1.0, 0.0, -1.0, 1e-8, float("nan"), 2.0])),
+    st.builds(lambda x, y: _call("glVertex2f", x, y), number, number),
+    st.builds(lambda r, g, b, a: _call("glColor4f", r, g, b, a), number, number, number, number),
+    st.builds(lambda x, y, z: _call("glNormal3f", x, y, z), number, number, number),
+    st.builds(lambda *v: _call("glViewport", *v), small_int, small_int, small_int, small_int),
+    st.builds(lambda *v: _call("glScissor", *v), small_int, small_int, small_int, small_int),
+    st.builds(lambda m: _call("glMatrixMode", m), enum),
+    st.just(_call("glPushMatrix")), st.just(_call("glPopMatrix")), st.just(_call("glLoadIdentity")),
+    st.builds(lambda m: _call("glLoadMatrixf", m), st.lists(number, min_size=16, max_size=16)),
+    st.builds(lambda a, x, y, z: _call("glRotatef", a, x, y, z), number, number, number, number),
+    st.builds(lambda x, y, z: _call("glScalef", x, y, z), number, number, number),
+    st.builds(lambda *v: _call("glFrustum", *v), number, number, number, number, number, number),
+    st.builds(lambda *v: _call("glOrtho", *v), number, number, number, number, number, number),
+    st.builds(lambda f: _call("glDepthFunc", f), enum),
+    st.builds(lambda s, d: _call("glBlendFunc", s, d), enum, enum),
+    st.builds(lambda f, r, m: _call("glStencilFunc", f, r, m), enum, small_int, small_int),
+    st.builds(lambda a, b, c: _call("glStencilOp", a, b, c), enum, enum, enum),
+    st.builds(lambda m: _call("glShadeModel", m), enum),
+    st.builds(lambda s: _call("glPointSize", s), number),
+    st.builds(lambda s: _call("glLineWidth", s), number),
+    st.builds(lambda f, u: _call("glPolygonOffset", f, u), number, number),
+    st.builds(lambda m: _call("glCullFace", m), enum),
+    st.builds(lambda p, v: _call("glLightfv", gl.GL_LIGHT0, p, v),
+              st.sampled_from([gl.GL_POSITION, gl.GL_DIFFUSE, gl.GL_SPOT_DIRECTION, gl.GL_AMBIENT, 0]),
+              st.lists(number, min_size=4, max_size=4)),
+    st.builds(lambda p, v: _call("glLightf", gl.GL_LIGHT0, p, v),
+              st.sampled_from([gl.GL_SPOT_CUTOFF, gl.GL_SPOT_EXPONENT, gl.GL_LINEAR_ATTENUATION]),
+              number),
+    st.builds(lambda v: _call("glMaterialf", gl.GL_FRONT, gl.GL_SHININESS, v), number),
+    st.builds(lambda n, k: _call("arrays", n, k), st.integers(0, 12), st.integers(0, 16)),
+    st.builds(lambda m, i: _call("elements", m, i), enum, st.lists(st.integers(0, 40), max_size=12)),
+    st.builds(lambda m, f, c: _call("glDrawArrays", m, f, c), enum, st.integers(-2, 8), st.integers(-2, 20)),
+)
+
+
+def clip_box(ctx):
+    """The pixels a draw may touch now: framebuffer ∩ viewport (∩ scissor)."""
+    from softgl.raster.setup import clip_rect
+    s = ctx.state
+    return clip_rect(s.viewport, s.scissor, s.enabled[gl.GL_SCISSOR_TEST], W, H)
+
+
+DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements"}
+
+
+def run_sequence(seq):
+    softgl.ERROR_CHECKING = True
+    ctx = softgl.Context(W, H)
+    fb = ctx.framebuffer
+    fb.color[...] = (11, 22, 33, 44)
+    fb.depth[...] = 12345
+    fb.stencil[...] = 77
+    allowed = np.zeros((H, W), bool)
+    for name, args in seq:
+        if name in DRAWS:
+            x0, y0, x1, y1 = clip_box(ctx)
+            allowed[y0:y1, x0:x1] = True
+        before = copy.deepcopy(ctx.state)
+        try:
+            if name == "arrays":                    # client arrays of n vertices, k colours
+                n, k = args
+                gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+                gl.glVertexPointer(3, gl.GL_FLOAT, 0, np.linspace(-1, 1, 3 * n, dtype=np.float32))
+                if k:
+                    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+                    gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, np.arange(k * 4, dtype=np.uint8))
+                else:
+                    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+            elif name == "elements":
+                mode, idx = args
+                gl.glDrawElements(mode, len(idx), gl.GL_UNSIGNED_INT, np.array(idx, np.uint32))
+            else:
+                getattr(gl, name)(*args)
+        except (softgl.GLError, TypeError, ValueError) as e:
+            if isinstance(e, softgl.GLError) and name != "glEnd":
+                assert _same_state(before, ctx.state), f"{name}{args} changed state on error"
+        assert fb.color.shape == (H, W, 4) and fb.color.dtype == np.uint8
+        assert fb.depth.shape == (H, W) and fb.depth.dtype == np.uint32
+        assert fb.stencil.shape == (H, W) and fb.stencil.dtype == np.uint8
+    outside = ~allowed
+    assert (fb.color[outside] == (11, 22, 33, 44)).all(), "colour written outside the clip box"
+    assert (fb.depth[outside] == 12345).all(), "depth written outside the clip box"
+    assert (fb.stencil[outside] == 77).all(), "stencil written outside the clip box"
+
+
+def _same_state(a, b):
+    def norm(v):
+        if isinstance(v, np.ndarray):
+            return ("nd", v.shape, v.tobytes())
+        if isinstance(v, array):                   # immediate-mode buffers: compare the bits
+            return ("array", v.tobytes())
+        if isinstance(v, dict):
+            return tuple(sorted((k, norm(x)) for k, x in v.items()))
+        if isinstance(v, (list, tuple)):
+            return tuple(norm(x) for x in v)
+        if hasattr(v, "__dict__"):
+            return tuple(sorted((k, norm(x)) for k, x in vars(v).items()))
+        if isinstance(v, float) and v != v:
+            return "nan"
+        return v
+    return norm(a) == norm(b)
+
+
+sequences = st.lists(ops, min_size=1, max_size=30)
+
+
+def make_test(max_examples, deadline=None):
+    @settings(max_examples=max_examples, deadline=deadline, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(sequences)
+    def fuzz(seq):
+        run_sequence(seq)
+    return fuzz
+
+
+def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(prog="python -m tests.fuzz")
+    ap.add_argument("--cases", type=int, default=100_000)
+    args = ap.parse_args(argv)
+    counter = {"ran": 0}
+
+    @settings(max_examples=args.cases, deadline=None, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(sequences)
+    def fuzz(seq):
+        counter["ran"] += 1
+        if counter["ran"] % 5000 == 0:
+            print(f"  {counter['ran']} sequences ...", flush=True)
+        run_sequence(seq)
+    failed = 0
+    try:
+        fuzz()
+    except Exception as e:                       # hypothesis re-raises the shrunk failure
+        failed = 1
+        print(f"FAILED: {type(e).__name__}: {e}", file=sys.stderr)
+    print(f"fuzz: {counter['ran'] - failed} passed, {failed} failed")
+    return failed
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -5,7 +5,7 @@
 Each benchmark renders the same calls on both, alternating frame by frame after one warm-up
 frame each; a frame is the whole scene plus glFinish and glReadPixels.  Reports the median and
 the minimum milliseconds per frame, the ratio softgl / Mesa (of the medians), and the peak
-resident memory of a fresh process rendering two frames on each side.  The cold-start benchmark
+resident memory a fresh process adds to render two frames on each side (after its imports).  The cold-start benchmark
 times a new process from import to the first PNG written, with the kernel cache warm and empty.
 """
 import argparse
@@ -97,6 +97,20 @@ def time_pair(func_name, w, h, frames):
 PEAK_SNIPPET = """
 import os, resource, sys
 sys.path.insert(0, {root!r})
+
+
+def high_water_kb():
+    # VmHWM is this process's own peak (ru_maxrss is inherited from the parent across exec)
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
 os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 from benchmarks.__main__ import MesaTarget, SoftglTarget, scene_for
 backend, func, w, h = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
@@ -105,11 +119,11 @@ if backend == "mesa":
     import OpenGL.GL  # noqa
 else:
     import softgl  # noqa
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-t = (MesaTarget if backend == "mesa" else SoftglTarget)(w, h)
 fn = scene_for(func, backend)
+base = high_water_kb()
+t = (MesaTarget if backend == "mesa" else SoftglTarget)(w, h)
 t.frame(fn); t.frame(fn)
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - base)
+print(high_water_kb() - base)
 """
 
 

@@ -73,14 +73,15 @@ def _cache_is_cold(dispatcher):
 
 
 def announce_compile(*dispatchers):
-    """Tell the user once per process that kernels are being compiled (first run only)."""
+    """Before calling kernels: tell the user, once per process, when one of them is about to be
+    compiled because the disk cache does not have it yet (the first run on a machine)."""
     global _announced
     if _announced or os.environ.get("SOFTGL_QUIET"):
         return
+    if all(getattr(d, "signatures", True) for d in dispatchers):   # already loaded here
+        return
     with _lock:
-        if _announced:
-            return
-        if any(_cache_is_cold(d) for d in dispatchers):
-            print("softgl: compiling kernels, first run only (a few seconds) ...", file=sys.stderr,
+        if not _announced and any(_cache_is_cold(d) for d in dispatchers):
+            print("softgl: compiling kernels, first run only (about 15 s) ...", file=sys.stderr,
                   flush=True)
-        _announced = True
+            _announced = True

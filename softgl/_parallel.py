@@ -16,6 +16,8 @@ import threading
 
 from numba.core import config as _numba_config
 
+from ._jit import announce_compile
+
 if not os.environ.get("NUMBA_THREADING_LAYER"):
     _numba_config.THREADING_LAYER = "workqueue"
 
@@ -48,7 +50,9 @@ def launch(parallel_kernel, serial_kernel, args, parts):
     """Run ``kernel(*args, part, parts)`` for every part: one part directly, several through
     the prange wrapper under the launch lock."""
     if parts <= 1:
+        announce_compile(serial_kernel)
         serial_kernel(*args, 0, 1)
         return
+    announce_compile(parallel_kernel)
     with launch_lock:
         parallel_kernel(*args, parts)

@@ -65,7 +65,6 @@ def _draw(ctx, batch):
         colors, back = _light(st, batch)
 
     fs, fsf = ops.pack(st)
-    announce_compile(_kernels.draw_triangles, _vertex_kernels.vertex_stage)
     mode, el = batch.mode, batch.elements
     if mode in assembly.POINT_MODES or mode in assembly.LINE_MODES:
         pos_clip = batch.pos_clip if el is None else batch.pos_clip[el]
@@ -161,6 +160,7 @@ def _points(ctx, pos_clip, colors, rect, fs, fsf):
     win = viewport.to_window(pos_clip[keep], st.viewport, st.depth_range)
     # Mesa rounds the size half down to an integer: 1.5 -> 1, 1.6 -> 2.
     size = float(min(max(np.ceil(st.point_size - 0.5), 1.0), setup.MAX_WIDTH))
+    announce_compile(_kernels.raster_points)
     _kernels.raster_points(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(win[:, :3]),
                            np.ascontiguousarray(colors[keep]), size, rect, fs, fsf)
 

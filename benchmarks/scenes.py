@@ -1,6 +1,7 @@
 """The benchmark scenes: functions of the GL namespace, as the differential tests use."""
 import numpy as np
 
+from softgl.demo import draw_arrays as _draw_arrays
 from softgl.geometry import shapes
 
 _CACHE = {}
@@ -12,16 +13,6 @@ def _sphere_arrays(slices, stacks, radius=1.0):
         p, n, t = shapes.sphere(radius, slices, stacks)
         _CACHE[key] = (p.astype(np.float32), n.astype(np.float32), t.reshape(-1).astype(np.uint32))
     return _CACHE[key]
-
-
-def _draw_arrays(gl, p, n, idx):
-    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
-    gl.glVertexPointer(3, gl.GL_FLOAT, 0, p)
-    gl.glNormalPointer(gl.GL_FLOAT, 0, n)
-    gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
-    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
-    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
 
 def _camera(gl, glu, w, h, eye=(0, 0.5, 3.2), fovy=45):

@@ -57,7 +57,11 @@ def default_specular_model(gl, phong):
 
 
 def _draw_mesh(gl, name):
-    p, n, idx = _mesh(name)
+    draw_arrays(gl, *_mesh(name))
+
+
+def draw_arrays(gl, p, n, idx):
+    """Draw indexed triangles from float32 positions and normals with client arrays."""
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
     gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
     gl.glVertexPointer(3, gl.GL_FLOAT, 0, p)

@@ -23,23 +23,24 @@ def _clamp01(x):
 
 # --- enables ---------------------------------------------------------------------------
 
-@entry
-def glEnable(ctx, cap):
+def _set_capability(ctx, cap, value):
     cap = as_enum(cap, "cap")
     if cap not in CAPABILITIES:
         reject(C.GL_INVALID_ENUM)
-    ctx.state.enabled[cap] = True
-    if cap == C.GL_COLOR_MATERIAL:
+    ctx.state.enabled[cap] = value
+    if value and cap == C.GL_COLOR_MATERIAL:
         from .lighting import track_color_material
         track_color_material(ctx.state)
 
 
 @entry
+def glEnable(ctx, cap):
+    _set_capability(ctx, cap, True)
+
+
+@entry
 def glDisable(ctx, cap):
-    cap = as_enum(cap, "cap")
-    if cap not in CAPABILITIES:
-        reject(C.GL_INVALID_ENUM)
-    ctx.state.enabled[cap] = False
+    _set_capability(ctx, cap, False)
 
 
 @entry
@@ -52,20 +53,21 @@ def glIsEnabled(ctx, cap):
     reject(C.GL_INVALID_ENUM)
 
 
-@entry
-def glEnableClientState(ctx, array):
+def _set_client_state(ctx, array, value):
     array = as_enum(array, "array")
     if array not in CLIENT_ARRAYS:
         reject(C.GL_INVALID_ENUM)
-    ctx.state.client_enabled[array] = True
+    ctx.state.client_enabled[array] = value
+
+
+@entry
+def glEnableClientState(ctx, array):
+    _set_client_state(ctx, array, True)
 
 
 @entry
 def glDisableClientState(ctx, array):
-    array = as_enum(array, "array")
-    if array not in CLIENT_ARRAYS:
-        reject(C.GL_INVALID_ENUM)
-    ctx.state.client_enabled[array] = False
+    _set_client_state(ctx, array, False)
 
 
 # --- viewport, depth range, scissor --------------------------------------------------

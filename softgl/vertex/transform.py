@@ -19,17 +19,6 @@ def to_eye(eye_from_object, pos_obj):
     return apply(eye_from_object, pos_obj)
 
 
-def to_clip(clip_from_eye, pos_eye):
-    return apply(clip_from_eye, pos_eye)
-
-
-def colors_unlit(color):
-    """Without lighting the vertex colour is the current/array colour, clamped to [0, 1] (2.14.6).
-    GL keeps colours in single precision; so does softgl, so that values such as 0.3 round to
-    the same 8-bit value as in Mesa."""
-    return np.clip(color.astype(np.float32), 0.0, 1.0).astype(np.float64)
-
-
 def clip_from_object_f32(clip_from_eye, eye_from_object):
     """The ModelViewProjection matrix in float32, each element summed left to right as Mesa
     does (((a0 b0 + a1 b1) + a2 b2) + a3 b3)."""

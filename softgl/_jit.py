@@ -61,6 +61,10 @@ kernel = _cached()
 
 kernel_parallel = _cached(parallel=True)
 
+helper = _cached(forceinline=True)
+"""Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a
+call that passes arrays costs more than the work of a small helper."""
+
 
 def _cache_is_cold(dispatcher):
     """True when the dispatcher has no compiled or cached signature yet."""

@@ -7,7 +7,7 @@ fragment outside the clip rectangle.)  ``fs``/``fsf`` hold the state packed by
 """
 import numpy as np
 
-from .._jit import kernel
+from .._jit import helper, kernel
 
 # fs (int64) layout
 FS_DEPTH_TEST, FS_DEPTH_FUNC, FS_DEPTH_MASK = 0, 1, 2
@@ -26,7 +26,7 @@ FSF_SIZE = 5
 # of softgl.api.state (STENCIL_OPS, BLEND_FACTORS).
 
 
-@kernel
+@helper
 def compare(func, a, b):
     """GL compare function ``func`` (0 = NEVER .. 7 = ALWAYS) applied as ``a func b``."""
     if func == 0:
@@ -46,7 +46,7 @@ def compare(func, a, b):
     return True
 
 
-@kernel
+@helper
 def _stencil_op(op, s, ref):
     if op == 0:
         return s
@@ -65,7 +65,7 @@ def _stencil_op(op, s, ref):
     return (s - 1) & 0xFF
 
 
-@kernel
+@helper
 def _factor4(f, sr, sg, sb, sa, dr, dg, db, da, fsf):
     """Blend factor ``f`` (index into BLEND_FACTORS) for the four channels."""
     if f == 0:
@@ -102,7 +102,7 @@ def _factor4(f, sr, sg, sb, sa, dr, dg, db, da, fsf):
     return k, k, k, 1.0
 
 
-@kernel
+@helper
 def unorm8(c):
     """[0, 1] -> 8-bit unorm exactly as llvmpipe converts it: c * (255/256) rounded to float32,
     then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick)."""
@@ -110,7 +110,7 @@ def unorm8(c):
     return np.uint8(np.rint(np.float64(t) * 256.0))
 
 
-@kernel
+@helper
 def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
     if fs[FS_ALPHA_TEST] != 0:

@@ -17,22 +17,14 @@ import math
 
 import numpy as np
 
-from .._jit import kernel
+from .._jit import helper, kernel
 
 LIGHT_COLS = 25
 MAT_COLS = 17
 MODEL_COLS = 9
 
 
-@kernel
-def _mat(material, face, col, cm_on, cm_bit, color_c, model):
-    """Material property channel ``col``; replaced by the colour where colour material says."""
-    if cm_on and (int(model[7]) & cm_bit) != 0:
-        return color_c
-    return material[face, col]
-
-
-@kernel
+@helper
 def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, material, model, out,
           renormalize):
     """Light one point: eye position (ex, ey, ez), normal (nx, ny, nz), vertex colour (for
@@ -49,22 +41,29 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     if back:
         face = 1
         nx, ny, nz = -nx, -ny, -nz
-    cm_on = (int(model[8]) & (1 << face)) != 0
-    # the material of this face, colour material applied (r, g, b of each property)
-    ar = _mat(material, face, 0, cm_on, 1, cr, model)
-    ag = _mat(material, face, 1, cm_on, 1, cg, model)
-    ab = _mat(material, face, 2, cm_on, 1, cb, model)
-    dr = _mat(material, face, 4, cm_on, 2, cr, model)
-    dg = _mat(material, face, 5, cm_on, 2, cg, model)
-    db = _mat(material, face, 6, cm_on, 2, cb, model)
-    sr = _mat(material, face, 8, cm_on, 4, cr, model)
-    sg = _mat(material, face, 9, cm_on, 4, cg, model)
-    sb = _mat(material, face, 10, cm_on, 4, cb, model)
-    alpha = _mat(material, face, 7, cm_on, 2, ca, model)      # alpha: the diffuse alpha
+    # the material of this face, colour material applied (written out: a helper call per
+    # property, with the arrays it needs, costs more than the lighting itself)
+    cm = int(model[7]) if (int(model[8]) & (1 << face)) != 0 else 0
+    if cm & 1:
+        ar, ag, ab = cr, cg, cb
+    else:
+        ar, ag, ab = material[face, 0], material[face, 1], material[face, 2]
+    if cm & 2:
+        dr, dg, db, alpha = cr, cg, cb, ca                 # alpha: the diffuse alpha
+    else:
+        dr, dg, db, alpha = material[face, 4], material[face, 5], material[face, 6], material[face, 7]
+    if cm & 4:
+        sr, sg, sb = cr, cg, cb
+    else:
+        sr, sg, sb = material[face, 8], material[face, 9], material[face, 10]
+    if cm & 8:
+        er, eg, eb = cr, cg, cb
+    else:
+        er, eg, eb = material[face, 12], material[face, 13], material[face, 14]
     shininess = material[face, 16]
-    r = _mat(material, face, 12, cm_on, 8, cr, model) + ar * model[0]
-    g = _mat(material, face, 13, cm_on, 8, cg, model) + ag * model[1]
-    b = _mat(material, face, 14, cm_on, 8, cb, model) + ab * model[2]
+    r = er + ar * model[0]
+    g = eg + ag * model[1]
+    b = eb + ab * model[2]
     if model[4] != 0.0:                                   # local viewer: towards the eye
         vl = math.sqrt(ex * ex + ey * ey + ez * ez)
         if vl > 0.0:

@@ -9,7 +9,7 @@ import numpy as np
 
 from numba import prange
 
-from .._jit import kernel, kernel_parallel
+from .._jit import helper, kernel, kernel_parallel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
 from ..fragment._shading import shade
 
@@ -17,7 +17,7 @@ DEPTH_MAX = (1 << 24) - 1
 SUBPIXEL = 256                       # 8 bits of sub-pixel precision, as llvmpipe
 
 
-@kernel
+@helper
 def _z24(z):
     if not (z > 0.0):                # also catches NaN
         return np.int64(0)
@@ -33,7 +33,7 @@ COLOR, PHONG, VISIBILITY = 0, 1, 2
 BAND_ROWS = 16            # rows are dealt to threads in interleaved bands of this many
 
 
-@kernel
+@helper
 def _span_start(E, s, b, x0, x1):
     """First px >= x0 with E + s * (px - x0) >= b (x1 when none)."""
     if s > 0:
@@ -43,7 +43,7 @@ def _span_start(E, s, b, x0, x1):
     return x0 if E >= b else x1
 
 
-@kernel
+@helper
 def _span_end(E, s, b, x0, x1):
     """One past the last px < x1 with E + s * (px - x0) >= b (x0 when none)."""
     if s < 0:
@@ -58,13 +58,13 @@ def _span_end(E, s, b, x0, x1):
 COORD_LIMIT = float(1 << 24)
 
 
-@kernel
+@helper
 def _snap(v):
     v = min(max(v, -COORD_LIMIT), COORD_LIMIT)
     return np.int64(np.rint((v - 0.5) * SUBPIXEL))
 
 
-@kernel
+@helper
 def _owns(dx, dy):
     """The tie rule: does an edge of a counter-clockwise triangle (window y up) own the pixel
     centres exactly on it?  llvmpipe draws GL window-system buffers y-flipped with the top-left
@@ -262,12 +262,12 @@ def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, 
                              color, depth, stencil, fs, fsf)
 
 
-@kernel
+@helper
 def _at(pl, k, wx, wy):
     return pl[k, 0] + pl[k, 1] * wx + pl[k, 2] * wy
 
 
-@kernel
+@helper
 def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
     """Interpolate eye position, normal and colour perspective-correctly; light them."""
     shade(_at(pl, 6, wx, wy) * inv, _at(pl, 7, wx, wy) * inv, _at(pl, 8, wx, wy) * inv,

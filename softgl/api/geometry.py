@@ -308,15 +308,18 @@ _ARRAY_NAMES = {C.GL_VERTEX_ARRAY: "vertex", C.GL_COLOR_ARRAY: "colour",
 
 
 def _fetch(a, indices, which):
-    """Gather elements ``indices`` of client array ``a`` -> float64 (M, size), normalised as the
-    spec says for colours and normals of integer type."""
+    """Gather elements ``indices`` (an index array, or a range as a slice) of client array
+    ``a`` -> float64 (M, size), normalised as the spec says for colours and normals of integer
+    type."""
     dtype = np.dtype(_GL_DTYPES[a.type])
     raw = a.data.reshape(-1).view(np.uint8)
     elem = a.size * dtype.itemsize
     stride = a.stride or elem
     count = 0 if raw.size < elem else (raw.size - elem) // stride + 1
-    if indices.size and (indices.max() >= count):
-        raise ValueError(f"index {int(indices.max())} reads past the end of the {_ARRAY_NAMES[which]}"
+    last = (indices.stop - 1 if indices.stop > indices.start else -1) if isinstance(indices, slice) \
+        else (int(indices.max()) if indices.size else -1)
+    if last >= count:
+        raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
                          f" array, which holds {count} elements")
     view = np.ndarray(buffer=raw, dtype=dtype, shape=(count, a.size), strides=(stride, dtype.itemsize))
     out = view[indices].astype(np.float64)
@@ -330,9 +333,10 @@ def _fetch(a, indices, which):
 
 
 def _gather(ctx, indices):
-    """The batch attributes for the vertices ``indices`` of the enabled arrays."""
+    """The batch attributes for the vertices ``indices`` (array or range slice) of the enabled
+    arrays."""
     st = ctx.state
-    n = indices.size
+    n = indices.stop - indices.start if isinstance(indices, slice) else indices.size
     pos = _fetch(st.arrays[C.GL_VERTEX_ARRAY], indices, C.GL_VERTEX_ARRAY)
     pos4 = np.zeros((n, 4))
     pos4[:, 3] = 1.0
@@ -351,10 +355,12 @@ def _gather(ctx, indices):
 
 
 def _draw_indices(ctx, mode, indices, elements=False):
-    """Draw the array elements ``indices``.  For glDrawElements (``elements``), each referenced
-    vertex is fetched, transformed and lit once, and primitives index them."""
+    """Draw the array elements ``indices`` (an index array, or a slice for glDrawArrays).  For
+    glDrawElements (``elements``), each referenced vertex is fetched, transformed and lit once,
+    and primitives index them."""
     st = ctx.state
-    if not st.client_enabled[C.GL_VERTEX_ARRAY] or indices.size == 0:
+    empty = indices.stop <= indices.start if isinstance(indices, slice) else indices.size == 0
+    if not st.client_enabled[C.GL_VERTEX_ARRAY] or empty:
         return
     if st.arrays[C.GL_VERTEX_ARRAY].data is None:
         reject(C.GL_INVALID_OPERATION)
@@ -363,7 +369,7 @@ def _draw_indices(ctx, mode, indices, elements=False):
         lo, hi = int(indices.min()), int(indices.max())
         if hi - lo + 1 <= 2 * indices.size + 1024:      # dense: the range
             order = indices - lo
-            indices = np.arange(lo, hi + 1, dtype=np.int64)
+            indices = slice(lo, hi + 1)
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal = _gather(ctx, indices)
@@ -383,7 +389,7 @@ def glDrawArrays(ctx, mode, first, count):
     first, count = as_int(first, "first"), as_int(count, "count")
     if count < 0 or first < 0:
         reject(C.GL_INVALID_VALUE)
-    _draw_indices(ctx, mode, np.arange(first, first + count, dtype=np.int64))
+    _draw_indices(ctx, mode, slice(first, first + count))
 
 
 def _as_indices(indices, gltype, count):

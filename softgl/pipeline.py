@@ -17,6 +17,7 @@ from .fragment import ops, shading
 from .geometry import matrices
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
+from .raster._snap import snap_array
 from .vertex import _kernels as _vertex_kernels
 from .vertex import lighting, transform
 
@@ -108,6 +109,7 @@ def _vertex_stage(st, batch, lit, want_eye):
         lights, count, material, model = _NO_LIGHTS
     clip_out = np.empty((n, 4))
     win = np.empty((n, 4))
+    fixed = np.empty((n, 2), np.int64)
     codes = np.empty(n, np.int64)
     front = np.empty((n, 4))
     back = np.empty((n, 4)) if two_side else _NO_ROWS
@@ -118,8 +120,8 @@ def _vertex_stage(st, batch, lit, want_eye):
         np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
         np.ascontiguousarray(mv), np.ascontiguousarray(object_from_eye[:3, :3].T), nscale, normalize,
         vp_scale, vp_trans, lit, two_side, lights, count, material, model,
-        clip_out, win, codes, front, back, eye, normal_eye), parts_for(n))
-    batch.pos_clip, batch.win, batch.codes = clip_out, win, codes
+        clip_out, win, fixed, codes, front, back, eye, normal_eye), parts_for(n))
+    batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes
     if want_eye:
         batch.pos_eye, batch.normal_eye = eye, normal_eye
     return front, (back if two_side else None)
@@ -178,16 +180,16 @@ def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
     wa = viewport.to_window(a, st.viewport, st.depth_range)
     wb = viewport.to_window(b, st.viewport, st.depth_range)
     width = float(min(max(np.ceil(st.line_width - 0.5), 1.0), setup.MAX_WIDTH))
-    win, vary, tris = setup.line_setup(wa, wb, ca, cb, width, fb.height)
-    _draw_triangles(ctx, (win, vary, tris, tris[:, 0].copy()), vary, vary, rect, fs, fsf,
+    win, fixed, vary, tris = setup.line_setup(wa, wb, ca, cb, width, fb.height)
+    _draw_triangles(ctx, (win, fixed, vary, tris, tris[:, 0].copy()), vary, vary, rect, fs, fsf,
                     _kernels.COLOR, False, False, polygon=False)
 
 
 def _assemble_clip(st, batch, attrs):
     """Assembly and homogeneous clipping of the batch's triangles carrying ``attrs`` (N, K).
 
-    Returns (win (N', 4), attrs (N', K), tris (T, 3), provoking vertex (T,)) in primitive
-    order, clipped pieces taking their triangle's place; or None when nothing is left."""
+    Returns (win (N', 4), fixed (N', 2), attrs (N', K), tris (T, 3), provoking vertex (T,)) in
+    primitive order, clipped pieces taking their triangle's place; or None when nothing is left."""
     pos_clip, codes, elements, mode = batch.pos_clip, batch.codes, batch.elements, batch.mode
     n = len(pos_clip) if elements is None else len(elements)
     if mode == C.GL_TRIANGLES and elements is not None:      # the common indexed case
@@ -199,18 +201,19 @@ def _assemble_clip(st, batch, attrs):
             tris, provoking = elements[tris], elements[provoking]
     if len(tris) == 0:
         return None
-    win = batch.win
+    win, fixed = batch.win, batch.fixed
     if not (codes & clip.NEEDS_CLIPPING).any():      # nothing crosses near, far or the guard band
-        return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)
+        return win, fixed, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)
     pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes)
     if len(tris) == 0:
         return None
     if len(pos) != len(pos_clip):                     # some were clipped: restore the order
         order = np.argsort(parent, kind="stable")
         tris, parent = tris[order], parent[order]
-        win = np.vstack([win, viewport.to_window(pos[len(pos_clip):], st.viewport,
-                                                 st.depth_range)])
-    return win, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking[parent])
+        new = viewport.to_window(pos[len(pos_clip):], st.viewport, st.depth_range)
+        win = np.vstack([win, new])
+        fixed = np.vstack([fixed, snap_array(new[:, :2])])
+    return win, fixed, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking[parent])
 
 
 _CULL = {C.GL_FRONT: 1, C.GL_BACK: 2, C.GL_FRONT_AND_BACK: 3}
@@ -225,14 +228,14 @@ def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, 
     """Run the fused setup + raster kernel; returns the stored (planes, back) when ``store``.
     ``polygon``: culling and polygon offset apply (not to the triangles lines are drawn as)."""
     st, fb = ctx.state, ctx.framebuffer
-    win, _, tris, provoking = prims
+    win, fixed, _, tris, provoking = prims
     offset_on = polygon and st.enabled[C.GL_POLYGON_OFFSET_FILL]
     factor, units = st.polygon_offset if offset_on else (0.0, 0.0)
     cull = _CULL[st.cull_face] if polygon and st.enabled[C.GL_CULL_FACE] else 0
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
     launch(_kernels.draw_triangles_parallel, _kernels.draw_triangles,
-           (fb.color, fb.depth, fb.stencil, win, vary, vary_back, tris, provoking, rect, cull,
+           (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, tris, provoking, rect, cull,
             st.front_face == C.GL_CCW, two_side, use_flat, factor, units * setup.DEPTH_MRD, fs,
             fsf, mode, ids, planes, back, *shading_state), parts_for(len(tris)))
     return planes, back
@@ -246,7 +249,7 @@ def _triangles(ctx, batch, colors, back, rect, fs, fsf):
     prims = _assemble_clip(st, batch, both)
     if prims is None:
         return
-    attrs = prims[1]
+    attrs = prims[2]
     vary = np.ascontiguousarray(attrs[:, :4])
     vary_back = np.ascontiguousarray(attrs[:, 4:8]) if back is not None else vary
     _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, _kernels.COLOR,
@@ -265,7 +268,7 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     prims = _assemble_clip(st, batch, attrs)
     if prims is None:
         return
-    vary = np.ascontiguousarray(prims[1])
+    vary = np.ascontiguousarray(prims[2])
     start = batch.materials[0] if batch.materials else (lm.front, lm.back)
     lights, n, material, model = shading.pack(lm, lighting.PackedLights(lm, st.enabled), start)
     model[7], model[8] = shading.color_material_bits(lm, st.enabled[C.GL_COLOR_MATERIAL])
@@ -291,7 +294,7 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     ids = fb.triangle_ids()
     ids[box[1]:box[3], box[0]:box[2]] = -1
     planes, back = _draw_triangles(ctx, prims, vary, vary, box, fs, fsf, _kernels.VISIBILITY,
-                                   False, lm.two_side, ids, len(prims[2]), state)
+                                   False, lm.two_side, ids, len(prims[3]), state)
     launch(_kernels.shade_visible_parallel, _kernels.shade_visible,
            (fb.color, ids, box, planes, back, lights, n, material, model, fs),
            parts_for((box[2] - box[0]) * (box[3] - box[1]) // 8))

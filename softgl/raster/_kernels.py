@@ -12,9 +12,9 @@ from numba import prange
 from .._jit import helper, kernel, kernel_parallel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
 from ..fragment._shading import shade
+from ._snap import SUBPIXEL
 
 DEPTH_MAX = (1 << 24) - 1
-SUBPIXEL = 256                       # 8 bits of sub-pixel precision, as llvmpipe
 
 
 @helper
@@ -55,15 +55,6 @@ def _span_end(E, s, b, x0, x1):
     return x1 if E >= b else x0
 
 
-COORD_LIMIT = float(1 << 24)
-
-
-@helper
-def _snap(v):
-    v = min(max(v, -COORD_LIMIT), COORD_LIMIT)
-    return np.int64(np.rint((v - 0.5) * SUBPIXEL))
-
-
 @helper
 def _owns(dx, dy):
     """The tie rule: does an edge of a counter-clockwise triangle (window y up) own the pixel
@@ -73,7 +64,7 @@ def _owns(dx, dy):
 
 
 @kernel
-def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect, cull,
                    front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
                    ids, out_planes, out_back, lights, nlights, material, model, band, nbands):
     """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
@@ -81,7 +72,7 @@ def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, 
     bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
     sees the triangles in order.
 
-    win (N, 4): window x, y, z, 1/w; vary (N, V): what the vertices carry (colour first, then
+    win (N, 4): window x, y, z, 1/w; fixed (N, 2): x, y snapped (softgl.raster._snap); vary (N, V): what the vertices carry (colour first, then
     for PHONG eye position and normal); vary_back (N, 4): back colours when ``two_side`` (COLOR
     mode); tris (T, 3); flat_idx (T,): the provoking vertex (row of vary) of each triangle;
     rect: clip rectangle x0, y0, x1, y1; cull: 0 none, 1 front, 2 back, 3 both; offset_*:
@@ -106,21 +97,12 @@ def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, 
         i0 = tris[t, 0]
         i1 = tris[t, 1]
         i2 = tris[t, 2]
-        wx0 = win[i0, 0]
-        wy0 = win[i0, 1]
-        wx1 = win[i1, 0]
-        wy1 = win[i1, 1]
-        wx2 = win[i2, 0]
-        wy2 = win[i2, 1]
-        if not (wx0 - wx0 == 0.0 and wy0 - wy0 == 0.0 and wx1 - wx1 == 0.0 and
-                wy1 - wy1 == 0.0 and wx2 - wx2 == 0.0 and wy2 - wy2 == 0.0):
-            continue                                       # NaN or infinite: nothing to draw
-        ax = _snap(wx0)
-        ay = _snap(wy0)
-        bx = _snap(wx1)
-        by = _snap(wy1)
-        cx = _snap(wx2)
-        cy = _snap(wy2)
+        ax = fixed[i0, 0]
+        ay = fixed[i0, 1]
+        bx = fixed[i1, 0]
+        by = fixed[i1, 1]
+        cx = fixed[i2, 0]
+        cy = fixed[i2, 1]
         # bounding box of pixel centres, within the clip rectangle: most small triangles of a
         # dense mesh hold no pixel centre and end here
         x0 = max(-((-min(ax, min(bx, cx))) // SUBPIXEL), rect[0])
@@ -147,7 +129,8 @@ def draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, 
         # facing from the window-space signed area (2.14.1), then culling
         front = True
         if cull != 0 or two_side:
-            area_f = (wx1 - wx0) * (wy2 - wy0) - (wx2 - wx0) * (wy1 - wy0)
+            area_f = (win[i1, 0] - win[i0, 0]) * (win[i2, 1] - win[i0, 1]) - \
+                (win[i2, 0] - win[i0, 0]) * (win[i1, 1] - win[i0, 1])
             front = (area_f > 0) == front_ccw
             if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
                 continue
@@ -334,12 +317,12 @@ def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
 # --- the parallel wrappers (see softgl._parallel) -------------------------------------------
 
 @kernel_parallel
-def draw_triangles_parallel(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect,
+def draw_triangles_parallel(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect,
                             cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs,
                             fsf, mode, ids, out_planes, out_back, lights, nlights, material,
                             model, nbands):
     for band in prange(nbands):
-        draw_triangles(color, depth, stencil, win, vary, vary_back, tris, flat_idx, rect, cull,
+        draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect, cull,
                        front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
                        ids, out_planes, out_back, lights, nlights, material, model, band, nbands)
 

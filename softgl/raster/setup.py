@@ -5,7 +5,8 @@ plane equations - happens per triangle inside softgl.raster._kernels.draw_triang
 """
 import numpy as np
 
-from ._kernels import DEPTH_MAX, SUBPIXEL
+from ._kernels import DEPTH_MAX
+from ._snap import SUBPIXEL
 
 MAX_WIDTH = 255.0                  # largest point size / line width (as Mesa's llvmpipe)
 # Smallest resolvable depth difference of the 24-bit buffer, as llvmpipe scales polygon offset
@@ -139,7 +140,7 @@ def line_setup(wa, wb, ca, cb, width, height):
     formula"): each corner gets the value of that linear function at the corner, so the plane
     through the corners is that function.
 
-    Returns (win (4L, 4), colors (4L, 4), tris (2L, 3))."""
+    Returns (win (4L, 4), fixed (4L, 2), colors (4L, 4), tris (2L, 3))."""
     quads, xmajor = lines(wa, wb, width, height)
     xy = quads.astype(np.float64) / SUBPIXEL + 0.5                      # (L, 4, 2), exact
     ma = np.where(xmajor, wa[:, 0], wa[:, 1])[:, None]
@@ -155,5 +156,5 @@ def line_setup(wa, wb, ca, cb, width, height):
     win = np.concatenate([xy, z[..., None], oow[..., None]], axis=-1).reshape(-1, 4)
     base = np.arange(len(wa))[:, None] * 4
     tris = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
-    return (np.ascontiguousarray(win), np.ascontiguousarray(colors.reshape(-1, 4)),
-            np.ascontiguousarray(tris.astype(np.int64)))
+    return (np.ascontiguousarray(win), np.ascontiguousarray(quads.reshape(-1, 2)),
+            np.ascontiguousarray(colors.reshape(-1, 4)), np.ascontiguousarray(tris.astype(np.int64)))

@@ -15,17 +15,19 @@ from numba import prange
 from .._jit import kernel, kernel_parallel
 from ..fragment._shading import shade
 from ..primitive._clip_kernels import GUARD_BAND, W_MIN
+from ..raster._snap import snap
 
 
 @kernel
 def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
                  lit, two_side, lights, nlights, material, model,
-                 out_clip, out_win, out_codes, out_front, out_back, out_eye, out_normal,
-                 part, parts):
+                 out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
+                 out_normal, part, parts):
     """pos (N, 4) object space; normal (N, 3); color (N, 4); mvp (4, 4) float32 clip_from_object;
     mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
     GL_RESCALE_NORMAL factor (0 for none); normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
-    float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), outcodes (N,)
+    float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), their snapped
+    x, y (N, 2), outcodes (N,)
     and, when ``lit``, the lit front (and back) colours, else the clamped colour; out_eye /
     out_normal (N, 3) receive eye-space position and normal when they have N rows.  Works on
     the vertices of ``part`` of ``parts`` equal slices (one per thread)."""
@@ -73,6 +75,8 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
         out_win[i, 1] = f32(f32(cy) * oow) * vp_scale[1] + vp_trans[1]
         out_win[i, 2] = f32(f32(cz) * oow) * vp_scale[2] + vp_trans[2]
         out_win[i, 3] = oow
+        out_fixed[i, 0] = snap(out_win[i, 0])
+        out_fixed[i, 1] = snap(out_win[i, 1])
         if not lit and not want_eye:
             for c in range(4):
                 out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
@@ -110,9 +114,10 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
 @kernel_parallel
 def vertex_stage_parallel(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
                           vp_trans, lit, two_side, lights, nlights, material, model, out_clip,
-                          out_win, out_codes, out_front, out_back, out_eye, out_normal, parts):
+                          out_win, out_fixed, out_codes, out_front, out_back, out_eye, out_normal,
+                          parts):
     """vertex_stage over ``parts`` slices in parallel (see softgl._parallel)."""
     for part in prange(parts):
         vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
                      lit, two_side, lights, nlights, material, model, out_clip, out_win,
-                     out_codes, out_front, out_back, out_eye, out_normal, part, parts)
+                     out_fixed, out_codes, out_front, out_back, out_eye, out_normal, part, parts)

@@ -1,9 +1,9 @@
 """The fixed-function pipeline, written once, in order.
 
-    vertex:     object -> eye -> clip; colours (lighting slots in here)
-    primitive:  assembly -> homogeneous clipping -> divide + viewport -> culling
-    raster:     setup (vectorised over primitives) -> Numba coverage kernels
-    fragment:   alpha -> stencil -> depth -> blend -> mask -> write  (inside the kernels)
+    vertex:     object -> eye -> clip -> window (snapped), outcodes, lighting  (vertex kernel)
+    primitive:  assembly -> homogeneous clipping of what crosses near/far/the guard band
+    raster:     per triangle: setup, facing + culling, coverage, interpolation  (triangle kernel)
+    fragment:   [Phong lighting] alpha -> stencil -> depth -> blend -> mask -> write
 
 ``draw`` takes one batch: the vertices of a glBegin/glEnd pair or of a glDraw* call, as
 structure-of-arrays in object space.
@@ -14,7 +14,6 @@ from . import constants as C
 from ._jit import announce_compile
 from ._parallel import launch, parts_for
 from .fragment import ops, shading
-from .geometry import matrices
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
 from .raster._snap import snap_array
@@ -34,9 +33,12 @@ class Batch:
         self.normal = normal            # (N, 3) object-space normals
         # glMaterial calls between glBegin and glEnd: ((front, back) at glBegin, changes)
         self.materials = materials
-        self.pos_eye = None             # (N, 4) eye space
         self.pos_clip = None            # (N, 4) clip space
-        self.normal_eye = None          # (N, 3), when lighting
+        self.win = None                 # (N, 4) window x, y, z, 1/w
+        self.fixed = None               # (N, 2) window x, y on the sub-pixel grid
+        self.codes = None               # (N,) outcodes
+        self.pos_eye = None             # (N, 3 or 4) eye space, for lighting
+        self.normal_eye = None          # (N, 3)
 
 
 def draw(ctx, batch):
@@ -82,18 +84,12 @@ def _draw(ctx, batch):
 
 def _vertex_stage(st, batch, lit, want_eye):
     """Transform (and light, when ``lit``) every vertex of the batch in the vertex kernel.
-    Sets batch.pos_clip, .win, .codes (and .pos_eye / .normal_eye when ``want_eye``); returns
+    Sets batch.pos_clip, .win, .fixed, .codes (and .pos_eye / .normal_eye when ``want_eye``); returns
     the front and back colours (back None unless two-sided lighting)."""
     n = len(batch.pos_obj)
     mv = st.eye_from_object
-    object_from_eye = matrices.inverse(mv)
-    if object_from_eye is None:
-        object_from_eye = np.eye(4)                  # Mesa keeps identity for a singular one
     normalize = st.enabled[C.GL_NORMALIZE]
-    nscale = 0.0
-    if st.enabled[C.GL_RESCALE_NORMAL] and not normalize:
-        row = np.linalg.norm(object_from_eye[2, :3])
-        nscale = 1.0 / row if row > 0 else 0.0
+    normal_matrix, nscale = lighting.normal_transform(mv, normalize, st.enabled[C.GL_RESCALE_NORMAL])
     vx, vy, vw, vh = st.viewport
     near, far = st.depth_range
     f32 = np.float32
@@ -118,7 +114,7 @@ def _vertex_stage(st, batch, lit, want_eye):
     launch(_vertex_kernels.vertex_stage_parallel, _vertex_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
         np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
-        np.ascontiguousarray(mv), np.ascontiguousarray(object_from_eye[:3, :3].T), nscale, normalize,
+        np.ascontiguousarray(mv), normal_matrix, nscale, normalize,
         vp_scale, vp_trans, lit, two_side, lights, count, material, model,
         clip_out, win, fixed, codes, front, back, eye, normal_eye), parts_for(n))
     batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes

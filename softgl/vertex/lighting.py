@@ -47,20 +47,28 @@ class PackedLights:
         self.phong = lighting.specular_model == C.GL_PHONG_SOFTGL
 
 
-def eye_normals(normal_obj, eye_from_object, normalize, rescale):
-    """Normals to eye space by the inverse transpose of the modelview (2.11.3), then
-    GL_RESCALE_NORMAL (by 1/|third row of the inverse|) or GL_NORMALIZE."""
+def normal_transform(eye_from_object, normalize, rescale):
+    """The normal matrix (2.11.3: the inverse transpose of the modelview's upper 3x3) and the
+    GL_RESCALE_NORMAL factor, 1/|third row of the inverse| (0: none; GL_NORMALIZE wins)."""
     object_from_eye = inverse(eye_from_object)
     if object_from_eye is None:
         object_from_eye = np.eye(4)                          # Mesa keeps identity for a singular one
-    n = apply(object_from_eye[:3, :3].T, normal_obj)        # (M^-T n)^T = n^T M^-1
+    scale = 0.0
+    if rescale and not normalize:
+        row = np.linalg.norm(object_from_eye[2, :3])
+        scale = 1.0 / row if row > 0 else 0.0
+    return np.ascontiguousarray(object_from_eye[:3, :3].T), scale
+
+
+def eye_normals(normal_obj, eye_from_object, normalize, rescale):
+    """Normals to eye space, then GL_RESCALE_NORMAL or GL_NORMALIZE."""
+    normal_matrix, scale = normal_transform(eye_from_object, normalize, rescale)
+    n = apply(normal_matrix, normal_obj)
     if normalize:
         length = np.linalg.norm(n, axis=1, keepdims=True)
         n = n / np.where(length > 0, length, 1.0)
-    elif rescale:
-        row = np.linalg.norm(object_from_eye[2, :3])
-        if row > 0:
-            n = n * (1.0 / row)
+    elif scale:
+        n = n * scale
     return n
 
 

@@ -113,3 +113,37 @@ def test_indices_past_the_arrays_are_a_clear_error():
     glColorPointer(4, GL_FLOAT, 0, np.zeros((2, 4), np.float32))
     with pytest.raises(ValueError, match="colour array"):
         glDrawArrays(GL_TRIANGLES, 0, 3)
+
+
+def test_large_draws_are_chunked_without_changing_the_image(monkeypatch):
+    """A draw longer than the chunk size gives the same pixels as one drawn in one piece."""
+    from softgl.api import geometry
+    rng = np.random.default_rng(5)
+    pos = rng.uniform(-1, 1, (3000, 3)).astype(np.float32)
+    col = rng.random((3000, 4)).astype(np.float32)
+    idx = rng.integers(0, 3000, 3 * 5000).astype(np.uint32)
+
+    def render():
+        ctx = softgl.Context(64, 48)
+        glEnable(GL_DEPTH_TEST)
+        glEnableClientState(GL_VERTEX_ARRAY)
+        glEnableClientState(GL_COLOR_ARRAY)
+        glVertexPointer(3, GL_FLOAT, 0, pos)
+        glColorPointer(4, GL_FLOAT, 0, col)
+        glDrawElements(GL_TRIANGLES, len(idx), GL_UNSIGNED_INT, idx)
+        glDrawArrays(GL_POINTS, 0, 3000)
+        return ctx.image()
+    whole = render()
+    monkeypatch.setattr(geometry, "CHUNK", 999)        # 15 chunks of 333 triangles
+    assert len(geometry._chunks(GL_TRIANGLES, len(idx))) == 16
+    np.testing.assert_array_equal(render(), whole)
+
+
+def test_a_short_array_draws_nothing_at_all():
+    ctx = softgl.Context(8, 8)
+    glEnableClientState(GL_VERTEX_ARRAY)
+    glVertexPointer(2, GL_FLOAT, 0, np.array([[-1, -1], [1, -1], [0, 1]] * 10, np.float32))
+    idx = np.array([0, 1, 2] * 10 + [0, 1, 99], np.uint32)
+    with pytest.raises(ValueError, match="index 99"):
+        glDrawElements(GL_TRIANGLES, len(idx), GL_UNSIGNED_INT, idx)
+    assert not ctx.framebuffer.color.any()

@@ -313,9 +313,8 @@ def _fetch(a, indices, which):
     type."""
     dtype = np.dtype(_GL_DTYPES[a.type])
     raw = a.data.reshape(-1).view(np.uint8)
-    elem = a.size * dtype.itemsize
-    stride = a.stride or elem
-    count = 0 if raw.size < elem else (raw.size - elem) // stride + 1
+    stride = a.stride or a.size * dtype.itemsize
+    count = _array_length(a)
     last = (indices.stop - 1 if indices.stop > indices.start else -1) if isinstance(indices, slice) \
         else (int(indices.max()) if indices.size else -1)
     if last >= count:
@@ -330,6 +329,27 @@ def _fetch(a, indices, which):
         else:
             out = (2.0 * out + 1.0) / float(2 ** bits - 1)
     return out
+
+
+def _array_length(a):
+    """How many whole elements client array ``a`` holds."""
+    itemsize = np.dtype(_GL_DTYPES[a.type]).itemsize
+    elem = a.size * itemsize
+    stride = a.stride or elem
+    n = a.data.nbytes
+    return 0 if n < elem else (n - elem) // stride + 1
+
+
+def _check_range(ctx, last):
+    """Index ``last`` must lie in every enabled array: else a ValueError naming the short one."""
+    st = ctx.state
+    if not st.client_enabled[C.GL_VERTEX_ARRAY]:
+        return
+    for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY):
+        a = st.arrays[which]
+        if st.client_enabled[which] and a.data is not None and last >= _array_length(a):
+            raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
+                             f" array, which holds {_array_length(a)} elements")
 
 
 def _gather(ctx, indices):
@@ -389,7 +409,10 @@ def glDrawArrays(ctx, mode, first, count):
     first, count = as_int(first, "first"), as_int(count, "count")
     if count < 0 or first < 0:
         reject(C.GL_INVALID_VALUE)
-    _draw_indices(ctx, mode, slice(first, first + count))
+    if count:
+        _check_range(ctx, first + count - 1)
+    for a, b in _chunks(mode, count):
+        _draw_indices(ctx, mode, slice(first + a, first + b))
 
 
 def _as_indices(indices, gltype, count):
@@ -411,7 +434,23 @@ def _as_indices(indices, gltype, count):
         count = idx.size
     if idx.size < count:
         raise ValueError(f"glDrawElements: count is {count} but only {idx.size} indices were given")
-    return idx[:count].astype(np.int64)
+    return idx[:count]                       # as given; chunks are widened when drawn
+
+
+# Large draws of independent primitives are drawn in chunks of about this many vertices, so that
+# the pipeline's per-vertex and per-triangle arrays stay bounded (tens of MB) whatever the count.
+CHUNK = 3 << 16
+_PRIMITIVE_SIZE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
+
+
+def _chunks(mode, count):
+    """(start, stop) ranges of a draw, cut at primitive boundaries.  Strips, fans, loops and
+    polygons share vertices across the whole draw and are drawn in one piece."""
+    size = _PRIMITIVE_SIZE.get(mode)
+    if size is None or count <= CHUNK:
+        return [(0, count)]
+    step = CHUNK // size * size
+    return [(a, min(a + step, count)) for a in range(0, count, step)]
 
 
 @entry
@@ -423,7 +462,11 @@ def glDrawElements(ctx, mode, count, type, indices):
         reject(C.GL_INVALID_ENUM)
     if count < 0:
         reject(C.GL_INVALID_VALUE)
-    _draw_indices(ctx, mode, _as_indices(indices, gltype, count), elements=True)
+    idx = _as_indices(indices, gltype, count)
+    if idx.size:
+        _check_range(ctx, int(idx.max()))          # before any chunk is drawn
+    for a, b in _chunks(mode, count):
+        _draw_indices(ctx, mode, idx[a:b].astype(np.int64), elements=True)
 
 
 def glDrawElementsub(mode, indices):

@@ -147,3 +147,43 @@ def test_a_short_array_draws_nothing_at_all():
     with pytest.raises(ValueError, match="index 99"):
         glDrawElements(GL_TRIANGLES, len(idx), GL_UNSIGNED_INT, idx)
     assert not ctx.framebuffer.color.any()
+
+
+CTRL_C = r"""
+import os, signal, threading
+import numpy as np
+import softgl
+from softgl.gl import *
+ctx = softgl.Context(64, 48)
+g = 400
+u, v = np.meshgrid(np.linspace(-1, 1, g, dtype=np.float32), np.linspace(-1, 1, g, dtype=np.float32))
+pos = np.stack([u, v, np.zeros_like(u)], -1).reshape(-1, 3)
+idx = np.random.default_rng(0).integers(0, g * g - g - 1, 9_000_000, dtype=np.uint32)
+idx = np.stack([idx, idx + 1, idx + g], 1).reshape(-1)
+glEnableClientState(GL_VERTEX_ARRAY)
+glVertexPointer(3, GL_FLOAT, 0, pos)
+glDrawElements(GL_TRIANGLES, 3000, GL_UNSIGNED_INT, idx[:3000])       # compile first
+threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    glDrawElements(GL_TRIANGLES, len(idx), GL_UNSIGNED_INT, idx)
+    print("not interrupted")
+except KeyboardInterrupt:
+    print("interrupted")
+glDisableClientState(GL_VERTEX_ARRAY)
+glClearColor(0, 0, 1, 1)
+glClear(GL_COLOR_BUFFER_BIT)
+glBegin(GL_TRIANGLES); glColor3f(1, 0, 0)
+glVertex2f(-1, -1); glVertex2f(3, -1); glVertex2f(-1, 3)
+glEnd()
+assert glGetError() == GL_NO_ERROR
+assert (ctx.image()[..., :3] == [255, 0, 0]).all(), "context unusable after Ctrl-C"
+print("usable")
+"""
+
+
+def test_ctrl_c_during_a_long_draw_leaves_the_context_usable():
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-c", CTRL_C], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["interrupted", "usable"], r.stdout

@@ -14,6 +14,17 @@ def _clear(gl, color=(0.1, 0.1, 0.15, 1.0)):
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
 
 
+def perspective(gl, glu, w, h, fovy, near, far):
+    """Full-window viewport, depth test on, gluPerspective, identity modelview."""
+    gl.glViewport(0, 0, w, h)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(fovy, w / h, near, far)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+
+
 def _ortho2d(gl, glu, w, h):
     gl.glViewport(0, 0, w, h)
     gl.glMatrixMode(gl.GL_PROJECTION)
@@ -38,13 +49,7 @@ def _cube(gl, s=1.0):
 
 @scene("perspective_cubes")
 def perspective_cubes(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(50, w / h, 0.5, 30)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 50, 0.5, 30)
     glu.gluLookAt(2.5, 2.0, 4.0, 0, 0, 0, 0, 1, 0)
     _clear(gl)
     for i, (x, z, a) in enumerate([(0, 0, 20), (-1.6, -1.5, 50), (1.5, -2.5, 75), (0.4, 1.6, 10)]):
@@ -109,13 +114,7 @@ def ortho_all_modes(gl, glu, w, h):
 
 @scene("push_pop_hierarchy")
 def push_pop_hierarchy(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(60, w / h, 1, 50)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 60, 1, 50)
     gl.glTranslatef(0, 0, -9)
     gl.glRotatef(25, 1, 0, 0)
     _clear(gl)
@@ -159,13 +158,7 @@ def push_pop_hierarchy(gl, glu, w, h):
 
 @scene("clip_large_geometry")
 def clip_large_geometry(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(70, w / h, 1.0, 8.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 70, 1.0, 8.0)
     _clear(gl)
     gl.glBegin(gl.GL_TRIANGLES)
     # a floor running from behind the eye far past the far plane (crosses near, far, w = 0)
@@ -268,13 +261,7 @@ def depth_funcs_and_mask(gl, glu, w, h):
 
 @scene("polygon_offset_coplanar")
 def polygon_offset_coplanar(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(45, w / h, 1, 20)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 45, 1, 20)
     glu.gluLookAt(0, 3, 5, 0, 0, 0, 0, 1, 0)
     _clear(gl)
 
@@ -449,13 +436,7 @@ def lines_widths(gl, glu, w, h):
 
 @scene("client_arrays")
 def client_arrays(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(50, w / h, 0.5, 20)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 50, 0.5, 20)
     glu.gluLookAt(0, 1.5, 4, 0, 0, 0, 0, 1, 0)
     _clear(gl)
     # a height-field grid: float32 positions, ubyte colours
@@ -558,13 +539,7 @@ def scissor_masks_viewports(gl, glu, w, h):
 
 @scene("smooth_sphere_perspective")
 def smooth_sphere_perspective(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(40, w / h, 1, 10)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 40, 1, 10)
     glu.gluLookAt(0, 0.5, 3.5, 0, 0, 0, 0, 1, 0)
     _clear(gl)
     slices, stacks = 24, 12

@@ -4,16 +4,11 @@ import math
 import numpy as np
 
 from . import scene
+from .core import perspective
 
 
 def _view(gl, glu, w, h, eye=(0, 1.5, 5), fovy=40):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(fovy, w / h, 0.5, 30)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, fovy, 0.5, 30)
     glu.gluLookAt(*eye, 0, 0, 0, 0, 1, 0)
     gl.glClearColor(0.05, 0.05, 0.08, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
@@ -59,13 +54,7 @@ def _material(gl, diffuse, specular=(0, 0, 0, 1), shininess=0, ambient=None, emi
 
 @scene("lit_lights_under_modelviews")
 def lit_lights_under_modelviews(gl, glu, w, h):
-    gl.glViewport(0, 0, w, h)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    glu.gluPerspective(40, w / h, 0.5, 30)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    perspective(gl, glu, w, h, 40, 0.5, 30)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_LIGHTING)
     for i in range(3):

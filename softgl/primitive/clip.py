@@ -1,7 +1,9 @@
 """Homogeneous clipping (2.14.8) of points, lines and triangles; every attribute follows.
 
-Outcodes are computed in NumPy for the whole draw; only triangles that straddle a plane go to the
-Numba clipping kernel.  Primitives with a non-finite coordinate are dropped.
+The vertex kernel computes the outcodes of a draw (``outcodes`` is the same in NumPy, for
+points, lines and the tests); only triangles that cross the near or far plane, w = 0 or the
+guard band go to the Numba clipping kernel, the rest being bounded by the rasterizer.
+Primitives with a non-finite coordinate are dropped.
 """
 import numpy as np
 

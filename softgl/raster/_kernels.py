@@ -1,12 +1,11 @@
-"""Numba rasterizers: triangles (fixed-point edge functions), lines and points.
+"""Numba rasterizers: triangles (lines are drawn as triangles) and points.
 
 Each kernel walks its primitives in order and hands every covered pixel to the fragment
-operations.  The setup (softgl.raster.setup) has already clamped every bounding box to the clip
-rectangle (framebuffer ∩ viewport ∩ scissor), so no kernel can address a pixel outside the
+operations.  Every pixel range is clamped to the clip rectangle (framebuffer ∩ viewport ∩
+scissor) and then to the buffers' own shape, so no kernel can address a pixel outside the
 buffers whatever the input was.
 """
 import numpy as np
-
 from numba import prange
 
 from .._jit import helper, kernel, kernel_parallel

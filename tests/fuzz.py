@@ -66,6 +66,15 @@ ops = st.one_of(
     st.builds(lambda s: _call("glPointSize", s), number),
     st.builds(lambda s: _call("glLineWidth", s), number),
     st.builds(lambda f, u: _call("glPolygonOffset", f, u), number, number),
+    st.builds(lambda m: _call("glClear", m), st.sampled_from([0x4000, 0x100, 0x400, 0x4500, 0x1, 0]),),
+    st.builds(lambda *v: _call("glReadPixels", *v), small_int, small_int, small_int, small_int,
+              st.sampled_from([gl.GL_RGBA, gl.GL_RGB, gl.GL_DEPTH_COMPONENT, gl.GL_STENCIL_INDEX, 0]),
+              st.sampled_from([gl.GL_UNSIGNED_BYTE, gl.GL_FLOAT, gl.GL_UNSIGNED_INT, 0])),
+    st.builds(lambda v: _call("glLightModeli", gl.GL_LIGHT_MODEL_TWO_SIDE, v), st.integers(-1, 2)),
+    st.builds(lambda v: _call("glLightModeli", gl.GL_LIGHT_MODEL_LOCAL_VIEWER, v), st.integers(0, 1)),
+    st.builds(lambda f, m: _call("glColorMaterial", f, m), enum,
+              st.sampled_from([gl.GL_AMBIENT_AND_DIFFUSE, gl.GL_DIFFUSE, gl.GL_EMISSION, 0])),
+    st.builds(lambda m: _call("glFrontFace", m), st.sampled_from([gl.GL_CW, gl.GL_CCW, 0])),
     st.builds(lambda m: _call("glCullFace", m), enum),
     st.builds(lambda p, v: _call("glLightfv", gl.GL_LIGHT0, p, v),
               st.sampled_from([gl.GL_POSITION, gl.GL_DIFFUSE, gl.GL_SPOT_DIRECTION, gl.GL_AMBIENT, 0]),
@@ -90,6 +99,15 @@ def clip_box(ctx):
 DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements"}
 
 
+def clear_box(ctx):
+    """The pixels glClear may touch now: the scissor box when the test is on, else all."""
+    s = ctx.state
+    if not s.enabled[gl.GL_SCISSOR_TEST]:
+        return 0, 0, W, H
+    x, y, w, h = s.scissor
+    return max(x, 0), max(y, 0), min(x + w, W), min(y + h, H)
+
+
 def run_sequence(seq):
     softgl.ERROR_CHECKING = True
     ctx = softgl.Context(W, H)
@@ -99,9 +117,9 @@ def run_sequence(seq):
     fb.stencil[...] = 77
     allowed = np.zeros((H, W), bool)
     for name, args in seq:
-        if name in DRAWS:
-            x0, y0, x1, y1 = clip_box(ctx)
-            allowed[y0:y1, x0:x1] = True
+        if name in DRAWS or name == "glClear":
+            x0, y0, x1, y1 = clip_box(ctx) if name in DRAWS else clear_box(ctx)
+            allowed[y0:max(y1, y0), x0:max(x1, x0)] = True
         before = copy.deepcopy(ctx.state)
         try:
             if name == "arrays":                    # client arrays of n vertices, k colours

@@ -29,8 +29,8 @@ class Batch:
         # glDrawElements: the primitives' vertices, as indices into these arrays (else 0..N-1)
         self.elements = elements
         self.pos_obj = pos_obj          # (N, 4) object space
-        self.color = color              # (N, 4) current / array colour
-        self.normal = normal            # (N, 3) object-space normals
+        self.color = color              # (N, 4) current / array colour, or (1, 4) for all
+        self.normal = normal            # (N, 3) object-space normals, or (1, 3) for all
         # glMaterial calls between glBegin and glEnd: ((front, back) at glBegin, changes)
         self.materials = materials
         self.pos_clip = None            # (N, 4) clip space
@@ -125,7 +125,8 @@ def _vertex_stage(st, batch, lit, want_eye):
 
 def _eye_space(st, batch):
     batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
-    batch.normal_eye = lighting.eye_normals(batch.normal, st.eye_from_object,
+    normal = np.broadcast_to(batch.normal, (len(batch.pos_obj), 3))
+    batch.normal_eye = lighting.eye_normals(normal, st.eye_from_object,
                                             st.enabled[C.GL_NORMALIZE],
                                             st.enabled[C.GL_RESCALE_NORMAL])
 
@@ -141,7 +142,7 @@ def _light(st, batch):
     for material, bit in faces:
         m = lighting.material_arrays(material, changes, n, bit)
         if st.enabled[C.GL_COLOR_MATERIAL]:
-            m = lighting.apply_color_material(m, batch.color, lm, bit)
+            m = lighting.apply_color_material(m, np.broadcast_to(batch.color, (n, 4)), lm, bit)
         mats.append(m)
     lights = lighting.PackedLights(lm, st.enabled)
     front, back = lighting.light_vertices(batch.pos_eye, batch.normal_eye, mats[0],
@@ -260,7 +261,8 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     st, fb = ctx.state, ctx.framebuffer
     lm = st.lighting
     color = np.clip(batch.color.astype(np.float32), 0, 1).astype(np.float64)
-    attrs = np.hstack([color, batch.pos_eye, batch.normal_eye])
+    attrs = np.hstack([np.broadcast_to(color, (len(batch.pos_eye), 4)), batch.pos_eye,
+                       batch.normal_eye])
     prims = _assemble_clip(st, batch, attrs)
     if prims is None:
         return

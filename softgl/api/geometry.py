@@ -366,11 +366,11 @@ def _gather(ctx, indices):
         color = np.ones((n, 4))
         color[:, :c.shape[1]] = c
     else:
-        color = np.broadcast_to(np.array(st.color, np.float64), (n, 4))
+        color = np.array([st.color], np.float64)          # one row: the same for every vertex
     if st.client_enabled[C.GL_NORMAL_ARRAY]:
         normal = _fetch(st.arrays[C.GL_NORMAL_ARRAY], indices, C.GL_NORMAL_ARRAY)
     else:
-        normal = np.broadcast_to(np.array(st.normal, np.float64), (n, 3))
+        normal = np.array([st.normal], np.float64)
     return pos4, color, normal
 
 

@@ -23,7 +23,8 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
                  lit, two_side, lights, nlights, material, model,
                  out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
                  out_normal, part, parts):
-    """pos (N, 4) object space; normal (N, 3); color (N, 4); mvp (4, 4) float32 clip_from_object;
+    """pos (N, 4) object space; normal (N, 3) and color (N, 4), or one row each for every
+    vertex; mvp (4, 4) float32 clip_from_object;
     mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
     GL_RESCALE_NORMAL factor (0 for none); normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
     float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), their snapped
@@ -33,9 +34,13 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
     the vertices of ``part`` of ``parts`` equal slices (one per thread)."""
     n = pos.shape[0]
     want_eye = out_eye.shape[0] == n
+    per_vertex_color = color.shape[0] == n
+    per_vertex_normal = normal.shape[0] == n
     f32 = np.float32
     rgba = np.empty(4)
     for i in range(part * n // parts, (part + 1) * n // parts):
+        ci = i if per_vertex_color else 0
+        ni = i if per_vertex_normal else 0
         # clip = MVP v in float32, summed left to right as Mesa's vertex program does
         x, y, z, w = f32(pos[i, 0]), f32(pos[i, 1]), f32(pos[i, 2]), f32(pos[i, 3])
         finite = True
@@ -79,14 +84,14 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
         out_fixed[i, 1] = snap(out_win[i, 1])
         if not lit and not want_eye:
             for c in range(4):
-                out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
+                out_front[i, c] = min(max(np.float64(f32(color[ci, c])), 0.0), 1.0)
             continue
         ex = mv[0, 0] * pos[i, 0] + mv[0, 1] * pos[i, 1] + mv[0, 2] * pos[i, 2] + mv[0, 3] * pos[i, 3]
         ey = mv[1, 0] * pos[i, 0] + mv[1, 1] * pos[i, 1] + mv[1, 2] * pos[i, 2] + mv[1, 3] * pos[i, 3]
         ez = mv[2, 0] * pos[i, 0] + mv[2, 1] * pos[i, 1] + mv[2, 2] * pos[i, 2] + mv[2, 3] * pos[i, 3]
-        nx = nmat[0, 0] * normal[i, 0] + nmat[0, 1] * normal[i, 1] + nmat[0, 2] * normal[i, 2]
-        ny = nmat[1, 0] * normal[i, 0] + nmat[1, 1] * normal[i, 1] + nmat[1, 2] * normal[i, 2]
-        nz = nmat[2, 0] * normal[i, 0] + nmat[2, 1] * normal[i, 1] + nmat[2, 2] * normal[i, 2]
+        nx = nmat[0, 0] * normal[ni, 0] + nmat[0, 1] * normal[ni, 1] + nmat[0, 2] * normal[ni, 2]
+        ny = nmat[1, 0] * normal[ni, 0] + nmat[1, 1] * normal[ni, 1] + nmat[1, 2] * normal[ni, 2]
+        nz = nmat[2, 0] * normal[ni, 0] + nmat[2, 1] * normal[ni, 1] + nmat[2, 2] * normal[ni, 2]
         if normalize:
             length = math.sqrt(nx * nx + ny * ny + nz * nz)
             if length > 0.0:
@@ -98,14 +103,14 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
             out_normal[i, 0], out_normal[i, 1], out_normal[i, 2] = nx, ny, nz
         if not lit:
             for c in range(4):
-                out_front[i, c] = min(max(np.float64(f32(color[i, c])), 0.0), 1.0)
+                out_front[i, c] = min(max(np.float64(f32(color[ci, c])), 0.0), 1.0)
             continue
-        shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3], False,
+        shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3], False,
               lights, nlights, material, model, rgba, False)
         for c in range(4):                       # colours are single precision in GL
             out_front[i, c] = np.float64(f32(rgba[c]))
         if two_side:
-            shade(ex, ey, ez, nx, ny, nz, color[i, 0], color[i, 1], color[i, 2], color[i, 3],
+            shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3],
                   True, lights, nlights, material, model, rgba, False)
             for c in range(4):
                 out_back[i, c] = np.float64(f32(rgba[c]))

@@ -70,12 +70,11 @@ def _draw(ctx, batch):
     fs, fsf = ops.pack(st)
     mode, el = batch.mode, batch.elements
     if mode in assembly.POINT_MODES or mode in assembly.LINE_MODES:
-        pos_clip = batch.pos_clip if el is None else batch.pos_clip[el]
-        colors = colors if el is None else colors[el]
+        sel = slice(None) if el is None else el
         if mode in assembly.POINT_MODES:
-            _points(ctx, pos_clip, colors, rect, fs, fsf)
+            _points(ctx, batch.win[sel], batch.codes[sel], colors[sel], rect, fs, fsf)
         else:
-            _lines(ctx, mode, pos_clip, colors, rect, fs, fsf)
+            _lines(ctx, mode, batch.pos_clip[sel], colors[sel], rect, fs, fsf)
     elif per_fragment:
         _triangles_per_fragment(ctx, batch, rect, fs, fsf)
     else:
@@ -151,12 +150,13 @@ def _light(st, batch):
     return single(front), single(back)
 
 
-def _points(ctx, pos_clip, colors, rect, fs, fsf):
+def _points(ctx, win, codes, colors, rect, fs, fsf):
+    """A point is drawn when its vertex is inside the view volume (its outcode is 0)."""
     st, fb = ctx.state, ctx.framebuffer
-    keep = clip.points(pos_clip)
+    keep = codes == 0
     if not keep.any():
         return
-    win = viewport.to_window(pos_clip[keep], st.viewport, st.depth_range)
+    win = win[keep]
     # Mesa rounds the size half down to an integer: 1.5 -> 1, 1.6 -> 2.
     size = float(min(max(np.ceil(st.point_size - 0.5), 1.0), setup.MAX_WIDTH))
     announce_compile(_kernels.raster_points)

@@ -6,7 +6,6 @@ calls between glBegin and glEnd (GL_INVALID_OPERATION) unless the call is allowe
 ``softgl.ERROR_CHECKING`` is true (PyOpenGL's default behaviour).
 """
 import functools
-import math
 import numbers
 import sys
 
@@ -85,7 +84,3 @@ def as_vector(v, n, what="vector", dtype=np.float64):
     if a.size < n:
         raise ValueError(f"{what} needs {n} values, got {a.size}")
     return a[:n]
-
-
-def finite(*values):
-    return all(math.isfinite(x) for x in values)

@@ -23,11 +23,6 @@ def outcodes(clip):
     return codes.astype(np.int64)
 
 
-def points(clip):
-    """Boolean mask of the points that survive: a point is kept when its vertex is inside."""
-    return outcodes(clip) == 0
-
-
 def triangles(clip, attrs, tris, codes=None):
     """Clip triangles (``codes``: the vertices' outcodes, if already known).  Returns (clip, attrs, tris, parent): new vertex arrays with all survivors
     indexed by ``tris``; ``parent`` gives, per output triangle, its row in the input ``tris``."""

@@ -32,21 +32,21 @@ def _frac(x):
     return x - np.floor(x)
 
 
-def lines(wa, wb, width, height, flip_y=True):
+def lines(wa, wb, width, height):
     """Aliased lines as llvmpipe draws them (lp_setup_line.c): each line becomes a parallelogram
     whose ends are moved by the diamond-exit rule, rasterized by the triangle rasterizer.
 
     wa, wb (L, 4): window x, y, z, 1/w of the endpoints.  Returns (L, 4, 2) snapped fixed-point
     corners (counter-clockwise in GL window space) and the (L,) x-major flags.
 
-    llvmpipe rasterizes an OSMesa buffer upside down (y = 0 at the top), and its endpoint
-    decisions depend on the direction of y, so they are made in that flipped space."""
+    llvmpipe rasterizes an OSMesa buffer upside down (y = 0 at the top, top-left fill rule),
+    and its endpoint decisions depend on the direction of y, so they are made in that flipped
+    space and the corners flipped back at the end."""
     f32 = np.float32
     v1 = wa[:, :2].astype(f32).copy()
     v2 = wb[:, :2].astype(f32).copy()
-    if flip_y:
-        v1[:, 1] = f32(height) - v1[:, 1]
-        v2[:, 1] = f32(height) - v2[:, 1]
+    v1[:, 1] = f32(height) - v1[:, 1]
+    v2[:, 1] = f32(height) - v2[:, 1]
     dx = v1[:, 0] - v2[:, 0]
     dy = v1[:, 1] - v2[:, 1]
     x1d = v1[:, 0] - np.floor(v1[:, 0]) - f32(0.5)
@@ -54,7 +54,6 @@ def lines(wa, wb, width, height, flip_y=True):
     x2d = v2[:, 0] - np.floor(v2[:, 0]) - f32(0.5)
     y2d = v2[:, 1] - np.floor(v2[:, 1]) - f32(0.5)
     fixed_width = int(np.floor(width + 0.5)) * SUBPIXEL
-    bottom_edge_rule = not flip_y
     xmajor = np.abs(dx) >= np.abs(dy)
     with np.errstate(divide="ignore", invalid="ignore"):
         dydx = np.where(xmajor, dy / dx, 0).astype(f32)
@@ -88,12 +87,8 @@ def lines(wa, wb, width, height, flip_y=True):
     draw_end = ~inside2 & np.where(xmajor, de_x, de_y)
 
     swap = np.where(xmajor, dx < 0, dy > 0)
-    if bottom_edge_rule:
-        wds_y = np.where(swap, m1d >= 0, m1d < 0)
-        wde_y = np.where(swap, m2d < 0, m2d >= 0)
-    else:
-        wds_y = np.where(swap, m1d > 0, m1d <= 0)
-        wde_y = np.where(swap, m2d <= 0, m2d > 0)
+    wds_y = np.where(swap, m1d > 0, m1d <= 0)      # llvmpipe with bottom_edge_rule off
+    wde_y = np.where(swap, m2d <= 0, m2d > 0)
     wds_x = np.where(swap, m1d <= 0, m1d > 0)
     wde_x = np.where(swap, m2d > 0, m2d <= 0)
     will_start = np.where(xmajor, wds_x, wds_y)
@@ -127,9 +122,8 @@ def lines(wa, wb, width, height, flip_y=True):
     q[:, 1, 0], q[:, 1, 1] = X2 - ex, Y2 - ey
     q[:, 2, 0], q[:, 2, 1] = X2 + ex, Y2 + ey
     q[:, 3, 0], q[:, 3, 1] = X1 + ex, Y1 + ey
-    if flip_y:
-        # back to GL window space: y' = H - y; with the -0.5 pixel offset, Y' = (H - 1) * 256 - Y
-        q[..., 1] = (height - 1) * SUBPIXEL - q[..., 1]
+    # back to GL window space: y' = H - y; with the -0.5 pixel offset, Y' = (H - 1) * 256 - Y
+    q[..., 1] = (height - 1) * SUBPIXEL - q[..., 1]
     return q, xmajor
 
 

@@ -38,7 +38,63 @@ def _parser():
                    help="Blinn's N.H (OpenGL's, the default) or Phong's R.V highlights")
     d.add_argument("--compare", action="store_true",
                    help="write one labelled sheet of the lecture's comparisons instead")
+    r = sub.add_parser("run", help="run a PyOpenGL/GLUT program headless (or in a Tk window)",
+                       description="Run an unmodified PyOpenGL program (OpenGL.GL, OpenGL.GLU,"
+                       " OpenGL.GLUT) on softgl, driving its GLUT main loop offscreen.")
+    r.add_argument("--frames", type=_positive, default=1, metavar="N",
+                   help="frames to render (default 1; at least one more than the keys)")
+    r.add_argument("--output", metavar="PATH",
+                   help="out.png (the last frame), or anim.gif / anim.mp4 (every frame)")
+    r.add_argument("--size", type=_size, metavar="WxH", help="override the window size")
+    r.add_argument("--keys", default="", metavar="KEYS",
+                   help='keys for the keyboard callback before frames 2, 3, ...: "a,b,ESC,LEFT"')
+    r.add_argument("--fps", type=float, default=30.0,
+                   help="frames per second of the virtual clock and of GIF/MP4 (default 30)")
+    r.add_argument("--window", action="store_true",
+                   help="show the frames live in a Tk window, with keyboard and mouse")
+    r.add_argument("program", metavar="PROGRAM.py", help="the program to run")
+    r.add_argument("args", nargs=argparse.REMAINDER, help="the program's own arguments")
     return p
+
+
+def _positive(text):
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {n}")
+    return n
+
+
+_OUTPUTS = (".png", ".gif", ".mp4")
+
+
+def run(args):
+    from softgl.glut.window import parse_keys
+    from softgl.run import run as run_program
+    if not os.path.isfile(args.program):
+        raise UsageError(f"no such program: {args.program}")
+    if args.output:
+        if os.path.splitext(args.output)[1].lower() not in _OUTPUTS:
+            raise UsageError(f"--output must end in .png, .gif or .mp4, got {args.output}")
+        _check_writable(args.output)
+    if not 0 < args.fps <= 1000:
+        raise UsageError(f"--fps must be between 0 and 1000, got {args.fps}")
+    try:
+        keys = parse_keys(args.keys)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    status, sink = run_program(args.program, args.args, frames=args.frames, output=args.output,
+                               size=args.size, keys=keys, fps=args.fps, window=args.window)
+    if args.output and status == 0 and sink.count:
+        h, w = sink.last.shape[:2]
+        print(f"wrote {args.output} ({w}x{h}, {sink.count} frame{'s' * (sink.count != 1)})",
+              file=sys.stderr)
+    elif args.output and sink.count == 0 and status == 0:
+        print(f"softgl: {args.program} created no window: nothing written", file=sys.stderr)
+        return 1
+    return status
 
 
 def _check_writable(path):
@@ -79,6 +135,8 @@ def main(argv=None):
         args = _parser().parse_args(argv)
         if args.command == "demo":
             demo(args)
+        elif args.command == "run":
+            return run(args)
         else:
             _parser().print_help()
             return 2

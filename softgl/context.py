@@ -41,6 +41,7 @@ class Context:
         self.width = int(width)
         self.height = int(height)
         self.state = State(self.width, self.height)
+        self.lists = {}                 # display lists: name -> recorded entries
         try:
             self.framebuffer = Framebuffer(self.width, self.height)
         except MemoryError:
@@ -48,6 +49,16 @@ class Context:
             raise MemoryError(f"cannot allocate a {width}x{height} context: its buffers need "
                               f"{need:.0f} MiB") from None
         self.make_current()
+
+    def resize(self, width, height):
+        """New buffers of ``width`` x ``height`` (contents undefined, as after a window resize);
+        all GL state is kept."""
+        for name, v in (("width", width), ("height", height)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or \
+                    not 1 <= v <= MAX_VIEWPORT_DIM:
+                raise ValueError(f"window size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}")
+        self.width, self.height = int(width), int(height)
+        self.framebuffer = Framebuffer(self.width, self.height)
 
     def make_current(self):
         """Make this context current in the calling thread."""

@@ -122,6 +122,21 @@ def _vertex_stage(st, batch, lit, want_eye):
     return front, (back if two_side else None)
 
 
+def clip_plane_distances(st, pos_obj):
+    """(N, P) signed distances of the vertices to the P enabled user clip planes (2.12):
+    p_eye . (eye_from_object @ pos_obj); None when no plane is enabled."""
+    planes = [p for i, p in enumerate(st.clip_planes) if st.enabled[C.GL_CLIP_PLANE0 + i]]
+    if not planes:
+        return None
+    pos_eye = np.asarray(pos_obj, np.float64) @ st.eye_from_object.T
+    return pos_eye @ np.array(planes, np.float64).T
+
+
+def inside_clip_planes(st, pos_obj):
+    d = clip_plane_distances(st, pos_obj)
+    return np.ones(len(pos_obj), bool) if d is None else (d >= 0).all(axis=1)
+
+
 def _eye_space(st, batch):
     batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
     normal = np.broadcast_to(batch.normal, (len(batch.pos_obj), 3))

@@ -31,13 +31,34 @@ def record_error(ctx, code, fn, args):
         st.pending_error = code
 
 
-def entry(fn=None, *, in_begin=False):
-    """Decorate ``fn(ctx, *args)`` as the gl entry point ``fn(*args)``."""
+# Commands executed immediately even while a display list is compiled (5.4), besides every
+# glGet*/glIs*; glDraw* record their vertices as batches themselves (softgl.api.lists).
+NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
+                "glDisableClientState", "glVertexPointer", "glColorPointer", "glNormalPointer",
+                "glPixelStorei", "glPixelStoref", "glPushClientAttrib", "glPopClientAttrib",
+                "glNewList", "glEndList", "glGenLists", "glDeleteLists", "glBegin",
+                "glDrawArrays", "glDrawElements", "glRenderMode", "glSelectBuffer",
+                "glFeedbackBuffer"}
+
+
+def entry(fn=None, *, in_begin=False, compiled=None):
+    """Decorate ``fn(ctx, *args)`` as the gl entry point ``fn(*args)``.
+
+    ``compiled``: between glNewList and glEndList the call is recorded into the display list
+    (and not executed); commands the spec executes immediately (queries, client state,
+    glReadPixels, the list commands themselves) say ``compiled=False``."""
     def wrap(f):
+        name = f.__name__
+        record = compiled if compiled is not None else not (
+            name in NOT_COMPILED or name.startswith(("glGet", "glIs")))
+
         @functools.wraps(f)
         def gl_call(*args, **kwargs):
             ctx = current()
-            if ctx.state.begin_mode is not None and not in_begin:
+            st = ctx.state
+            if st.compiling is not None and record and st.begin_mode is None:
+                return st.compiling.record_call(st, gl_call, args, kwargs)
+            if st.begin_mode is not None and not in_begin:
                 return record_error(ctx, C.GL_INVALID_OPERATION, gl_call, args)
             try:
                 return f(ctx, *args, **kwargs)

@@ -10,6 +10,7 @@ import numpy as np
 from .. import constants as C
 from .. import pipeline
 from ..context import current
+from . import lists
 from ._entry import as_enum, as_int, entry, reject
 from .lighting import track_color_material
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
@@ -199,6 +200,8 @@ def glBegin(ctx, mode):
     if mode not in pipeline.assembly.ALL_MODES:
         reject(C.GL_INVALID_ENUM)
     st = ctx.state
+    if st.compiling is not None:
+        st.compiling.begin(st)
     st.begin_mode = mode
     # flat float arrays: appending is cheap and glEnd hands their memory to NumPy as is
     st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
@@ -213,9 +216,17 @@ def glEnd(ctx):
     if st.begin_mode is None:
         reject(C.GL_INVALID_OPERATION)
     mode, pos, col, nrm = st.begin_mode, st.imm_pos, st.imm_col, st.imm_nrm
-    materials = (st.imm_material_start, st.imm_materials) if st.imm_materials else None
+    changes = st.imm_materials
+    materials = (st.imm_material_start, changes) if changes else None
     st.begin_mode = None
     st.imm_pos = st.imm_col = st.imm_nrm = st.imm_materials = None
+    if st.compiling is not None:
+        if pos:
+            batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
+                                   np.frombuffer(col, np.float64).reshape(-1, 4),
+                                   np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
+            lists.submit(ctx, batch, end_of_begin=True, material_changes=changes)
+        return
     track_color_material(st)                  # the material follows the last colour
     if not pos:
         return
@@ -393,7 +404,7 @@ def _draw_indices(ctx, mode, indices, elements=False):
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal = _gather(ctx, indices)
-    pipeline.draw(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
+    lists.submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
 
 
 def _check_mode(mode):
@@ -496,3 +507,52 @@ def glArrayElement(ctx, i):
         st.normal = tuple(_fetch(st.arrays[C.GL_NORMAL_ARRAY], idx, C.GL_NORMAL_ARRAY)[0].tolist())
     if st.client_enabled[C.GL_VERTEX_ARRAY] and st.arrays[C.GL_VERTEX_ARRAY].data is not None:
         _vertex(*_fetch(st.arrays[C.GL_VERTEX_ARRAY], idx, C.GL_VERTEX_ARRAY)[0].tolist())
+
+
+# --- glRect (2.10): a polygon in the z = 0 plane ---------------------------------------------
+
+def _rect(x1, y1, x2, y2):
+    glBegin(C.GL_POLYGON)
+    _vertex(x1, y1)
+    _vertex(x2, y1)
+    _vertex(x2, y2)
+    _vertex(x1, y2)
+    glEnd()
+
+
+def _make_rects():
+    out = {}
+    for t in ("f", "d", "i", "s"):
+        def rect(x1, y1, x2, y2):
+            _rect(_num(x1), _num(y1), _num(x2), _num(y2))
+
+        def rectv(v1, v2):
+            _rect(_num(v1[0]), _num(v1[1]), _num(v2[0]), _num(v2[1]))
+        out[f"glRect{t}"], out[f"glRect{t}v"] = rect, rectv
+    for name, f in out.items():
+        f.__name__ = f.__qualname__ = name
+    return out
+
+
+globals().update(_make_rects())
+
+
+# --- texture coordinates: accepted so that textured programs run; softgl has no textures yet ---
+
+def _make_texcoords():
+    out = {}
+    for n in (1, 2, 3, 4):
+        for t in ("f", "d", "i", "s"):
+            def tc(*args, _n=n):
+                if len(args) != _n:
+                    raise TypeError(f"glTexCoord{_n} takes {_n} arguments, got {len(args)}")
+
+            def tcv(v):
+                pass
+            out[f"glTexCoord{n}{t}"], out[f"glTexCoord{n}{t}v"] = tc, tcv
+    for name, f in out.items():
+        f.__name__ = f.__qualname__ = name
+    return out
+
+
+globals().update(_make_texcoords())

@@ -276,8 +276,8 @@ def glColorMaterial(ctx, face, mode):
 def track_color_material(st, color=None):
     """With GL_COLOR_MATERIAL on, the current colour is written into the tracked material
     properties (and stays there when it is turned off), as in GL and Mesa."""
-    if not st.enabled[C.GL_COLOR_MATERIAL]:
-        return
+    if not st.enabled[C.GL_COLOR_MATERIAL] or st.compiling is not None:
+        return                      # while compiling a list, its glColor calls are recorded
     lm = st.lighting
     color = tuple(st.color if color is None else color)
     for m in lm.materials(lm.color_material_face):

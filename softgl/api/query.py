@@ -6,7 +6,7 @@ import numpy as np
 from .. import constants as C
 from ..framebuffer import DEPTH_MAX
 from ..geometry.matrices import to_gl
-from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM
+from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM, PIXEL_STORE
 from ._entry import as_enum, as_int, entry, reject
 
 # Each query: name -> (function of the context returning a sequence, kind).
@@ -71,9 +71,44 @@ _QUERIES = {
     C.GL_COLOR_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_COLOR_ARRAY].stride,)),
     C.GL_NORMAL_ARRAY_TYPE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].type,)),
     C.GL_NORMAL_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].stride,)),
+    C.GL_POLYGON_MODE: _S(lambda c: c.state.polygon_mode),
+    C.GL_LINE_STIPPLE_REPEAT: _S(lambda c: (c.state.line_stipple[0],)),
+    C.GL_LINE_STIPPLE_PATTERN: _S(lambda c: (c.state.line_stipple[1],)),
+    C.GL_FOG_MODE: _S(lambda c: (c.state.fog_mode,)),
+    C.GL_FOG_DENSITY: _S(lambda c: (c.state.fog_density,), "f"),
+    C.GL_FOG_START: _S(lambda c: (c.state.fog_start,), "f"),
+    C.GL_FOG_END: _S(lambda c: (c.state.fog_end,), "f"),
+    C.GL_FOG_INDEX: _S(lambda c: (c.state.fog_index,), "f"),
+    C.GL_FOG_COLOR: _S(lambda c: c.state.fog_color, "n"),
+    C.GL_CURRENT_RASTER_POSITION: _S(lambda c: c.state.raster_pos, "f"),
+    C.GL_CURRENT_RASTER_POSITION_VALID: _S(lambda c: (c.state.raster_valid,), "b"),
+    C.GL_CURRENT_RASTER_COLOR: _S(lambda c: c.state.raster_color, "n"),
+    C.GL_CURRENT_RASTER_DISTANCE: _S(lambda c: (c.state.raster_distance,), "f"),
+    C.GL_ZOOM_X: _S(lambda c: (c.state.pixel_zoom[0],), "f"),
+    C.GL_ZOOM_Y: _S(lambda c: (c.state.pixel_zoom[1],), "f"),
+    C.GL_LIST_BASE: _S(lambda c: (c.state.list_base,)),
+    C.GL_LIST_INDEX: _S(lambda c: (c.state.compiling.name if c.state.compiling else 0,)),
+    C.GL_LIST_MODE: _S(lambda c: (c.state.compiling.mode if c.state.compiling else 0,)),
+    C.GL_MAX_LIST_NESTING: _S(lambda c: (64,)),
+    C.GL_ATTRIB_STACK_DEPTH: _S(lambda c: (len(c.state.attrib_stack),)),
+    C.GL_CLIENT_ATTRIB_STACK_DEPTH: _S(lambda c: (len(c.state.client_attrib_stack),)),
+    C.GL_MAX_ATTRIB_STACK_DEPTH: _S(lambda c: (16,)),
+    C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: _S(lambda c: (16,)),
+    C.GL_DRAW_BUFFER: _S(lambda c: (c.state.draw_buffer,)),
+    C.GL_READ_BUFFER: _S(lambda c: (c.state.read_buffer,)),
+    C.GL_EDGE_FLAG: _S(lambda c: (c.state.edge_flag,), "b"),
+    C.GL_DOUBLEBUFFER: _S(lambda c: (False,), "b"),
+
 }
 _MATRICES = {C.GL_MODELVIEW_MATRIX: C.GL_MODELVIEW, C.GL_PROJECTION_MATRIX: C.GL_PROJECTION,
              C.GL_TEXTURE_MATRIX: C.GL_TEXTURE}
+
+
+for _pname in PIXEL_STORE:
+    _QUERIES[_pname] = _S(lambda c, _p=_pname: (c.state.pixel_store[_p],))
+for _target in (C.GL_PERSPECTIVE_CORRECTION_HINT, C.GL_POINT_SMOOTH_HINT, C.GL_LINE_SMOOTH_HINT,
+                C.GL_POLYGON_SMOOTH_HINT, C.GL_FOG_HINT):
+    _QUERIES[_target] = _S(lambda c, _t=_target: (c.state.hints.get(_t, C.GL_DONT_CARE),))
 
 
 def register(name, getter, kind="i"):

@@ -3,7 +3,7 @@ import numpy as np
 
 from .. import constants as C
 from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM
-from ._entry import as_bool, as_enum, as_float, as_int, entry, reject
+from ._entry import as_bool, as_enum, as_float, as_int, as_vector, entry, reject
 
 COMPARE_FUNCS = (C.GL_NEVER, C.GL_LESS, C.GL_EQUAL, C.GL_LEQUAL, C.GL_GREATER, C.GL_NOTEQUAL,
                  C.GL_GEQUAL, C.GL_ALWAYS)
@@ -243,11 +243,168 @@ def glColorMask(ctx, red, green, blue, alpha):
     ctx.state.color_mask = tuple(as_bool(v) for v in (red, green, blue, alpha))
 
 
+_HINT_TARGETS = (C.GL_PERSPECTIVE_CORRECTION_HINT, C.GL_POINT_SMOOTH_HINT, C.GL_LINE_SMOOTH_HINT,
+                 C.GL_POLYGON_SMOOTH_HINT, C.GL_FOG_HINT, C.GL_GENERATE_MIPMAP_HINT,
+                 C.GL_TEXTURE_COMPRESSION_HINT)
+
+
 @entry
 def glHint(ctx, target, mode):
-    as_enum(target, "target")
-    if as_enum(mode, "mode") not in (C.GL_FASTEST, C.GL_NICEST, C.GL_DONT_CARE):
+    target, mode = as_enum(target, "target"), as_enum(mode, "mode")
+    if target not in _HINT_TARGETS or mode not in (C.GL_FASTEST, C.GL_NICEST, C.GL_DONT_CARE):
         reject(C.GL_INVALID_ENUM)
+    ctx.state.hints[target] = mode          # hints are kept (and pushed); they change nothing
+
+
+# --- polygon mode, stipples, edge flag --------------------------------------------------
+
+@entry
+def glPolygonMode(ctx, face, mode):
+    face, mode = as_enum(face, "face"), as_enum(mode, "mode")
+    if face not in FACES or mode not in (C.GL_POINT, C.GL_LINE, C.GL_FILL):
+        reject(C.GL_INVALID_ENUM)
+    front, back = ctx.state.polygon_mode
+    ctx.state.polygon_mode = (mode if face != C.GL_BACK else front,
+                              mode if face != C.GL_FRONT else back)
+
+
+@entry
+def glLineStipple(ctx, factor, pattern):
+    factor = min(max(as_int(factor, "factor"), 1), 256)     # clamped to [1, 256] (3.5.2)
+    ctx.state.line_stipple = (factor, as_int(pattern, "pattern") & 0xFFFF)
+
+
+@entry
+def glPolygonStipple(ctx, mask):
+    data = bytes(np.asarray(mask, np.uint8).reshape(-1)[:128]) if not isinstance(
+        mask, (bytes, bytearray)) else bytes(mask[:128])
+    if len(data) < 128:
+        raise ValueError(f"glPolygonStipple needs a 32x32 bit mask (128 bytes), got {len(data)}")
+    ctx.state.polygon_stipple = data
+
+
+@entry(in_begin=True)
+def glEdgeFlag(ctx, flag):
+    ctx.state.edge_flag = as_bool(flag)
+
+
+glEdgeFlagv = glEdgeFlag
+
+
+# --- user clip planes (2.12) ------------------------------------------------------------
+
+@entry
+def glClipPlane(ctx, plane, equation):
+    plane = as_enum(plane, "plane")
+    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + 6:
+        reject(C.GL_INVALID_ENUM)
+    p_obj = as_vector(equation, 4, "equation")
+    # stored in eye coordinates: (p1 p2 p3 p4) (M^-1), M the modelview when it is specified
+    from ..geometry.matrices import inverse
+    eye_from_object = ctx.state.eye_from_object
+    p_eye = np.asarray(p_obj, np.float64) @ inverse(eye_from_object)
+    planes = list(ctx.state.clip_planes)
+    planes[plane - C.GL_CLIP_PLANE0] = tuple(float(v) for v in p_eye)
+    ctx.state.clip_planes = planes
+
+
+@entry
+def glGetClipPlane(ctx, plane):
+    plane = as_enum(plane, "plane")
+    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + 6:
+        reject(C.GL_INVALID_ENUM)
+    return np.array(ctx.state.clip_planes[plane - C.GL_CLIP_PLANE0], np.float64)
+
+
+# --- fog (3.10) -------------------------------------------------------------------------
+
+_FOG_MODES = (C.GL_LINEAR, C.GL_EXP, C.GL_EXP2)
+
+
+def _fog(ctx, pname, values):
+    pname = as_enum(pname, "pname")
+    st = ctx.state
+    v = np.asarray(values, np.float64).reshape(-1)
+    if v.size == 0:
+        raise ValueError("glFog needs a value")
+    if pname == C.GL_FOG_MODE:
+        mode = int(v[0])
+        if mode not in _FOG_MODES:
+            reject(C.GL_INVALID_ENUM)
+        st.fog_mode = mode
+    elif pname == C.GL_FOG_DENSITY:
+        if v[0] < 0:
+            reject(C.GL_INVALID_VALUE)
+        st.fog_density = float(v[0])
+    elif pname == C.GL_FOG_START:
+        st.fog_start = float(v[0])
+    elif pname == C.GL_FOG_END:
+        st.fog_end = float(v[0])
+    elif pname == C.GL_FOG_INDEX:
+        st.fog_index = float(v[0])
+    elif pname == C.GL_FOG_COLOR:
+        if v.size < 4:
+            raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
+        st.fog_color = tuple(_clamp01(float(c)) for c in v[:4])
+    elif pname == C.GL_FOG_COORD_SRC:
+        if int(v[0]) not in (C.GL_FRAGMENT_DEPTH, C.GL_FOG_COORD):
+            reject(C.GL_INVALID_ENUM)
+    else:
+        reject(C.GL_INVALID_ENUM)
+
+
+def _fog_scalar(ctx, pname, param):
+    if as_enum(pname, "pname") == C.GL_FOG_COLOR:
+        reject(C.GL_INVALID_ENUM)                  # a vector parameter needs glFogfv
+    _fog(ctx, pname, [as_float(param, "param")])
+
+
+@entry
+def glFogf(ctx, pname, param):
+    _fog_scalar(ctx, pname, param)
+
+
+@entry
+def glFogi(ctx, pname, param):
+    _fog_scalar(ctx, pname, param)
+
+
+@entry
+def glFogfv(ctx, pname, params):
+    if as_enum(pname, "pname") == C.GL_FOG_COLOR:
+        _fog(ctx, pname, params)
+    else:
+        _fog(ctx, pname, np.asarray(params, np.float64).reshape(-1)[:1])
+
+
+@entry
+def glFogiv(ctx, pname, params):
+    pname = as_enum(pname, "pname")
+    v = np.asarray(params, np.float64).reshape(-1)
+    if pname == C.GL_FOG_COLOR:                     # integer colours map to [-1, 1] (2.7)
+        v = (2.0 * v[:4] + 1.0) / 4294967295.0
+    _fog(ctx, pname, v)
+
+
+# --- buffers ------------------------------------------------------------------------------
+
+_BUFFERS = (C.GL_NONE, C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK, C.GL_FRONT_LEFT,
+            C.GL_BACK_LEFT, C.GL_LEFT)
+
+
+@entry
+def glDrawBuffer(ctx, mode):
+    """softgl has one colour buffer: front and back name the same one."""
+    if as_enum(mode, "mode") not in _BUFFERS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.draw_buffer = mode
+
+
+@entry
+def glReadBuffer(ctx, mode):
+    if as_enum(mode, "mode") not in _BUFFERS[1:]:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.read_buffer = mode
 
 
 # --- errors, strings, synchronisation ------------------------------------------------

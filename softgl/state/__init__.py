@@ -28,6 +28,14 @@ CAPABILITIES = {
 CAPABILITIES.update({C.GL_LIGHT0 + i: False for i in range(MAX_LIGHTS)})
 CAPABILITIES.update({C.GL_CLIP_PLANE0 + i: False for i in range(6)})
 
+# glPixelStore parameters and their initial values
+PIXEL_STORE = {C.GL_PACK_ALIGNMENT: 4, C.GL_UNPACK_ALIGNMENT: 4, C.GL_PACK_ROW_LENGTH: 0,
+               C.GL_UNPACK_ROW_LENGTH: 0, C.GL_PACK_SKIP_ROWS: 0, C.GL_UNPACK_SKIP_ROWS: 0,
+               C.GL_PACK_SKIP_PIXELS: 0, C.GL_UNPACK_SKIP_PIXELS: 0,
+               C.GL_PACK_SWAP_BYTES: 0, C.GL_UNPACK_SWAP_BYTES: 0,
+               C.GL_PACK_LSB_FIRST: 0, C.GL_UNPACK_LSB_FIRST: 0}
+MAX_ATTRIB_STACK_DEPTH = 16
+
 CLIENT_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
                  C.GL_TEXTURE_COORD_ARRAY, C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
 
@@ -100,6 +108,39 @@ class State:
         self.cull_face = C.GL_BACK
         self.front_face = C.GL_CCW
         self.polygon_offset = (0.0, 0.0)                 # factor, units
+        self.polygon_mode = (C.GL_FILL, C.GL_FILL)       # front, back
+        self.polygon_stipple = b"\xff" * 128
+        self.line_stipple = (1, 0xFFFF)                  # repeat factor, pattern
+
+        # GL_TRANSFORM_BIT: user clip planes, in eye space (transformed when specified, 2.12)
+        self.clip_planes = [(0.0, 0.0, 0.0, 0.0)] * 6
+
+        # GL_FOG_BIT (3.10)
+        self.fog_mode = C.GL_EXP
+        self.fog_density = 1.0
+        self.fog_start, self.fog_end = 0.0, 1.0
+        self.fog_color = (0.0, 0.0, 0.0, 0.0)
+        self.fog_index = 0.0
+
+        # GL_HINT_BIT
+        self.hints = {}
+
+        # GL_CURRENT_BIT: the raster position (2.13), in window coordinates
+        self.raster_pos = (0.0, 0.0, 0.0, 1.0)
+        self.raster_valid = True
+        self.raster_color = (1.0, 1.0, 1.0, 1.0)
+        self.raster_distance = 0.0
+        self.edge_flag = True
+
+        # GL_PIXEL_MODE_BIT and the client pixel store (4.3, 3.6.1)
+        self.pixel_zoom = (1.0, 1.0)
+        self.draw_buffer = C.GL_BACK
+        self.read_buffer = C.GL_BACK
+        self.pixel_store = dict(PIXEL_STORE)
+
+        # glPushAttrib / glPushClientAttrib
+        self.attrib_stack = []
+        self.client_attrib_stack = []
 
         # GL_CURRENT_BIT
         self.color = (1.0, 1.0, 1.0, 1.0)
@@ -107,6 +148,11 @@ class State:
 
         from .lighting import Lighting
         self.lighting = Lighting()
+
+        # display lists (GL_LIST_BIT: the base); the list being compiled, and the call depth
+        self.list_base = 0
+        self.compiling = None
+        self.list_depth = 0
 
         # glBegin/glEnd
         self.begin_mode = None     # the mode between glBegin and glEnd, else None

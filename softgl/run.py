@@ -1,0 +1,182 @@
+"""``softgl run PROGRAM.py``: run an unmodified PyOpenGL + GLUT program on softgl.
+
+The program's ``OpenGL.GL``, ``OpenGL.GLU`` and ``OpenGL.GLUT`` imports are served by softgl
+(modules placed in sys.modules before it runs), and its glutMainLoop is driven offscreen by
+softgl.glut: the frames it renders are written as a PNG (the last), or a GIF / MP4 (all of them).
+"""
+import ctypes
+import os
+import runpy
+import sys
+import traceback
+import types
+
+import numpy as np
+
+_SOFTGL_DIR = os.path.dirname(os.path.abspath(__file__))
+
+# PyOpenGL's GL type names, for programs that build arrays or casts with them
+_GL_TYPES = {
+    "GLfloat": ctypes.c_float, "GLdouble": ctypes.c_double, "GLclampf": ctypes.c_float,
+    "GLclampd": ctypes.c_double, "GLint": ctypes.c_int, "GLuint": ctypes.c_uint,
+    "GLshort": ctypes.c_short, "GLushort": ctypes.c_ushort, "GLbyte": ctypes.c_byte,
+    "GLubyte": ctypes.c_ubyte, "GLsizei": ctypes.c_int, "GLenum": ctypes.c_uint,
+    "GLboolean": ctypes.c_ubyte, "GLbitfield": ctypes.c_uint, "GLvoid": None,
+}
+
+
+class NullFunctionError(RuntimeError):
+    """PyOpenGL's error for a GL function the implementation lacks."""
+
+
+def _module(name, sources, extra=None):
+    m = types.ModuleType(name)
+    names = set()
+    for src in sources:
+        public = getattr(src, "__all__", None) or [n for n in vars(src) if not n.startswith("_")]
+        for n in public:
+            setattr(m, n, getattr(src, n))
+            names.add(n)
+    for n, v in (extra or {}).items():
+        setattr(m, n, v)
+        names.add(n)
+    m.__all__ = sorted(names)
+    m.__softgl__ = True
+    return m
+
+
+def install_pyopengl():
+    """Put softgl's OpenGL, OpenGL.GL, OpenGL.GLU, OpenGL.GLUT and OpenGL.error in sys.modules
+    (replacing PyOpenGL's for this process)."""
+    import softgl
+    from softgl import gl, glu, glut
+    from softgl.errors import GLError
+    error = _module("OpenGL.error", [], {"GLError": GLError, "Error": GLError,
+                                         "NullFunctionError": NullFunctionError})
+    GL = _module("OpenGL.GL", [gl], _GL_TYPES)
+    GLU = _module("OpenGL.GLU", [glu])
+    GLUT = _module("OpenGL.GLUT", [glut])
+    pkg = _module("OpenGL", [], {"GL": GL, "GLU": GLU, "GLUT": GLUT, "error": error,
+                                 "ERROR_CHECKING": softgl.ERROR_CHECKING,
+                                 "ERROR_LOGGING": False, "ERROR_ON_COPY": False,
+                                 "CONTEXT_CHECKING": False, "FULL_LOGGING": False,
+                                 "__version__": "3.1.10 (softgl)"})
+    pkg.__path__ = []
+    for name, mod in (("OpenGL", pkg), ("OpenGL.GL", GL), ("OpenGL.GLU", GLU),
+                      ("OpenGL.GLUT", GLUT), ("OpenGL.error", error)):
+        sys.modules[name] = mod
+
+
+class FrameSink:
+    """Collects the frames of a run: keeps the last, streams all of them to a GIF or MP4."""
+
+    def __init__(self, output, frames, fps, progress=True):
+        self.output = output
+        self.kind = os.path.splitext(output)[1].lower() if output else None
+        self.expected = frames
+        self.fps = fps
+        self.progress = progress and self.kind in (".gif", ".mp4")
+        self.last = None
+        self.count = 0
+        self._writer = None
+
+    def __call__(self, index, image):
+        rgb = np.ascontiguousarray(image[..., :3])
+        self.last = rgb
+        self.count += 1
+        if self.kind in (".gif", ".mp4"):
+            self._write(rgb)
+        if self.progress:
+            n = max(self.expected, self.count)
+            done = int(30 * self.count / n)
+            print(f"\rsoftgl: frame {self.count}/{n} [{'#' * done}{'.' * (30 - done)}]",
+                  end="", file=sys.stderr, flush=True)
+
+    def _write(self, rgb):
+        if self._writer is None:
+            import imageio.v2 as imageio
+            if self.kind == ".gif":
+                self._writer = imageio.get_writer(self.output, mode="I",
+                                                  duration=1000.0 / self.fps, loop=0)
+            else:
+                self._writer = imageio.get_writer(self.output, fps=self.fps, codec="libx264",
+                                                  quality=8, macro_block_size=1,
+                                                  pixelformat="yuv420p")
+        if self.kind == ".mp4":                  # yuv420p needs even dimensions: pad
+            h, w = rgb.shape[:2]
+            if h % 2 or w % 2:
+                rgb = np.pad(rgb, ((0, h % 2), (0, w % 2), (0, 0)), mode="edge")
+        self._writer.append_data(rgb)
+
+    def discard(self):
+        """After a failed run: no output file (a half-written animation is removed)."""
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+            if os.path.exists(self.output):
+                os.remove(self.output)
+        if self.progress and self.count:
+            print(file=sys.stderr)
+
+    def close(self):
+        if self.progress and self.count:
+            print(file=sys.stderr)
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+        elif self.kind is not None and self.last is not None:
+            from PIL import Image
+            Image.fromarray(self.last).save(self.output)
+
+
+def _program_traceback(exc):
+    """The traceback of ``exc`` without softgl's and runpy's own frames."""
+    tb = traceback.extract_tb(exc.__traceback__)
+    keep = [f for f in tb if not os.path.abspath(f.filename).startswith(_SOFTGL_DIR)
+            and os.path.basename(f.filename) != "runpy.py"]
+    lines = ["Traceback (most recent call last):\n"] + traceback.format_list(keep or tb)
+    lines += traceback.format_exception_only(type(exc), exc)
+    return "".join(lines)
+
+
+def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, window=False,
+        progress=True):
+    """Run ``program`` (a path) as __main__ with ``args``; returns (exit status, FrameSink)."""
+    from softgl.glut import window as glut_window
+    cfg = glut_window.config
+    sink = FrameSink(output, max(frames, len(keys) + 1), fps, progress)
+    cfg.frames, cfg.keys, cfg.size, cfg.fps, cfg.on_frame = frames, list(keys), size, fps, sink
+    if window:
+        from softgl import viewer
+        cfg.driver = viewer.run_window
+    glut_window.state.reset()
+    install_pyopengl()
+    old_argv, old_path = sys.argv, list(sys.path)
+    sys.argv = [program, *args]
+    sys.path.insert(0, os.path.dirname(os.path.abspath(program)))
+    status = 0
+    try:
+        runpy.run_path(program, run_name="__main__")
+    except SystemExit as e:                     # sys.exit() in the program: a clean end
+        code = e.code
+        status = code if isinstance(code, int) else (0 if code is None else 1)
+        if not isinstance(code, (int, type(None))):
+            print(code, file=sys.stderr)
+    except glut_window.LeaveMainLoop:
+        pass
+    except KeyboardInterrupt:
+        raise
+    except BaseException as e:                  # noqa: B902 - the program's own error
+        sink.discard()
+        print(_program_traceback(e), end="", file=sys.stderr)
+        return 1, sink
+    finally:
+        sys.argv, sys.path[:] = old_argv, old_path
+        cfg.driver = None
+    if sink.count == 0:
+        # the program drew without glutMainLoop (or exited first): keep what its window shows
+        st = glut_window.state
+        if st.windows:
+            sink(0, st.windows[min(st.windows)].context.image())
+    sink.close()
+    return status, sink

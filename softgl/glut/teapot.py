@@ -89,7 +89,7 @@ def _copies(a, n, rotate):
 
 def tessellate(size, n):
     """Vertices and normals (float32 (32 n^2, 3)) of the teapot of ``size`` on n x n grids."""
-    cp_all = np.array(_CONTROL_POINTS.split(), f32).reshape(-1, 3)
+    cp_all = np.array(_CONTROL_POINTS.replace(",", " ").split(), f32).reshape(-1, 3)
     b0, b1 = _bernstein(n)
     half = f32(size) / f32(2)
     verts, norms = [], []

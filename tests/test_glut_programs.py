@@ -1,0 +1,47 @@
+"""GLUT programs run unchanged: each program of tests/programs, on softgl through ``softgl run``
+and on Mesa + freeglut (GLX under Xvfb), frame for frame, by the scene tests' criterion."""
+import os
+
+import pytest
+
+from tests import reference
+from tests.glut_programs import Xvfb, XvfbUnavailable, load, program, run_mesa, run_softgl
+
+
+@pytest.fixture(scope="session")
+def xdisplay():
+    try:
+        x = Xvfb()
+    except XvfbUnavailable as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"the GLUT differential tests need Xvfb in CI: {e}")
+        pytest.skip(str(e))
+    yield x.display
+    x.close()
+
+
+CASES = [
+    ("gears.py", "", 1),
+    ("gears.py", "z,LEFT,UP", 6),             # keys, special keys and the idle callback
+    ("shapes.py", "", 1),                     # the solids, teapot included
+    ("shapes.py", "w", 2),                    # the wire shapes
+    ("shapes.py", "SPACE,SPACE", 3),
+]
+
+
+@pytest.mark.parametrize("name,keys,frames", CASES,
+                         ids=[f"{n[:-3]}-{k or 'nokeys'}-{f}" for n, k, f in CASES])
+def test_program_matches_mesa_and_freeglut(name, keys, frames, xdisplay, tmp_path):
+    ours, theirs = str(tmp_path / "softgl.png"), str(tmp_path / "mesa.png")
+    r = run_softgl(program(name), ours, keys, frames)
+    assert r.returncode == 0, r.stderr
+    m = run_mesa(program(name), theirs, xdisplay, keys, frames)
+    assert m.returncode == 0, m.stderr
+    a, b = load(ours), load(theirs)
+    assert a.shape == b.shape
+    assert (b.reshape(-1, 3).std(axis=0) > 0).any(), "the reference frame is blank"
+    ok, frac, mean = reference.compare(b, a)
+    if not ok:
+        reference.save_diff(str(tmp_path / "diff"), b[::-1], a[::-1])
+    assert ok, f"{name} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean {mean:.3f}/255" \
+               f" (images in {tmp_path})"

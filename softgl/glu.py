@@ -1,4 +1,5 @@
-"""softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject (GLU 1.3)."""
+"""softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject and the quadrics
+(GLU 1.3)."""
 import math
 
 import numpy as np
@@ -10,8 +11,18 @@ from .geometry.matrices import from_gl, to_gl
 
 GLU_FALSE, GLU_TRUE = 0, 1
 
+from .geometry import quadrics as _q
+from .geometry.quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
+                                GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
+                                GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
+
 __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProject",
-           "GLU_FALSE", "GLU_TRUE"]
+           "gluNewQuadric", "gluDeleteQuadric", "gluQuadricNormals", "gluQuadricDrawStyle",
+           "gluQuadricOrientation", "gluQuadricTexture", "gluQuadricCallback", "gluSphere",
+           "gluCylinder", "gluDisk", "gluPartialDisk", "gluErrorString",
+           "GLU_FALSE", "GLU_TRUE", "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE",
+           "GLU_FILL", "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_ERROR",
+           "GLU_INVALID_ENUM", "GLU_INVALID_VALUE"]
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
@@ -74,3 +85,81 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     if p[3] == 0:
         return None
     return tuple((p[:3] / p[3]).tolist())
+
+
+# --- quadrics (softgl.geometry.quadrics tessellates them as SGI's GLU does) ------------------
+
+def _quadric(q, what):
+    if not isinstance(q, _q.Quadric):
+        raise TypeError(f"{what} needs a quadric from gluNewQuadric(), got {type(q).__name__}")
+    return q
+
+
+def gluNewQuadric():
+    return _q.Quadric()
+
+
+def gluDeleteQuadric(quad):
+    _quadric(quad, "gluDeleteQuadric")
+
+
+def _set(quad, what, attr, value, allowed):
+    q = _quadric(quad, what)
+    if value not in allowed:
+        q.error(GLU_INVALID_ENUM)                 # GLU reports through the error callback
+        return
+    setattr(q, attr, value)
+
+
+def gluQuadricNormals(quad, normal):
+    _set(quad, "gluQuadricNormals", "normals", normal, (GLU_SMOOTH, GLU_FLAT, GLU_NONE))
+
+
+def gluQuadricDrawStyle(quad, draw):
+    _set(quad, "gluQuadricDrawStyle", "draw_style", draw,
+         (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE))
+
+
+def gluQuadricOrientation(quad, orientation):
+    _set(quad, "gluQuadricOrientation", "orientation", orientation, (GLU_OUTSIDE, GLU_INSIDE))
+
+
+def gluQuadricTexture(quad, texture):
+    _quadric(quad, "gluQuadricTexture").texture = bool(texture)
+
+
+def gluQuadricCallback(quad, which, func):
+    q = _quadric(quad, "gluQuadricCallback")
+    if which != GLU_ERROR:
+        q.error(GLU_INVALID_ENUM)
+        return
+    q.error_callback = func
+
+
+def gluSphere(quad, radius, slices, stacks):
+    _q.sphere(_quadric(quad, "gluSphere"), as_float(radius), slices, stacks)
+
+
+def gluCylinder(quad, base, top, height, slices, stacks):
+    _q.cylinder(_quadric(quad, "gluCylinder"), as_float(base), as_float(top), as_float(height),
+                slices, stacks)
+
+
+def gluDisk(quad, inner, outer, slices, loops):
+    _q.partial_disk(_quadric(quad, "gluDisk"), as_float(inner), as_float(outer), slices, loops,
+                    0.0, 360.0)
+
+
+def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
+    _q.partial_disk(_quadric(quad, "gluPartialDisk"), as_float(inner), as_float(outer), slices,
+                    loops, as_float(start), as_float(sweep))
+
+
+_GLU_ERRORS = {GLU_INVALID_ENUM: b"invalid enumerant", GLU_INVALID_VALUE: b"invalid value"}
+
+
+def gluErrorString(code):
+    return _GLU_ERRORS.get(code, {0: b"no error", 0x500: b"invalid enumerant",
+                                  0x501: b"invalid value", 0x502: b"invalid operation",
+                                  0x503: b"stack overflow", 0x504: b"stack underflow",
+                                  0x505: b"out of memory"}.get(code, b""))

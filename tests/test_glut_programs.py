@@ -26,6 +26,12 @@ CASES = [
     ("shapes.py", "", 1),                     # the solids, teapot included
     ("shapes.py", "w", 2),                    # the wire shapes
     ("shapes.py", "SPACE,SPACE", 3),
+    ("quadrics.py", "", 1),                   # GLU quadrics: fill, smooth normals
+    ("quadrics.py", "n", 2),                  # flat normals
+    ("quadrics.py", "s", 2),                  # GLU_LINE
+    ("quadrics.py", "s,s", 3),                # GLU_SILHOUETTE
+    ("quadrics.py", "s,s,s", 4),              # GLU_POINT
+    ("quadrics.py", "s,n", 3),                # lines with flat normals
 ]
 
 

@@ -556,3 +556,34 @@ def _make_texcoords():
 
 
 globals().update(_make_texcoords())
+
+
+def draw_group(mode, pos, normals=None):
+    """What glBegin(mode), a glNormal before some vertices and a glVertex3 for each, glEnd()
+    do, from arrays (for GLU and GLUT, which build their shapes in NumPy): pos (N, 3); normals
+    (N, 3) with NaN rows where no glNormal precedes the vertex (it keeps the previous normal),
+    or None (all take the current normal)."""
+    ctx = current()
+    glBegin(mode)
+    st = ctx.state
+    if st.begin_mode is None:                   # glBegin refused (and reported) the call
+        return
+    n = len(pos)
+    pos4 = np.ones((n, 4))
+    pos4[:, :3] = pos
+    if normals is None:
+        nrm = np.broadcast_to(np.asarray(st.normal, np.float64), (n, 3))
+    else:
+        nrm = np.array(normals, np.float64)
+        given = ~np.isnan(nrm[:, 0])
+        # forward fill: each vertex takes the last normal given before it (or the current one)
+        last = np.maximum.accumulate(np.where(given, np.arange(n), -1))
+        nrm = np.where((last >= 0)[:, None], nrm[np.maximum(last, 0)],
+                       np.asarray(st.normal, np.float64))
+        if given.any():
+            st.normal = tuple(float(v) for v in nrm[-1])
+    st.imm_pos.frombytes(np.ascontiguousarray(pos4).tobytes())
+    st.imm_col.frombytes(np.ascontiguousarray(
+        np.broadcast_to(np.asarray(st.color, np.float64), (n, 4))).tobytes())
+    st.imm_nrm.frombytes(np.ascontiguousarray(nrm).tobytes())
+    glEnd()

@@ -39,6 +39,9 @@ class Batch:
         self.codes = None               # (N,) outcodes
         self.pos_eye = None             # (N, 3 or 4) eye space, for lighting
         self.normal_eye = None          # (N, 3)
+        self.user = None                # (N, P) signed distances to the enabled clip planes
+        self.fog = None                 # (N,) fog coordinates, when fog is on
+        self.tris_override = None       # (tris, provoking) instead of assembling the mode
 
 
 def draw(ctx, batch):
@@ -58,7 +61,7 @@ def _draw(ctx, batch):
     # --- vertex stage -------------------------------------------------------------------
     lit = st.enabled[C.GL_LIGHTING]
     per_fragment = lit and st.shade_model == C.GL_PHONG_WIN and \
-        batch.mode in assembly.TRIANGLE_MODES
+        batch.mode in assembly.TRIANGLE_MODES and st.polygon_mode == (C.GL_FILL, C.GL_FILL)
     # glMaterial between glBegin and glEnd gives per-vertex materials: the NumPy lighting
     # (softgl.vertex.lighting) handles those; everything else runs in the vertex kernel.
     per_vertex_materials = lit and not per_fragment and bool(batch.materials)
@@ -68,17 +71,39 @@ def _draw(ctx, batch):
         colors, back = _light(st, batch)
 
     fs, fsf = ops.pack(st)
+    # User clip planes: each vertex's signed distances, and outcode bits for those outside.
+    batch.user = clip_plane_distances(st, batch.pos_obj)
+    if batch.user is not None:
+        batch.codes = batch.codes | clip.user_codes(batch.user)
+    # Fog: the fog coordinate of each vertex, |z| in eye space (Mesa's default, eye plane
+    # absolute), interpolated per fragment as one more varying.
+    batch.fog = np.abs(batch.pos_obj @ st.eye_from_object[2]) if fs[ops.K.FS_FOG] else None
     mode, el = batch.mode, batch.elements
     if mode in assembly.POINT_MODES or mode in assembly.LINE_MODES:
         sel = slice(None) if el is None else el
         if mode in assembly.POINT_MODES:
-            _points(ctx, batch.win[sel], batch.codes[sel], colors[sel], rect, fs, fsf)
+            _points(ctx, batch.win[sel], batch.codes[sel], colors[sel], rect, fs, fsf,
+                    None if batch.fog is None else batch.fog[sel])
         else:
-            _lines(ctx, mode, batch.pos_clip[sel], colors[sel], rect, fs, fsf)
+            segs, provoking = assembly.lines(mode, len(batch.pos_clip[sel]))
+            resets = np.ones(len(segs), bool) if mode == C.GL_LINES else \
+                np.arange(len(segs)) == 0
+            _segments(ctx, batch.pos_clip[sel], _with_fog(colors, batch.fog)[sel],
+                      None if batch.user is None else batch.user[sel], segs, provoking, resets,
+                      rect, fs, fsf)
+    elif st.polygon_mode != (C.GL_FILL, C.GL_FILL):
+        _unfilled(ctx, batch, colors, back, rect, fs, fsf)
     elif per_fragment:
         _triangles_per_fragment(ctx, batch, rect, fs, fsf)
     else:
         _triangles(ctx, batch, colors, back, rect, fs, fsf)
+
+
+def _with_fog(colors, fog):
+    """Colours (N, 4) with the fog coordinate appended as a fifth varying when fog is on."""
+    if fog is None:
+        return colors
+    return np.hstack([np.broadcast_to(colors, (len(fog), colors.shape[1])), fog[:, None]])
 
 
 def _vertex_stage(st, batch, lit, want_eye):
@@ -99,7 +124,7 @@ def _vertex_stage(st, batch, lit, want_eye):
     if lit:
         lights, count, material, model = shading.pack(lm, lighting.PackedLights(lm, st.enabled),
                                                       (lm.front, lm.back))
-        model[7], model[8] = shading.color_material_bits(lm, st.enabled[C.GL_COLOR_MATERIAL])
+        model[7], model[8] = shading.color_material_bits(lm, _varying_color_material(st, batch))
     else:
         lights, count, material, model = _NO_LIGHTS
     clip_out = np.empty((n, 4))
@@ -137,6 +162,14 @@ def inside_clip_planes(st, pos_obj):
     return np.ones(len(pos_obj), bool) if d is None else (d >= 0).all(axis=1)
 
 
+def _varying_color_material(st, batch):
+    """Colour material per vertex only when the draw's colours vary (a colour array, or glColor
+    between glBegin and glEnd): a constant colour was already written into the material when it
+    became current, and the material may have changed since (glMaterial, glPopAttrib), as in
+    Mesa, whose fixed-function program reads the material then."""
+    return st.enabled[C.GL_COLOR_MATERIAL] and len(batch.color) > 1
+
+
 def _eye_space(st, batch):
     batch.pos_eye = transform.to_eye(st.eye_from_object, batch.pos_obj)
     normal = np.broadcast_to(batch.normal, (len(batch.pos_obj), 3))
@@ -155,7 +188,7 @@ def _light(st, batch):
     mats = []
     for material, bit in faces:
         m = lighting.material_arrays(material, changes, n, bit)
-        if st.enabled[C.GL_COLOR_MATERIAL]:
+        if _varying_color_material(st, batch):
             m = lighting.apply_color_material(m, np.broadcast_to(batch.color, (n, 4)), lm, bit)
         mats.append(m)
     lights = lighting.PackedLights(lm, st.enabled)
@@ -165,36 +198,111 @@ def _light(st, batch):
     return single(front), single(back)
 
 
-def _points(ctx, win, codes, colors, rect, fs, fsf):
-    """A point is drawn when its vertex is inside the view volume (its outcode is 0)."""
+def _points(ctx, win, codes, colors, rect, fs, fsf, fog=None):
+    """A point is drawn when its vertex is inside the view volume and the user clip planes (its
+    outcode is 0); fog applies per point, from its vertex's fog coordinate."""
     st, fb = ctx.state, ctx.framebuffer
     keep = codes == 0
     if not keep.any():
         return
     win = win[keep]
+    colors = np.broadcast_to(colors, (len(codes), colors.shape[1]))[keep]
+    if fog is not None:
+        colors = ops.fog_colors(fs, fsf, colors[:, :4], fog[keep])
     # Mesa rounds the size half down to an integer: 1.5 -> 1, 1.6 -> 2.
     size = float(min(max(np.ceil(st.point_size - 0.5), 1.0), setup.MAX_WIDTH))
     announce_compile(_kernels.raster_points)
     _kernels.raster_points(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(win[:, :3]),
-                           np.ascontiguousarray(colors[keep]), size, rect, fs, fsf)
+                           np.ascontiguousarray(colors[:, :4], np.float64), size, rect, fs, fsf)
 
 
-def _lines(ctx, mode, pos_clip, colors, rect, fs, fsf):
+def _segments(ctx, pos_clip, attrs, user, segs, provoking, resets, rect, fs, fsf):
+    """Draw line segments ``segs`` (S, 2) between vertices of pos_clip (M, 4) carrying attrs
+    (M, K: colour, then the fog coordinate when fog is on): clipped (with the user planes'
+    distances ``user``), stippled (the counter restarts where ``resets``), then each drawn as
+    llvmpipe's parallelogram by the triangle kernel."""
     st, fb = ctx.state, ctx.framebuffer
-    segs, provoking = assembly.lines(mode, len(pos_clip))
     if len(segs) == 0:
         return
-    a, b, ca, cb, kept = clip.lines(pos_clip, colors, segs)
+    attrs = np.broadcast_to(attrs, (len(pos_clip), attrs.shape[1]))
+    a, b, ca, cb, kept = clip.lines(pos_clip, attrs, segs, user)
     if len(kept) == 0:
         return
     if st.shade_model == C.GL_FLAT:                    # the provoking vertex colours the line
-        ca = cb = colors[provoking[kept]]
+        ca, cb = ca.copy(), cb.copy()
+        ca[:, :4] = cb[:, :4] = attrs[provoking[kept], :4]
     wa = viewport.to_window(a, st.viewport, st.depth_range)
     wb = viewport.to_window(b, st.viewport, st.depth_range)
+    if st.enabled[C.GL_LINE_STIPPLE]:
+        wa, wb, ca, cb = setup.stipple(wa, wb, ca, cb, resets[kept], *st.line_stipple)
+        if len(wa) == 0:
+            return
     width = float(min(max(np.ceil(st.line_width - 0.5), 1.0), setup.MAX_WIDTH))
     win, fixed, vary, tris = setup.line_setup(wa, wb, ca, cb, width, fb.height)
+    vary = np.ascontiguousarray(vary)
     _draw_triangles(ctx, (win, fixed, vary, tris, tris[:, 0].copy()), vary, vary, rect, fs, fsf,
                     _kernels.COLOR, False, False, polygon=False)
+
+
+def _unfilled(ctx, batch, colors, back, rect, fs, fsf):
+    """glPolygonMode GL_LINE / GL_POINT (3.6.4): each polygon's facing (from its window-space
+    area), culling, then its outline as line segments or its vertices as points, in the mode
+    of its face; two-sided lighting picks the colours by facing, flat shading the provoking
+    vertex's."""
+    st = ctx.state
+    polys, provoking = assembly.polygons(batch.mode, len(batch.pos_clip) if batch.elements is None
+                                         else len(batch.elements))
+    if len(polys) == 0:
+        return
+    if batch.elements is not None:
+        polys, provoking = batch.elements[polys], batch.elements[provoking]
+    xy = batch.win[:, :2]
+    x, y = xy[polys, 0], xy[polys, 1]                              # (P, k)
+    area = (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
+    front = (area > 0) == (st.front_face == C.GL_CCW)
+    keep = np.ones(len(polys), bool)
+    if st.enabled[C.GL_CULL_FACE]:
+        cull = st.cull_face
+        keep = ~((cull == C.GL_FRONT_AND_BACK) | ((cull == C.GL_FRONT) & front) |
+                 ((cull == C.GL_BACK) & ~front))
+    n = len(batch.pos_clip)
+    colors = np.broadcast_to(colors, (n, 4))
+    back = colors if back is None else back
+    attrs_front, attrs_back = _with_fog(colors, batch.fog), _with_fog(back, batch.fog)
+    k = polys.shape[1]
+    for face, face_mode in ((True, st.polygon_mode[0]), (False, st.polygon_mode[1])):
+        sel = keep & (front == face)
+        if not sel.any():
+            continue
+        if face_mode == C.GL_FILL:                 # this face filled, the other one not
+            p = polys[sel]
+            i = np.arange(1, k - 1)
+            tris = np.stack([p[:, np.zeros_like(i)], p[:, i], p[:, i + 1]], axis=2).reshape(-1, 3)
+            batch.tris_override = (tris, np.repeat(provoking[sel], k - 2))
+            _triangles(ctx, batch, colors, None if back is colors else back, rect, fs, fsf)
+            batch.tris_override = None
+            continue
+        attrs = attrs_front if face else attrs_back
+        vidx = polys[sel]                                           # (P', k)
+        if face_mode == C.GL_POINT:
+            v = vidx.reshape(-1)
+            _points(ctx, batch.win[v], batch.codes[v], attrs[v, :4], rect, fs, fsf,
+                    None if batch.fog is None else batch.fog[v])
+            continue
+        ends = np.stack([vidx, np.roll(vidx, -1, axis=1)], axis=2).reshape(-1, 2)   # (P'k, 2)
+        v = ends.reshape(-1)
+        pos = batch.pos_clip[v]
+        edge_attrs = attrs[v]
+        segs = np.arange(len(v)).reshape(-1, 2)
+        flat_src = np.repeat(provoking[sel], k)                     # each edge: its polygon's
+        edge_attrs = edge_attrs.copy()
+        if st.shade_model == C.GL_FLAT:
+            edge_attrs[:, :4] = np.repeat(attrs[flat_src, :4], 2, axis=0)
+        resets = (np.arange(len(segs)) % k) == 0
+        user = None if batch.user is None else batch.user[v]
+        prov = segs[:, 1]
+        _segments(ctx, pos, edge_attrs, user, segs, prov, resets, rect, fs, fsf)
+
 
 
 def _assemble_clip(st, batch, attrs):
@@ -204,7 +312,9 @@ def _assemble_clip(st, batch, attrs):
     primitive order, clipped pieces taking their triangle's place; or None when nothing is left."""
     pos_clip, codes, elements, mode = batch.pos_clip, batch.codes, batch.elements, batch.mode
     n = len(pos_clip) if elements is None else len(elements)
-    if mode == C.GL_TRIANGLES and elements is not None:      # the common indexed case
+    if batch.tris_override is not None:
+        tris, provoking = batch.tris_override
+    elif mode == C.GL_TRIANGLES and elements is not None:      # the common indexed case
         tris = elements[:n // 3 * 3].reshape(-1, 3)
         provoking = tris[:, 2]
     else:
@@ -216,7 +326,12 @@ def _assemble_clip(st, batch, attrs):
     win, fixed = batch.win, batch.fixed
     if not (codes & clip.NEEDS_CLIPPING).any():      # nothing crosses near, far or the guard band
         return win, fixed, attrs, np.ascontiguousarray(tris), np.ascontiguousarray(provoking)
-    pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes)
+    nuser = 0 if batch.user is None else batch.user.shape[1]
+    if nuser:                                        # the clip distances ride along as attributes
+        attrs = np.hstack([np.broadcast_to(attrs, (len(pos_clip), attrs.shape[1])), batch.user])
+    pos, attrs, tris, parent = clip.triangles(pos_clip, attrs, tris, codes, nuser)
+    if nuser:
+        attrs = attrs[:, :attrs.shape[1] - nuser]
     if len(tris) == 0:
         return None
     if len(pos) != len(pos_clip):                     # some were clipped: restore the order
@@ -258,12 +373,13 @@ def _triangles(ctx, batch, colors, back, rect, fs, fsf):
     # Two-sided lighting carries both colours through clipping; the kernel picks one per
     # triangle from its facing.
     both = colors if back is None else np.hstack([colors, back])
-    prims = _assemble_clip(st, batch, both)
+    prims = _assemble_clip(st, batch, _with_fog(both, batch.fog))
     if prims is None:
         return
     attrs = prims[2]
-    vary = np.ascontiguousarray(attrs[:, :4])
-    vary_back = np.ascontiguousarray(attrs[:, 4:8]) if back is not None else vary
+    fog = attrs[:, -1:] if batch.fog is not None else attrs[:, :0]
+    vary = np.ascontiguousarray(np.hstack([attrs[:, :4], fog]))
+    vary_back = np.ascontiguousarray(np.hstack([attrs[:, 4:8], fog])) if back is not None else vary
     _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, _kernels.COLOR,
                     st.shade_model == C.GL_FLAT, back is not None)
 
@@ -284,12 +400,15 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     vary = np.ascontiguousarray(prims[2])
     start = batch.materials[0] if batch.materials else (lm.front, lm.back)
     lights, n, material, model = shading.pack(lm, lighting.PackedLights(lm, st.enabled), start)
-    model[7], model[8] = shading.color_material_bits(lm, st.enabled[C.GL_COLOR_MATERIAL])
+    model[7], model[8] = shading.color_material_bits(lm, _varying_color_material(st, batch))
     state = (lights, n, material, model)
     en = st.enabled
+    if fs[ops.K.FS_FOG]:
+        fs = fs.copy()
+        fs[ops.K.FS_FOG_COLUMN] = 6                   # the fog coordinate is |z| of the eye position
     two_pass = en[C.GL_DEPTH_TEST] and st.depth_mask and \
         st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
-            en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST])
+            en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST] or en[C.GL_FOG])
     if not two_pass:
         _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.PHONG, False,
                         lm.two_side, shading_state=state)

@@ -32,6 +32,13 @@ CASES = [
     ("quadrics.py", "s,s", 3),                # GLU_SILHOUETTE
     ("quadrics.py", "s,s,s", 4),              # GLU_POINT
     ("quadrics.py", "s,n", 3),                # lines with flat normals
+    ("features.py", "", 1),                   # linear fog
+    ("features.py", "n", 2),                  # exp and exp2 fog
+    ("features.py", "n,n", 3),                # user clip planes on triangles, lines, points
+    ("features.py", "n,n,n", 4),              # glPolygonMode, culling, flat shading
+    ("features.py", "n,n,n,n", 5),            # line stipple on strips, loops and lines
+    ("features.py", "n,n,n,n,n", 6),          # raster position, glBitmap, glDrawPixels, zoom
+    ("features.py", "n,n,n,n,n,n", 7),        # nested lists, glCallLists, glPushAttrib
 ]
 
 

@@ -14,6 +14,7 @@ def lit(setup, pos=(0, 0, 0), normal=(0, 0, 1), color=(1, 1, 1, 1), two_side_bac
     ctx = softgl.Context(4, 4)
     glEnable(GL_LIGHTING)
     setup()
+    glColor4f(*color)              # the vertex's colour is the current one (colour material)
     batch = pipeline.Batch(GL_POINTS, np.array([[*pos, 1.0]]), np.array([color], float),
                            np.array([normal], float))
     front, back = pipeline._light(ctx.state, batch)

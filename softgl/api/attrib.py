@@ -83,7 +83,15 @@ def glPopAttrib(ctx):
     st = ctx.state
     if not st.attrib_stack:
         reject(C.GL_STACK_UNDERFLOW)
-    _restore(st, st.attrib_stack.pop())
+    color_before = st.color
+    saved = st.attrib_stack.pop()
+    _restore(st, saved)
+    if "lighting" in saved[0] and st.enabled[C.GL_COLOR_MATERIAL]:
+        # As Mesa: with colour material on, the restored material takes the colour that was
+        # current *before* the pop (Mesa re-applies colour material before it restores the
+        # current colour).
+        from .lighting import track_color_material
+        track_color_material(st, color_before)
 
 
 @entry

@@ -206,6 +206,7 @@ def glBegin(ctx, mode):
     # flat float arrays: appending is cheap and glEnd hands their memory to NumPy as is
     st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
     st.imm_materials = []                     # glMaterial calls until glEnd
+    st.imm_color_start = st.color
     lm = st.lighting
     st.imm_material_start = (lm.front.copy(), lm.back.copy())
 
@@ -230,8 +231,12 @@ def glEnd(ctx):
     track_color_material(st)                  # the material follows the last colour
     if not pos:
         return
-    batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
-                           np.frombuffer(col, np.float64).reshape(-1, 4),
+    colors = np.frombuffer(col, np.float64).reshape(-1, 4)
+    if (colors == st.imm_color_start).all():
+        # No glColor changed the colour inside glBegin/glEnd: one constant colour, as Mesa's
+        # vbo module sends it (and colour material then leaves the material as it tracked it).
+        colors = colors[:1]
+    batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
                            np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
     pipeline.draw(ctx, batch)
 

@@ -16,11 +16,16 @@ FS_STENCIL_SFAIL, FS_STENCIL_DPFAIL, FS_STENCIL_DPPASS, FS_STENCIL_WRITEMASK = 7
 FS_BLEND, FS_BLEND_SRC, FS_BLEND_DST = 11, 12, 13
 FS_MASK_R = 14                    # 14..17: colour mask r, g, b, a
 FS_ALPHA_TEST, FS_ALPHA_FUNC = 18, 19
-FS_SIZE = 20
+FS_FOG = 20                       # 0 off, else FOG_LINEAR / FOG_EXP / FOG_EXP2
+FS_FOG_COLUMN = 21                # the varying (column of vary) that holds the fog coordinate
+FS_SIZE = 22
 # fsf (float64) layout
 FSF_BLEND_COLOR = 0               # 0..3
 FSF_ALPHA_REF = 4
-FSF_SIZE = 5
+FSF_FOG_COLOR = 5                 # 5..8
+FSF_FOG_DENSITY, FSF_FOG_END, FSF_FOG_SCALE = 9, 10, 11
+FSF_SIZE = 12
+FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
 
 # Compare functions are GL_NEVER + i; stencil ops and blend factors are indices into the tuples
 # of softgl.api.state (STENCIL_OPS, BLEND_FACTORS).
@@ -108,6 +113,29 @@ def unorm8(c):
     then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick)."""
     t = np.float32(np.float32(c) * np.float32(0.99609375))
     return np.uint8(np.rint(np.float64(t) * 256.0))
+
+
+@helper
+def fog_factor(mode, c, fsf):
+    """The fog factor f (3.10) for fog coordinate c: how much of the fragment's colour stays."""
+    if mode == FOG_LINEAR:
+        f = (fsf[FSF_FOG_END] - c) * fsf[FSF_FOG_SCALE]
+    elif mode == FOG_EXP:
+        f = np.exp(-fsf[FSF_FOG_DENSITY] * c)
+    else:
+        d = fsf[FSF_FOG_DENSITY] * c
+        f = np.exp(-d * d)
+    if not (f > 0.0):                 # also NaN
+        return 0.0
+    return min(f, 1.0)
+
+
+@helper
+def apply_fog(rgba, c, fs, fsf):
+    """Blend rgba's colour toward the fog colour by the factor for fog coordinate |c|."""
+    f = fog_factor(fs[FS_FOG], abs(c), fsf)
+    for i in range(3):
+        rgba[i] = f * rgba[i] + (1.0 - f) * fsf[FSF_FOG_COLOR + i]
 
 
 @helper

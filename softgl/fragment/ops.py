@@ -29,4 +29,31 @@ def pack(st):
     fs[K.FS_ALPHA_FUNC] = st.alpha_func[0] - C.GL_NEVER
     fsf[K.FSF_BLEND_COLOR:K.FSF_BLEND_COLOR + 4] = st.blend_color
     fsf[K.FSF_ALPHA_REF] = st.alpha_func[1]
+    if en[C.GL_FOG]:
+        fs[K.FS_FOG] = _FOG_MODES[st.fog_mode]
+        fs[K.FS_FOG_COLUMN] = 4                       # after the colour; PHONG says otherwise
+        fsf[K.FSF_FOG_COLOR:K.FSF_FOG_COLOR + 4] = st.fog_color
+        fsf[K.FSF_FOG_DENSITY] = st.fog_density
+        fsf[K.FSF_FOG_END] = st.fog_end
+        span = st.fog_end - st.fog_start
+        fsf[K.FSF_FOG_SCALE] = 1.0 / span if span != 0 else 1.0     # as Mesa guards it
     return fs, fsf
+
+
+_FOG_MODES = {C.GL_LINEAR: K.FOG_LINEAR, C.GL_EXP: K.FOG_EXP, C.GL_EXP2: K.FOG_EXP2}
+
+
+def fog_colors(fs, fsf, rgba, coord):
+    """Fog applied in NumPy (points, bitmaps and pixel rectangles): rgba (N, 4), coord (N,)."""
+    mode = fs[K.FS_FOG]
+    c = np.abs(np.asarray(coord, np.float64))
+    if mode == K.FOG_LINEAR:
+        f = (fsf[K.FSF_FOG_END] - c) * fsf[K.FSF_FOG_SCALE]
+    elif mode == K.FOG_EXP:
+        f = np.exp(-fsf[K.FSF_FOG_DENSITY] * c)
+    else:
+        f = np.exp(-(fsf[K.FSF_FOG_DENSITY] * c) ** 2)
+    f = np.nan_to_num(np.clip(f, 0.0, 1.0))[:, None]
+    out = np.array(rgba, np.float64)
+    out[:, :3] = f * out[:, :3] + (1 - f) * fsf[K.FSF_FOG_COLOR:K.FSF_FOG_COLOR + 3]
+    return out

@@ -7,13 +7,16 @@ W_MIN = 1e-30          # an extra plane w >= W_MIN keeps the perspective divide 
 GUARD_BAND = 64.0      # |x|, |y| <= GUARD_BAND * w: the rasterizer's clip rectangle is enough
 
 # Outcode bits: 0-5 the six planes (-x, +x, -y, +y, -z, +z), 6 the w plane, 7 a non-finite
-# coordinate, 8 outside the guard band.  Triangles whose vertices only leave the x/y planes
-# inside the guard band need no geometric clipping (as in llvmpipe): the rasterizer bounds
-# them by the viewport.
-NEEDS_CLIPPING = (1 << 4) | (1 << 5) | (1 << 6) | (1 << 7) | (1 << 8)
+# coordinate, 8 outside the guard band, 9-14 outside user clip plane 0-5 (of those enabled, in
+# order).  Triangles whose vertices only leave the x/y planes inside the guard band need no
+# geometric clipping (as in llvmpipe): the rasterizer bounds them by the viewport.
+USER_SHIFT = 9
+USER_BITS = 0x3F << USER_SHIFT
+NEEDS_CLIPPING = (1 << 4) | (1 << 5) | (1 << 6) | (1 << 7) | (1 << 8) | USER_BITS
+OUTSIDE_BITS = 0x7F | USER_BITS          # all three vertices outside one of these: rejected
 
-# Up to 6 frustum planes + the w plane each add at most one vertex to a triangle.
-MAX_POLY = 3 + 7
+# Up to 6 frustum planes, the w plane and 6 user planes each add at most one vertex.
+MAX_POLY = 3 + 7 + 6
 
 
 @kernel
@@ -34,8 +37,10 @@ def _plane_distance(p, x, y, z, w):
 
 
 @kernel
-def clip_triangles(clip, attrs, tris, out_clip, out_attrs, out_tris, out_parent):
-    """Clip each triangle of ``tris`` (indices into clip/attrs) against the view volume.
+def clip_triangles(clip, attrs, tris, nuser, out_clip, out_attrs, out_tris, out_parent):
+    """Clip each triangle of ``tris`` (indices into clip/attrs) against the view volume and
+    ``nuser`` user clip planes, whose signed distances are the last ``nuser`` columns of attrs
+    (distances are linear in clip coordinates, so they interpolate like any attribute).
 
     Each surviving piece is written as a fan of new vertices: ``out_clip``/``out_attrs`` receive
     the vertices, ``out_tris`` index them, ``out_parent`` names the input triangle (row of tris).
@@ -60,12 +65,17 @@ def clip_triangles(clip, attrs, tris, out_clip, out_attrs, out_tris, out_parent)
                 poly[j, 4 + c] = attrs[v, c]
         if bad:
             continue
-        for p in range(7):
+        nu = min(max(nuser, 0), min(k, 6))
+        for p in range(7 + nu):
             m = 0
             for j in range(n):
                 jn = j + 1 if j + 1 < n else 0
-                da = _plane_distance(p, poly[j, 0], poly[j, 1], poly[j, 2], poly[j, 3])
-                db = _plane_distance(p, poly[jn, 0], poly[jn, 1], poly[jn, 2], poly[jn, 3])
+                if p < 7:
+                    da = _plane_distance(p, poly[j, 0], poly[j, 1], poly[j, 2], poly[j, 3])
+                    db = _plane_distance(p, poly[jn, 0], poly[jn, 1], poly[jn, 2], poly[jn, 3])
+                else:
+                    da = poly[j, 4 + k - nu + (p - 7)]
+                    db = poly[jn, 4 + k - nu + (p - 7)]
                 if da >= 0.0:
                     if m < MAX_POLY:
                         for c in range(4 + k):

@@ -78,3 +78,23 @@ def triangles(mode, n, any_clipped=False):
         t = np.stack([i, i + 1, np.zeros_like(i)], axis=1)
         return t, np.zeros_like(i)
     raise ValueError(mode)
+
+
+def polygons(mode, n):
+    """The polygons of a triangle-class mode as drawn by glPolygonMode GL_LINE / GL_POINT:
+    (P, k) vertex indices around each polygon (in its order, so its outline is its edges) and
+    (P,) the provoking vertex of each.  Strips and fans give their triangles, quads and quad
+    strips their quads (without the diagonal), GL_POLYGON the whole polygon."""
+    if mode in (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN):
+        return triangles(mode, n)
+    if mode == C.GL_QUADS:
+        q = np.arange(n // 4) * 4
+        return np.stack([q, q + 1, q + 2, q + 3], axis=1), q + 3
+    if mode == C.GL_QUAD_STRIP:
+        q = np.arange(max((n - 2) // 2, 0)) * 2
+        return np.stack([q, q + 1, q + 3, q + 2], axis=1), q + 3
+    if mode == C.GL_POLYGON:
+        if n < 3:
+            return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
+        return np.arange(n)[None, :], np.zeros(1, np.int64)
+    raise ValueError(mode)

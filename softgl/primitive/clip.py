@@ -7,7 +7,8 @@ Primitives with a non-finite coordinate are dropped.
 """
 import numpy as np
 
-from ._clip_kernels import GUARD_BAND, MAX_POLY, NEEDS_CLIPPING, W_MIN, clip_triangles
+from ._clip_kernels import (GUARD_BAND, MAX_POLY, NEEDS_CLIPPING, OUTSIDE_BITS, USER_SHIFT,  # noqa: F401
+                            W_MIN, clip_triangles)
 
 
 def outcodes(clip):
@@ -23,15 +24,23 @@ def outcodes(clip):
     return codes.astype(np.int64)
 
 
-def triangles(clip, attrs, tris, codes=None):
-    """Clip triangles (``codes``: the vertices' outcodes, if already known).  Returns (clip, attrs, tris, parent): new vertex arrays with all survivors
-    indexed by ``tris``; ``parent`` gives, per output triangle, its row in the input ``tris``."""
+def user_codes(distances):
+    """(N, P) signed distances to the enabled user clip planes -> their outcode bits (9-14)."""
+    bits = (distances < 0) | ~np.isfinite(distances)
+    return (bits.astype(np.int64) << (USER_SHIFT + np.arange(distances.shape[1]))).sum(axis=1)
+
+
+def triangles(clip, attrs, tris, codes=None, nuser=0):
+    """Clip triangles (``codes``: the vertices' outcodes, if already known, with the user-plane
+    bits when the last ``nuser`` columns of attrs are user clip distances).  Returns (clip,
+    attrs, tris, parent): new vertex arrays with all survivors indexed by ``tris``; ``parent``
+    gives, per output triangle, its row in the input ``tris``."""
     if codes is None:
         codes = outcodes(clip)
     c = codes[tris]                                    # (T, 3)
     any_code = c[:, 0] | c[:, 1] | c[:, 2]
     inside = (any_code & NEEDS_CLIPPING) == 0          # the rasterizer bounds the rest
-    outside = ((c[:, 0] & c[:, 1] & c[:, 2] & 0x7F) != 0) | ((any_code & (1 << 7)) != 0)
+    outside = ((c[:, 0] & c[:, 1] & c[:, 2] & OUTSIDE_BITS) != 0) | ((any_code & (1 << 7)) != 0)
     partial = ~inside & ~outside
     keep = np.nonzero(inside)[0]
     if not partial.any():
@@ -45,7 +54,7 @@ def triangles(clip, attrs, tris, codes=None):
     out_parent = np.empty(n_part * (MAX_POLY - 2), np.int64)
     nv, nt = clip_triangles(np.ascontiguousarray(clip, dtype=np.float64),
                             np.ascontiguousarray(attrs, dtype=np.float64),
-                            np.ascontiguousarray(tris[part]), out_clip, out_attrs, out_tris,
+                            np.ascontiguousarray(tris[part]), nuser, out_clip, out_attrs, out_tris,
                             out_parent)
     base = clip.shape[0]
     clip = np.vstack([clip, out_clip[:nv]])
@@ -55,9 +64,10 @@ def triangles(clip, attrs, tris, codes=None):
     return clip, attrs, tris, parent
 
 
-def lines(clip, attrs, segs):
-    """Liang-Barsky clipping of line segments, vectorised.  Returns (clip0, clip1, attrs0,
-    attrs1, kept) with the endpoints of the surviving part of each kept segment."""
+def lines(clip, attrs, segs, user=None):
+    """Liang-Barsky clipping of line segments, vectorised, against the view volume and the user
+    clip planes whose signed distances per vertex are ``user`` (N, P).  Returns (clip0, clip1,
+    attrs0, attrs1, kept) with the endpoints of the surviving part of each kept segment."""
     a, b = clip[segs[:, 0]], clip[segs[:, 1]]
     fa, fb = attrs[segs[:, 0]], attrs[segs[:, 1]]
 
@@ -67,6 +77,9 @@ def lines(clip, attrs, segs):
 
     with np.errstate(invalid="ignore", divide="ignore"):
         da, db = dist(a), dist(b)
+        if user is not None:
+            da = np.hstack([da, user[segs[:, 0]]])
+            db = np.hstack([db, user[segs[:, 1]]])
         t0 = np.zeros(len(segs))
         t1 = np.ones(len(segs))
         entering = (da < 0) & (db >= 0)

@@ -9,7 +9,8 @@ import numpy as np
 from numba import prange
 
 from .._jit import helper, kernel, kernel_parallel
-from ..fragment._ops import FS_DEPTH_FUNC, FS_MASK_R, compare, fragment, unorm8
+from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, apply_fog, \
+    compare, fragment, unorm8
 from ..fragment._shading import shade
 from ._snap import SUBPIXEL
 
@@ -92,6 +93,8 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
     rgba = np.empty(4)
     flat = np.empty(4)
     store = out_planes.shape[0] == tris.shape[0] and band == 0
+    fog = fs[FS_FOG] if mode != VISIBILITY else 0
+    fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
     for t in range(tris.shape[0]):
         i0 = tris[t, 0]
         i1 = tris[t, 1]
@@ -229,7 +232,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
                         depth[py, px] = np.uint32(z24)
                         ids[py, px] = t
-                elif use_flat and mode == COLOR:
+                elif use_flat and mode == COLOR and fog == 0:
                     fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
                              color, depth, stencil, fs, fsf)
                 else:
@@ -237,9 +240,14 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     inv = 1.0 / oow if oow != 0.0 else 0.0
                     if mode == PHONG:
                         _phong(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                    elif use_flat:
+                        for c in range(4):
+                            rgba[c] = flat[c]
                     else:
                         for c in range(4):
                             rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
+                    if fog != 0:                           # fog (3.10), per fragment
+                        apply_fog(rgba, _at(pl, fog_plane, wx, wy) * inv, fs, fsf)
                     fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                              color, depth, stencil, fs, fsf)
 

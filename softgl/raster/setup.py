@@ -134,7 +134,7 @@ def line_setup(wa, wb, ca, cb, width, height):
     formula"): each corner gets the value of that linear function at the corner, so the plane
     through the corners is that function.
 
-    Returns (win (4L, 4), fixed (4L, 2), colors (4L, 4), tris (2L, 3))."""
+    Returns (win (4L, 4), fixed (4L, 2), colors (4L, K), tris (2L, 3))."""
     quads, xmajor = lines(wa, wb, width, height)
     xy = quads.astype(np.float64) / SUBPIXEL + 0.5                      # (L, 4, 2), exact
     ma = np.where(xmajor, wa[:, 0], wa[:, 1])[:, None]
@@ -151,4 +151,57 @@ def line_setup(wa, wb, ca, cb, width, height):
     base = np.arange(len(wa))[:, None] * 4
     tris = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
     return (np.ascontiguousarray(win), np.ascontiguousarray(quads.reshape(-1, 2)),
-            np.ascontiguousarray(colors.reshape(-1, 4)), np.ascontiguousarray(tris.astype(np.int64)))
+            np.ascontiguousarray(colors.reshape(-1, ca.shape[1])),
+            np.ascontiguousarray(tris.astype(np.int64)))
+
+
+def stipple(wa, wb, ca, cb, resets, factor, pattern, budget=1 << 22):
+    """Line stipple (3.5.2) as Mesa's draw module does it: each segment is cut into the runs of
+    its pixels (along the major axis) whose pattern bit is set; the counter runs on across a
+    strip and restarts where ``resets``.  Returns the pieces' endpoints and attributes."""
+    f32 = np.float32
+    with np.errstate(invalid="ignore"):
+        length = np.maximum(np.abs(wb[:, 0] - wa[:, 0]).astype(f32),
+                            np.abs(wb[:, 1] - wa[:, 1]).astype(f32)).astype(np.float64)
+    length = np.where(np.isfinite(length), length, 0.0)
+    steps = np.ceil(length).astype(np.int64)                   # pixels i = 0 .. ceil(len) - 1
+    # The counter advances by each segment's pixel count (ceil of its length: measured
+    # against Mesa 22.3) and restarts where ``resets``.
+    before = np.cumsum(steps) - steps
+    first_of_group = np.maximum.accumulate(np.where(resets, np.arange(len(resets)), 0))
+    start = before - before[first_of_group]
+    pieces = ([], [], [], [])
+    lo = 0
+    while lo < len(steps):                                     # chunks of bounded size
+        hi = lo + max(int(np.searchsorted(np.cumsum(steps[lo:]), budget)), 1)
+        _stipple_chunk(wa[lo:hi], wb[lo:hi], ca[lo:hi], cb[lo:hi], length[lo:hi], steps[lo:hi],
+                       start[lo:hi], factor, pattern, pieces)
+        lo = hi
+    if not pieces[0]:
+        return wa[:0], wb[:0], ca[:0], cb[:0]
+    return tuple(np.vstack(p) for p in pieces)
+
+
+def _stipple_chunk(wa, wb, ca, cb, length, steps, start, factor, pattern, out):
+    total = int(steps.sum())
+    if total == 0:
+        return
+    seg = np.repeat(np.arange(len(steps)), steps)
+    first = np.cumsum(steps) - steps
+    i = np.arange(total) - first[seg]
+    on = ((pattern >> (((start[seg] + i) // factor) & 15)) & 1).astype(bool)
+    prev = np.concatenate([[False], on[:-1]]) & (i > 0)
+    nxt = np.concatenate([on[1:], [False]]) & (i < steps[seg] - 1)
+    run_start = np.nonzero(on & ~prev)[0]
+    run_end = np.nonzero(on & ~nxt)[0]
+    s = seg[run_start]
+    t0 = i[run_start] / length[s]
+    last = i[run_end]
+    t1 = np.where(last + 1 >= steps[s], 1.0, (last + 1) / length[s])
+    t0, t1 = t0[:, None], t1[:, None]
+    a, b = wa[s], wb[s]
+    fa, fb = ca[s], cb[s]
+    out[0].append(a + t0 * (b - a))
+    out[1].append(a + t1 * (b - a))
+    out[2].append(fa + t0 * (fb - fa))
+    out[3].append(fa + t1 * (fb - fa))

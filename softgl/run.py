@@ -133,7 +133,7 @@ def _program_traceback(exc):
     """The traceback of ``exc`` without softgl's and runpy's own frames."""
     tb = traceback.extract_tb(exc.__traceback__)
     keep = [f for f in tb if not os.path.abspath(f.filename).startswith(_SOFTGL_DIR)
-            and os.path.basename(f.filename) != "runpy.py"]
+            and os.path.basename(f.filename) != "runpy.py" and "frozen runpy" not in f.filename]
     lines = ["Traceback (most recent call last):\n"] + traceback.format_list(keep or tb)
     lines += traceback.format_exception_only(type(exc), exc)
     return "".join(lines)

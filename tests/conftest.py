@@ -31,3 +31,18 @@ def mesa():
         if os.environ.get("CI"):
             pytest.fail(f"differential tests need Mesa in CI: {e}")
         pytest.skip(str(e))
+
+
+@pytest.fixture(scope="session")
+def xdisplay():
+    """An Xvfb display for the freeglut side of the GLUT tests and for --window.  Missing Xvfb
+    fails the run in CI and skips elsewhere."""
+    from tests.glut_programs import Xvfb, XvfbUnavailable
+    try:
+        x = Xvfb()
+    except XvfbUnavailable as e:
+        if os.environ.get("CI"):
+            pytest.fail(f"the GLUT tests need Xvfb in CI: {e}")
+        pytest.skip(str(e))
+    yield x.display
+    x.close()

@@ -1,23 +1,9 @@
 """GLUT programs run unchanged: each program of tests/programs, on softgl through ``softgl run``
 and on Mesa + freeglut (GLX under Xvfb), frame for frame, by the scene tests' criterion."""
-import os
-
 import pytest
 
 from tests import reference
-from tests.glut_programs import Xvfb, XvfbUnavailable, load, program, run_mesa, run_softgl
-
-
-@pytest.fixture(scope="session")
-def xdisplay():
-    try:
-        x = Xvfb()
-    except XvfbUnavailable as e:
-        if os.environ.get("CI"):
-            pytest.fail(f"the GLUT differential tests need Xvfb in CI: {e}")
-        pytest.skip(str(e))
-    yield x.display
-    x.close()
+from tests.glut_programs import load, program, run_mesa, run_softgl
 
 
 CASES = [

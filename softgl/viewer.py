@@ -1,0 +1,129 @@
+"""``softgl run --window``: a GLUT program's frames shown live in a Tk window.
+
+The driver of glutMainLoop for a desktop: GLUT's clock is real time, idle and timer callbacks
+run from Tk's event loop, keyboard, mouse, motion and resize events go to the program's
+callbacks, and each redisplay is shown.  No GL driver is involved: softgl renders, Tk shows.
+"""
+import time
+
+from .glut import constants as G
+from .glut.window import LeaveMainLoop, config
+
+# Tk key names -> GLUT special keys; other keys go to the keyboard callback as their character
+_SPECIAL = {"Left": G.GLUT_KEY_LEFT, "Right": G.GLUT_KEY_RIGHT, "Up": G.GLUT_KEY_UP,
+            "Down": G.GLUT_KEY_DOWN, "Prior": G.GLUT_KEY_PAGE_UP, "Next": G.GLUT_KEY_PAGE_DOWN,
+            "Home": G.GLUT_KEY_HOME, "End": G.GLUT_KEY_END, "Insert": G.GLUT_KEY_INSERT,
+            **{f"F{i}": getattr(G, f"GLUT_KEY_F{i}") for i in range(1, 13)}}
+_CHARS = {"Escape": b"\x1b", "Return": b"\r", "Tab": b"\t", "BackSpace": b"\x08",
+          "Delete": b"\x7f", "space": b" "}
+_BUTTONS = {1: G.GLUT_LEFT_BUTTON, 2: G.GLUT_MIDDLE_BUTTON, 3: G.GLUT_RIGHT_BUTTON,
+            4: 3, 5: 4}                      # freeglut reports the wheel as buttons 3 and 4
+
+
+def run_window(state):
+    """Run the main loop of GLUT ``state`` in a Tk window until it is closed or the program
+    leaves (glutLeaveMainLoop, sys.exit); an exception in a callback ends it and propagates."""
+    try:
+        import tkinter as tk
+        from PIL import ImageTk, Image
+    except ImportError as e:                 # Python without Tk
+        raise RuntimeError(f"softgl run --window needs Tk (tkinter): {e}") from None
+    try:
+        root = tk.Tk()
+    except tk.TclError as e:
+        raise RuntimeError(f"softgl run --window cannot open a window: {e} (is DISPLAY set?)") \
+            from None
+    win = state.windows[min(state.windows)]
+    root.title(win.title or "softgl")
+    view = tk.Label(root, bd=0, highlightthickness=0, width=win.width, height=win.height)
+    view.pack(fill=tk.BOTH, expand=True)
+    outcome = {}
+    shown = {"photo": None, "index": 0}
+    state.real_start = time.perf_counter()
+
+    def guarded(f):
+        def call(*args):
+            if outcome:
+                return None
+            try:
+                return f(*args)
+            except (SystemExit, LeaveMainLoop, Exception) as e:   # noqa: B902 - ends the loop
+                outcome["exit"] = e
+                root.quit()
+        return call
+
+    def show():
+        state.render_frame(shown["index"])
+        shown["index"] += 1
+        image = Image.fromarray(win.context.image()[..., :3])
+        shown["photo"] = ImageTk.PhotoImage(image)
+        view.configure(image=shown["photo"], width=win.width, height=win.height)
+
+    @guarded
+    def tick():
+        state.run_idle()
+        state.fire_timers(state.elapsed_ms())
+        if state.any_redisplay():
+            show()
+        root.after(1 if state.idle is not None else 8, tick)
+
+    def modifiers(event):
+        state.modifiers = (G.GLUT_ACTIVE_SHIFT if event.state & 0x1 else 0) | \
+            (G.GLUT_ACTIVE_CTRL if event.state & 0x4 else 0) | \
+            (G.GLUT_ACTIVE_ALT if event.state & 0x8 else 0)
+
+    def key(up):
+        @guarded
+        def on_key(event):
+            modifiers(event)
+            suffix = "_up" if up else ""
+            if event.keysym in _SPECIAL:
+                state.call(win, "special" + suffix, _SPECIAL[event.keysym], event.x, event.y)
+            else:
+                ch = _CHARS.get(event.keysym) or (event.char.encode("latin-1", "replace")
+                                                   if event.char else None)
+                if ch:
+                    state.call(win, "keyboard" + suffix, ch, event.x, event.y)
+        return on_key
+
+    def button(down):
+        @guarded
+        def on_button(event):
+            modifiers(event)
+            b = _BUTTONS.get(event.num)
+            if b is not None:
+                state.call(win, "mouse", b, G.GLUT_DOWN if down else G.GLUT_UP, event.x, event.y)
+        return on_button
+
+    @guarded
+    def on_motion(event):
+        pressed = event.state & (0x100 | 0x200 | 0x400)
+        state.call(win, "motion" if pressed else "passive_motion", event.x, event.y)
+
+    @guarded
+    def on_resize(event):
+        if (event.width, event.height) != (win.width, win.height) and event.width > 1 and \
+                event.height > 1:
+            win.resize(event.width, event.height)
+
+    root.bind("<KeyPress>", key(False))
+    root.bind("<KeyRelease>", key(True))
+    view.bind("<ButtonPress>", button(True))
+    view.bind("<ButtonRelease>", button(False))
+    view.bind("<Motion>", on_motion)
+    view.bind("<Configure>", on_resize)
+    root.protocol("WM_DELETE_WINDOW", lambda: (outcome.setdefault("exit", None), root.quit()))
+    root.after(0, guarded(show))
+    root.after(1, tick)
+    try:
+        root.mainloop()
+    finally:
+        state.real_start = None
+        try:
+            root.destroy()
+        except tk.TclError:
+            pass
+    e = outcome.get("exit")
+    if e is not None and not isinstance(e, LeaveMainLoop):
+        raise e
+    config.frames = shown["index"]

@@ -1,0 +1,95 @@
+"""``softgl run`` end to end, in a subprocess as a user runs it: outputs, keys, exits, errors."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from tests.glut_programs import ROOT, load, program, run_softgl
+
+
+def softgl(*args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "softgl", *args], capture_output=True,
+                          text=True, timeout=timeout, cwd=ROOT)
+
+
+def test_png_is_the_last_frame_and_keys_reach_the_callbacks(tmp_path):
+    still, turned = str(tmp_path / "still.png"), str(tmp_path / "turned.png")
+    assert run_softgl(program("gears.py"), still).returncode == 0
+    r = run_softgl(program("gears.py"), turned, keys="z,z,z")      # rotate the view about z
+    assert r.returncode == 0, r.stderr
+    assert "wrote" in r.stderr and "4 frames" in r.stderr
+    a, b = load(still), load(turned)
+    assert a.shape == b.shape == (300, 300, 3)
+    assert (a != b).any(axis=2).mean() > 0.05          # the keys changed the picture
+
+
+def test_gif_has_every_frame_and_the_animation_moves(tmp_path):
+    import imageio.v2 as imageio
+    out = str(tmp_path / "gears.gif")
+    r = run_softgl(program("gears.py"), out, frames=5)
+    assert r.returncode == 0, r.stderr
+    frames = imageio.mimread(out)
+    assert len(frames) == 5
+    assert not np.array_equal(frames[0], frames[4])     # the idle callback turned the gears
+    assert "frame 5/5" in r.stderr                      # the progress bar
+
+
+def test_mp4_with_an_odd_size_override(tmp_path):
+    import imageio.v2 as imageio
+    out = str(tmp_path / "gears.mp4")
+    r = run_softgl(program("gears.py"), out, frames=4, extra=["--size", "201x149"])
+    assert r.returncode == 0, r.stderr
+    reader = imageio.get_reader(out)
+    assert sum(1 for _ in reader) == 4
+    assert reader.get_meta_data()["size"] == (202, 150)   # padded to even for yuv420p
+
+
+def test_timer_program_runs_on_the_virtual_clock_and_leaves_the_main_loop(tmp_path):
+    out = str(tmp_path / "timer.png")
+    r = run_softgl(program("timer.py"), out, frames=20)
+    assert r.returncode == 0, r.stderr
+    times = [int(line.split()[-1]) for line in r.stdout.splitlines() if line.startswith("frame at")]
+    assert times == [0, 100, 200, 300, 400, 500]        # one frame per 100 ms timer tick
+    assert r.stdout.rstrip().endswith("after the main loop")   # glutMainLoop returned
+    assert "6 frames" in r.stderr
+
+
+def test_program_exiting_from_its_keyboard_callback_keeps_its_last_frame(tmp_path):
+    out = str(tmp_path / "gears.png")
+    r = run_softgl(program("gears.py"), out, keys="z,ESC,z", frames=5)
+    assert r.returncode == 0, r.stderr
+    assert "2 frames" in r.stderr                       # the frame before ESC was the last
+    assert load(out).shape == (300, 300, 3)
+
+
+def test_program_error_is_reported_with_its_own_traceback(tmp_path):
+    out = str(tmp_path / "never.png")
+    r = run_softgl(program("raises.py"), out, frames=3)
+    assert r.returncode == 1
+    assert "KeyError: 'no such key'" in r.stderr
+    assert 'raises.py", line 11, in broken_helper' in r.stderr
+    assert "softgl" + os.sep not in r.stderr and "runpy" not in r.stderr   # only the program's
+    assert not os.path.exists(out)                       # nothing half-written
+
+
+@pytest.mark.parametrize("args, message", [
+    (["run", "--keys", "a,NOPE", program("gears.py")], "unknown key 'NOPE'"),
+    (["run", "--output", "x.jpg", program("gears.py")], "must end in .png, .gif or .mp4"),
+    (["run", "--frames", "0", program("gears.py")], "expected a positive integer"),
+    (["run", "missing_program.py"], "no such program"),
+    (["run", "--output", "/no/such/folder/x.png", program("gears.py")], "does not exist"),
+])
+def test_bad_command_lines_give_one_line_and_exit_2(args, message):
+    r = softgl(*args)
+    assert r.returncode == 2
+    assert message in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_program_arguments_reach_sys_argv(tmp_path):
+    prog = tmp_path / "args.py"
+    prog.write_text("import sys\nprint('ARGS', sys.argv[1:])\n")
+    r = softgl("run", str(prog), "--flag", "value")
+    assert "ARGS ['--flag', 'value']" in r.stdout

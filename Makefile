@@ -23,15 +23,22 @@ install: $(VENV)/.installed
 
 install-test: $(VENV)/.installed-test mesa
 
-# Mesa (llvmpipe through OSMesa) is the reference of the differential tests: Debian's libosmesa6.
+# The references of the differential tests, all from Debian: Mesa's OSMesa (libosmesa6) for the
+# scenes; freeglut (libglut3.12) with Mesa's GLX (libgl1-mesa-dri, libglx-mesa0) on an Xvfb
+# display for the GLUT programs; xdotool to drive softgl run --window.
+DEBIAN_TEST_PACKAGES := libosmesa6 libglut3.12 libgl1-mesa-dri libglx-mesa0 xvfb xdotool
+
 mesa:
-	@if ldconfig -p | grep -q 'libOSMesa\.so'; then :; \
+	@if ldconfig -p | grep -q 'libOSMesa\.so' && ldconfig -p | grep -q 'libglut\.so\.3' && \
+		command -v Xvfb >/dev/null && command -v xdotool >/dev/null; then :; \
 	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
-		echo "installing Debian's libosmesa6 (Mesa's OSMesa) for the differential tests"; \
-		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libosmesa6 >/dev/null; \
+		echo "installing Debian's $(DEBIAN_TEST_PACKAGES) for the differential tests"; \
+		apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+			$(DEBIAN_TEST_PACKAGES) >/dev/null; \
 	else \
-		echo "warning: libOSMesa is missing and cannot be installed here (needs root and apt-get);"; \
-		echo "         the differential tests will be skipped (they fail instead when CI=true)"; \
+		echo "warning: some of $(DEBIAN_TEST_PACKAGES) are missing and cannot be installed here"; \
+		echo "         (needs root and apt-get); the differential tests that need them will be"; \
+		echo "         skipped (they fail instead when CI=true)"; \
 	fi
 
 demo: install

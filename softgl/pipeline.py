@@ -245,65 +245,59 @@ def _segments(ctx, pos_clip, attrs, user, segs, provoking, resets, rect, fs, fsf
 
 
 def _unfilled(ctx, batch, colors, back, rect, fs, fsf):
-    """glPolygonMode GL_LINE / GL_POINT (3.6.4): each polygon's facing (from its window-space
-    area), culling, then its outline as line segments or its vertices as points, in the mode
-    of its face; two-sided lighting picks the colours by facing, flat shading the provoking
-    vertex's."""
+    """glPolygonMode GL_LINE / GL_POINT (3.6.4), as Mesa's draw module does it: each triangle
+    of the primitive's split decides its facing and culling, then draws its edges that are
+    edges of the primitive (not the split's diagonals) as lines, or the vertices that start
+    them as points, in the mode of its face; two-sided lighting picks the colours by facing,
+    flat shading the provoking vertex's."""
     st = ctx.state
-    polys, provoking = assembly.polygons(batch.mode, len(batch.pos_clip) if batch.elements is None
-                                         else len(batch.elements))
-    if len(polys) == 0:
+    n = len(batch.pos_clip) if batch.elements is None else len(batch.elements)
+    any_clipped = bool(batch.codes.any())
+    tris, provoking = assembly.triangles(batch.mode, n, any_clipped)
+    flags = assembly.edge_flags(batch.mode, n, any_clipped)
+    if len(tris) == 0:
         return
     if batch.elements is not None:
-        polys, provoking = batch.elements[polys], batch.elements[provoking]
-    xy = batch.win[:, :2]
-    x, y = xy[polys, 0], xy[polys, 1]                              # (P, k)
-    area = (x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y).sum(axis=1)
+        tris, provoking = batch.elements[tris], batch.elements[provoking]
+    x, y = batch.win[tris, 0], batch.win[tris, 1]                  # (T, 3)
+    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
     front = (area > 0) == (st.front_face == C.GL_CCW)
-    keep = np.ones(len(polys), bool)
+    keep = area != 0
     if st.enabled[C.GL_CULL_FACE]:
         cull = st.cull_face
-        keep = ~((cull == C.GL_FRONT_AND_BACK) | ((cull == C.GL_FRONT) & front) |
-                 ((cull == C.GL_BACK) & ~front))
-    n = len(batch.pos_clip)
-    colors = np.broadcast_to(colors, (n, 4))
+        keep &= ~((cull == C.GL_FRONT_AND_BACK) | ((cull == C.GL_FRONT) & front) |
+                  ((cull == C.GL_BACK) & ~front))
+    colors = np.broadcast_to(colors, (len(batch.pos_clip), 4))
     back = colors if back is None else back
-    attrs_front, attrs_back = _with_fog(colors, batch.fog), _with_fog(back, batch.fog)
-    k = polys.shape[1]
     for face, face_mode in ((True, st.polygon_mode[0]), (False, st.polygon_mode[1])):
         sel = keep & (front == face)
         if not sel.any():
             continue
         if face_mode == C.GL_FILL:                 # this face filled, the other one not
-            p = polys[sel]
-            i = np.arange(1, k - 1)
-            tris = np.stack([p[:, np.zeros_like(i)], p[:, i], p[:, i + 1]], axis=2).reshape(-1, 3)
-            batch.tris_override = (tris, np.repeat(provoking[sel], k - 2))
+            batch.tris_override = (tris[sel], provoking[sel])
             _triangles(ctx, batch, colors, None if back is colors else back, rect, fs, fsf)
             batch.tris_override = None
             continue
-        attrs = attrs_front if face else attrs_back
-        vidx = polys[sel]                                           # (P', k)
+        attrs = _with_fog(colors if face else back, batch.fog)
+        t, f = tris[sel], flags[sel]
         if face_mode == C.GL_POINT:
-            v = vidx.reshape(-1)
+            v = t[f]                                               # the flagged edges' starts
             _points(ctx, batch.win[v], batch.codes[v], attrs[v, :4], rect, fs, fsf,
                     None if batch.fog is None else batch.fog[v])
             continue
-        ends = np.stack([vidx, np.roll(vidx, -1, axis=1)], axis=2).reshape(-1, 2)   # (P'k, 2)
+        ends = np.stack([t, np.roll(t, -1, axis=1)], axis=2)[f]    # (E, 2) flagged edges
         v = ends.reshape(-1)
-        pos = batch.pos_clip[v]
-        edge_attrs = attrs[v]
+        edge_attrs = attrs[v].copy()
+        if st.shade_model == C.GL_FLAT:                            # the triangle's provoking
+            prov = np.repeat(provoking[sel], f.sum(axis=1))
+            edge_attrs[:, :4] = np.repeat(attrs[prov, :4], 2, axis=0)
         segs = np.arange(len(v)).reshape(-1, 2)
-        flat_src = np.repeat(provoking[sel], k)                     # each edge: its polygon's
-        edge_attrs = edge_attrs.copy()
-        if st.shade_model == C.GL_FLAT:
-            edge_attrs[:, :4] = np.repeat(attrs[flat_src, :4], 2, axis=0)
-        resets = (np.arange(len(segs)) % k) == 0
-        user = None if batch.user is None else batch.user[v]
-        prov = segs[:, 1]
-        _segments(ctx, pos, edge_attrs, user, segs, prov, resets, rect, fs, fsf)
-
-
+        # the stipple counter restarts with each triangle
+        resets = np.zeros(len(segs), bool)
+        resets[np.cumsum(f.sum(axis=1))[:-1]] = True
+        resets[0] = True
+        _segments(ctx, batch.pos_clip[v], edge_attrs, None if batch.user is None else
+                  batch.user[v], segs, segs[:, 1], resets, rect, fs, fsf)
 
 def _assemble_clip(st, batch, attrs):
     """Assembly and homogeneous clipping of the batch's triangles carrying ``attrs`` (N, K).

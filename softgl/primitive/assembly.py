@@ -80,21 +80,26 @@ def triangles(mode, n, any_clipped=False):
     raise ValueError(mode)
 
 
-def polygons(mode, n):
-    """The polygons of a triangle-class mode as drawn by glPolygonMode GL_LINE / GL_POINT:
-    (P, k) vertex indices around each polygon (in its order, so its outline is its edges) and
-    (P,) the provoking vertex of each.  Strips and fans give their triangles, quads and quad
-    strips their quads (without the diagonal), GL_POLYGON the whole polygon."""
-    if mode in (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN):
-        return triangles(mode, n)
-    if mode == C.GL_QUADS:
-        q = np.arange(n // 4) * 4
-        return np.stack([q, q + 1, q + 2, q + 3], axis=1), q + 3
-    if mode == C.GL_QUAD_STRIP:
-        q = np.arange(max((n - 2) // 2, 0)) * 2
-        return np.stack([q, q + 1, q + 3, q + 2], axis=1), q + 3
-    if mode == C.GL_POLYGON:
-        if n < 3:
-            return np.zeros((0, 3), np.int64), np.zeros(0, np.int64)
-        return np.arange(n)[None, :], np.zeros(1, np.int64)
-    raise ValueError(mode)
+
+def edge_flags(mode, n, any_clipped=False):
+    """(T, 3) booleans aligned with ``triangles(mode, n, any_clipped)``: whether each
+    triangle's edges v0->v1, v1->v2, v2->v0 are edges of the primitive (for glPolygonMode
+    GL_LINE / GL_POINT) rather than diagonals the split added."""
+    tris, _ = triangles(mode, n, any_clipped)
+    flags = np.ones(tris.shape, bool)
+    if mode == C.GL_QUADS or mode == C.GL_QUAD_STRIP:
+        if mode == C.GL_QUADS and any_clipped:           # (v0, v1, v3), (v1, v2, v3)
+            flags[0::2, 1] = False
+            flags[1::2, 2] = False
+        elif mode == C.GL_QUADS:                         # (v0, v1, v2), (v0, v2, v3)
+            flags[0::2, 2] = False
+            flags[1::2, 0] = False
+        else:                                            # (v0, v1, v3), (v0, v3, v2)
+            flags[0::2, 2] = False
+            flags[1::2, 0] = False
+    elif mode == C.GL_POLYGON and len(tris):
+        # the fan (i, i + 1, 0): only the polygon's own edges
+        i = tris[:, 0]
+        flags[:, 1] = tris[:, 1] == n - 1                # v_{i+1} -> v0 closes the polygon
+        flags[:, 2] = i == 1                             # v0 -> v1 opens it
+    return flags

@@ -22,7 +22,10 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "gluCylinder", "gluDisk", "gluPartialDisk", "gluErrorString",
            "GLU_FALSE", "GLU_TRUE", "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE",
            "GLU_FILL", "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_ERROR",
-           "GLU_INVALID_ENUM", "GLU_INVALID_VALUE"]
+           "GLU_INVALID_ENUM", "GLU_INVALID_VALUE", "GLU_VERSION", "GLU_EXTENSIONS",
+           "gluGetString", "gluNewNurbsRenderer", "gluNewTess", "gluBuild2DMipmaps"]
+
+GLU_VERSION, GLU_EXTENSIONS = 100800, 100801
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
@@ -163,3 +166,24 @@ def gluErrorString(code):
                                   0x501: b"invalid value", 0x502: b"invalid operation",
                                   0x503: b"stack overflow", 0x504: b"stack underflow",
                                   0x505: b"out of memory"}.get(code, b""))
+
+
+def gluGetString(name):
+    return {GLU_VERSION: b"1.3", GLU_EXTENSIONS: b""}.get(name, None)
+
+
+def _not_yet(name, what):
+    def call(*args, **kwargs):
+        raise NotImplementedError(f"{name}: softgl's GLU has no {what} yet")
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+gluNewNurbsRenderer = _not_yet("gluNewNurbsRenderer", "NURBS")
+gluNewTess = _not_yet("gluNewTess", "tessellator")
+
+
+def gluBuild2DMipmaps(*args):
+    from .api.compat import _warn_textures
+    _warn_textures()
+    return 0

@@ -25,6 +25,20 @@ _GL_TYPES = {
 }
 
 
+# ... and its fixed-size array types (GLfloat_3, GLint_4, ...), which programs build vectors with
+_GL_TYPES.update({f"{name}_{n}": ctype * n for name, ctype in list(_GL_TYPES.items())
+                  if ctype is not None for n in (2, 3, 4, 16)})
+
+
+def _as_8_bit(s, encoding="utf-8"):
+    return s if isinstance(s, bytes) else str(s).encode(encoding)
+
+
+# PyOpenGL's small helper modules programs import besides GL, GLU and GLUT
+_BYTES = {"as_8_bit": _as_8_bit, "bytes": bytes, "unicode": str, "integer_types": (int,),
+          "long": int}
+
+
 class NullFunctionError(RuntimeError):
     """PyOpenGL's error for a GL function the implementation lacks."""
 
@@ -53,18 +67,40 @@ def install_pyopengl():
     from softgl.errors import GLError
     error = _module("OpenGL.error", [], {"GLError": GLError, "Error": GLError,
                                          "NullFunctionError": NullFunctionError})
-    GL = _module("OpenGL.GL", [gl], _GL_TYPES)
+    GL = _module("OpenGL.GL", [gl], {**_GL_TYPES, "as_8_bit": _as_8_bit})
     GLU = _module("OpenGL.GLU", [glu])
-    GLUT = _module("OpenGL.GLUT", [glut])
+    GLUT = _module("OpenGL.GLUT", [glut], {"as_8_bit": _as_8_bit})
+    constants = _module("OpenGL.constants", [], {**_GL_TYPES, **{
+        n: getattr(gl, n) for n in ("GL_TRUE", "GL_FALSE", "GL_NONE")}})
+    _bytes = _module("OpenGL._bytes", [], _BYTES)
     pkg = _module("OpenGL", [], {"GL": GL, "GLU": GLU, "GLUT": GLUT, "error": error,
+                                 "constants": constants, "_bytes": _bytes,
                                  "ERROR_CHECKING": softgl.ERROR_CHECKING,
                                  "ERROR_LOGGING": False, "ERROR_ON_COPY": False,
                                  "CONTEXT_CHECKING": False, "FULL_LOGGING": False,
                                  "__version__": "3.1.10 (softgl)"})
     pkg.__path__ = []
-    for name, mod in (("OpenGL", pkg), ("OpenGL.GL", GL), ("OpenGL.GLU", GLU),
-                      ("OpenGL.GLUT", GLUT), ("OpenGL.error", error)):
-        sys.modules[name] = mod
+    GL.__path__ = GLUT.__path__ = []              # packages, so their submodules resolve
+    modules = {"OpenGL": pkg, "OpenGL.GL": GL, "OpenGL.GLU": GLU, "OpenGL.GLUT": GLUT,
+               "OpenGL.error": error, "OpenGL.constants": constants, "OpenGL._bytes": _bytes,
+               "OpenGL.GLUT.freeglut": GLUT, "OpenGL.GLUT.special": GLUT,
+               "OpenGL.GLUT.fonts": GLUT}
+    for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
+        del sys.modules[name]                     # PyOpenGL's, if anything imported them
+    sys.modules.update(modules)
+    if not any(isinstance(f, _MissingOpenGL) for f in sys.meta_path):
+        sys.meta_path.insert(0, _MissingOpenGL())
+
+
+class _MissingOpenGL:
+    """Import finder: a part of PyOpenGL softgl does not provide is a clear ImportError."""
+
+    def find_spec(self, name, path=None, target=None):
+        if (name == "OpenGL" or name.startswith("OpenGL.")) and name not in sys.modules:
+            what = ("shaders and extensions" if ".GL." in name + "." else "this module")
+            raise ImportError(f"softgl run does not provide {name}: softgl is the fixed-function"
+                              f" pipeline of OpenGL 1.x (no {what})", name=name)
+        return None
 
 
 class FrameSink:

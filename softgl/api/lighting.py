@@ -12,6 +12,19 @@ from . import query
 from ._entry import as_enum, as_vector, entry, reject
 
 _COLOR_PARAMS = (C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_SPECULAR)
+
+
+def _color_or_vector(values, n, is_color):
+    """The parameter vector; an RGB colour given for an RGBA one gets alpha 1 (programs pass
+    GLfloat_3 colours to PyOpenGL, where GL reads a fourth value from beyond the array)."""
+    if is_color and n == 4:
+        try:
+            a = np.asarray(values, np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            a = None
+        if a is not None and a.size == 3:
+            return np.append(a, 1.0)
+    return as_vector(values, n, "params")
 _LIGHT_SCALARS = (C.GL_SPOT_EXPONENT, C.GL_SPOT_CUTOFF, C.GL_CONSTANT_ATTENUATION,
                   C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION)
 _LIGHT_SIZES = {C.GL_AMBIENT: 4, C.GL_DIFFUSE: 4, C.GL_SPECULAR: 4, C.GL_POSITION: 4,
@@ -47,7 +60,7 @@ def _set_light(ctx, light, pname, values, integer):
     pname = as_enum(pname, "pname")
     if pname not in _LIGHT_SIZES:
         reject(C.GL_INVALID_ENUM)
-    v = as_vector(values, _LIGHT_SIZES[pname], "params")
+    v = _color_or_vector(values, _LIGHT_SIZES[pname], pname in _COLOR_PARAMS)
     if integer and pname in _COLOR_PARAMS:
         v = _int_color(v)
     mv = ctx.state.eye_from_object
@@ -196,7 +209,8 @@ def _material_update(ctx, face, pname, values, integer):
     pname = as_enum(pname, "pname")
     if face not in _FACES or pname not in _MATERIAL_SIZES:
         reject(C.GL_INVALID_ENUM)
-    v = as_vector(values, _MATERIAL_SIZES[pname], "params")
+    v = _color_or_vector(values, _MATERIAL_SIZES[pname],
+                         pname in _COLOR_PARAMS + (C.GL_EMISSION, C.GL_AMBIENT_AND_DIFFUSE))
     if pname == C.GL_COLOR_INDEXES:
         return face, {}                           # colour-index lighting: accepted, no effect
     if pname == C.GL_SHININESS:

@@ -12,6 +12,8 @@ from .. import pipeline
 from ..state import PIXEL_STORE
 from ._entry import as_enum, as_float, as_int, entry, reject
 
+BITMAP_EPSILON = 1e-4
+
 
 # --- glPixelStore, glPixelZoom -----------------------------------------------------------
 
@@ -172,8 +174,9 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
         order = "little" if st.pixel_store[C.GL_UNPACK_LSB_FIRST] else "big"
         bits = np.unpackbits(rows, axis=1, bitorder=order)[:, :width].astype(bool)
         j, i = np.nonzero(bits)                        # row j from the bottom, column i
-        x0 = np.floor(st.raster_pos[0] - xorig)
-        y0 = np.floor(st.raster_pos[1] - yorig)
+        # Mesa (and SGI's GL) add a small epsilon before truncating, for the conformance tests
+        x0 = np.floor(st.raster_pos[0] + BITMAP_EPSILON - xorig)
+        y0 = np.floor(st.raster_pos[1] + BITMAP_EPSILON - yorig)
         rgba = np.broadcast_to(np.array(st.raster_color, np.float64), (len(i), 4))
         with np.errstate(all="ignore"):
             _emit(ctx, (x0 + i).astype(np.float64), (y0 + j).astype(np.float64), rgba)
@@ -258,8 +261,10 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     else:
         values = np.clip(comps.astype(np.float64) / float(np.iinfo(dtype).max), 0.0, 1.0)
     zx, zy = st.pixel_zoom
-    xs, si = _covered(st.raster_pos[0], zx, width, fb.width)
-    ys, sj = _covered(st.raster_pos[1], zy, height, fb.height)
+    # the rectangle starts at the raster position rounded to a pixel corner, as in Mesa
+    x0, y0 = (float(np.floor(v + 0.5)) for v in st.raster_pos[:2])
+    xs, si = _covered(x0, zx, width, fb.width)
+    ys, sj = _covered(y0, zy, height, fb.height)
     if len(xs) == 0 or len(ys) == 0:
         return
     gx, gy = np.meshgrid(xs, ys)

@@ -25,6 +25,13 @@ CAPABILITIES = {
     C.GL_TEXTURE_1D: False, C.GL_TEXTURE_2D: False, C.GL_COLOR_LOGIC_OP: False,
     C.GL_MULTISAMPLE: True,
 }
+# Accepted and kept (glIsEnabled, glPushAttrib) though softgl has no evaluators, texture
+# coordinate generation or multisampling yet: enabling them changes nothing drawn.
+CAPABILITIES.update({cap: False for cap in (
+    C.GL_AUTO_NORMAL, *range(C.GL_MAP1_COLOR_4, C.GL_MAP1_COLOR_4 + 9),
+    *range(C.GL_MAP2_COLOR_4, C.GL_MAP2_COLOR_4 + 9), *range(C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_S + 4),
+    C.GL_INDEX_LOGIC_OP, C.GL_COLOR_SUM, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP,
+    C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE)})
 CAPABILITIES.update({C.GL_LIGHT0 + i: False for i in range(MAX_LIGHTS)})
 CAPABILITIES.update({C.GL_CLIP_PLANE0 + i: False for i in range(6)})
 

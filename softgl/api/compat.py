@@ -1,0 +1,117 @@
+"""PyOpenGL's convenience names (glColor, glVertex, glRotate, glLight, ...) and the calls of
+features softgl does not have yet, so that classic programs run.
+
+PyOpenGL adds type-generic wrappers to the GL namespace: ``glColor(*args)`` picks glColor3/4
+from the argument count, ``glRotate`` is glRotated, and so on.  Texture calls are accepted and
+draw nothing textured (softgl has no textures yet): a program that textures its quads still
+runs, with one warning.  Evaluators and NURBS raise NotImplementedError naming the call.
+"""
+import sys
+
+import numpy as np
+
+from .. import constants as C
+from . import geometry, lighting, matrix, pixels, state
+from ._entry import entry
+
+
+def _by_count(name, table):
+    def call(*args):
+        if len(args) == 1 and isinstance(args[0], (list, tuple, np.ndarray)):
+            args = tuple(np.asarray(args[0]).reshape(-1))
+        f = table.get(len(args))
+        if f is None:
+            raise TypeError(f"{name} takes {', '.join(map(str, sorted(table)))} values,"
+                            f" got {len(args)}")
+        return f(*args)
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+g = vars(geometry)
+glColor = _by_count("glColor", {3: g["glColor3d"], 4: g["glColor4d"]})
+glVertex = _by_count("glVertex", {2: g["glVertex2d"], 3: g["glVertex3d"], 4: g["glVertex4d"]})
+glNormal = _by_count("glNormal", {3: g["glNormal3d"]})
+glTexCoord = _by_count("glTexCoord", {n: g[f"glTexCoord{n}d"] for n in (1, 2, 3, 4)})
+glRasterPos = _by_count("glRasterPos", {n: vars(pixels)[f"glRasterPos{n}d"] for n in (2, 3, 4)})
+glRect = geometry.glRectd
+glRotate = matrix.glRotated
+glTranslate = matrix.glTranslated
+glScale = matrix.glScaled
+glMultMatrix = matrix.glMultMatrixd
+glLoadMatrix = matrix.glLoadMatrixd
+glLight = lighting.glLightfv
+glMaterial = lighting.glMaterialfv
+glFog = state.glFogfv
+
+
+def glColorPointerd(pointer):
+    a = np.asarray(pointer, dtype=np.float64)
+    geometry.glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_DOUBLE, 0, a)
+
+
+# --- textures: accepted, not applied (yet) ------------------------------------------------
+
+_warned = {"textures": False}
+_texture_names = {"next": 1}
+
+
+def _warn_textures():
+    if not _warned["textures"]:
+        _warned["textures"] = True
+        print("softgl: textures are not supported yet; drawing untextured", file=sys.stderr)
+
+
+def _texture_call(name):
+    @entry
+    def call(ctx, *args, **kwargs):
+        _warn_textures()
+    call.__wrapped__.__name__ = name
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+for _name in ("glBindTexture", "glTexImage1D", "glTexImage2D", "glTexSubImage2D",
+              "glTexParameteri", "glTexParameterf", "glTexParameteriv", "glTexParameterfv",
+              "glTexEnvi", "glTexEnvf", "glTexEnviv", "glTexEnvfv", "glTexGeni", "glTexGenf",
+              "glTexGenfv", "glTexGeniv", "glCopyTexImage2D", "glCopyTexSubImage2D",
+              "glTexCoordPointer", "glActiveTexture", "glClientActiveTexture"):
+    globals()[_name] = _texture_call(_name)
+
+
+def glTexCoordPointerf(pointer):
+    _warn_textures()
+
+
+def glGenTextures(n):
+    """Texture names (as PyOpenGL returns them: one int for n == 1, else an array)."""
+    n = int(n)
+    first = _texture_names["next"]
+    _texture_names["next"] += n
+    return first if n == 1 else np.arange(first, first + n, dtype=np.uint32)
+
+
+def glDeleteTextures(textures):
+    pass
+
+
+def glIsTexture(texture):
+    return C.GL_FALSE
+
+
+def _not_yet(name, what):
+    def call(*args, **kwargs):
+        raise NotImplementedError(f"{name}: softgl has no {what} yet")
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+for _name in ("glMap1f", "glMap1d", "glMap2f", "glMap2d", "glMapGrid1f", "glMapGrid1d",
+              "glMapGrid2f", "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glEvalCoord1f",
+              "glEvalCoord2f", "glEvalPoint1", "glEvalPoint2"):
+    globals()[_name] = _not_yet(_name, "evaluators")
+for _name in ("glAccum", "glClearAccum"):
+    globals()[_name] = _not_yet(_name, "accumulation buffer")
+for _name in ("glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInitNames",
+              "glPushName", "glPopName", "glLoadName"):
+    globals()[_name] = _not_yet(_name, "selection or feedback mode")

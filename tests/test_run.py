@@ -93,3 +93,16 @@ def test_program_arguments_reach_sys_argv(tmp_path):
     prog.write_text("import sys\nprint('ARGS', sys.argv[1:])\n")
     r = softgl("run", str(prog), "--flag", "value")
     assert "ARGS ['--flag', 'value']" in r.stdout
+
+
+def test_pyopengl_helpers_are_served_and_missing_parts_say_so(tmp_path):
+    prog = tmp_path / "helpers.py"
+    prog.write_text(
+        "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nfrom OpenGL.constants import GLfloat\n"
+        "from OpenGL._bytes import as_8_bit\n"
+        "print('OK', GLfloat_3(1, 2, 3)[2], as_8_bit('z'), GLfloat.__name__)\n"
+        "import OpenGL.GL.shaders\n")
+    r = softgl("run", str(prog))
+    assert "OK 3.0 b'z' c_float" in r.stdout
+    assert r.returncode == 1
+    assert "softgl run does not provide OpenGL.GL.shaders" in r.stderr

@@ -233,6 +233,29 @@ def _strip(a, b):
     return s
 
 
+def _draw_round(verts, normals, slices, stacks, wire, loops, top_cap):
+    """Draw a cone or cylinder laid out as freeglut lays them out: vertex 0 the bottom centre,
+    a ring of ``slices`` for the bottom cap, stacks + 1 rings up the side, and for a cylinder
+    (``top_cap``) a ring and the centre of the top.  Wire: ``loops`` side rings as line loops
+    and the slices as lines; solid: one triangle strip per ring of the side and per cap."""
+    verts, normals = verts.astype(f32), normals.astype(f32)
+    j = np.arange(slices)
+    if wire:
+        stack_loops = 1 + (np.arange(loops)[:, None] + 1) * slices + j[None, :]
+        lines = np.stack([1 + j + slices, 1 + j + (stacks + 1) * slices], axis=1).reshape(1, -1)
+        _draw(verts, normals, C.GL_LINES, parts=lines)
+        _draw(verts, normals, C.GL_LINE_LOOP, parts=stack_loops)
+        return
+    strips = [_strip(np.zeros(slices, int), j + 1)]
+    for i in range(stacks):
+        off = 1 + (i + 1) * slices
+        strips.append(_strip(off + j, off + j + slices))
+    if top_cap:
+        off = 1 + (stacks + 2) * slices
+        strips.append(_strip(off + j, np.full(slices, len(verts) - 1)))
+    _draw(verts, normals, C.GL_TRIANGLE_STRIP, parts=np.array(strips))
+
+
 def _cone(base, height, slices, stacks, wire):
     slices, stacks = _ints(slices, stacks)
     if slices <= 0 or stacks < 1:
@@ -252,19 +275,7 @@ def _cone(base, height, slices, stacks, wire):
         normals.append(side_n)
         z = f32(z + z_step)
         r = f32(r - r_step)
-    verts, normals = np.vstack(verts).astype(f32), np.vstack(normals).astype(f32)
-    j = np.arange(slices)
-    if wire:
-        stack_loops = 1 + (np.arange(stacks)[:, None] + 1) * slices + j[None, :]
-        lines = np.stack([1 + j + slices, 1 + j + (stacks + 1) * slices], axis=1).reshape(1, -1)
-        _draw(verts, normals, C.GL_LINES, parts=lines)
-        _draw(verts, normals, C.GL_LINE_LOOP, parts=stack_loops)
-        return
-    strips = [_strip(np.zeros(slices, int), j + 1)]
-    for i in range(stacks):
-        off = 1 + (i + 1) * slices
-        strips.append(_strip(off + j, off + j + slices))
-    _draw(verts, normals, C.GL_TRIANGLE_STRIP, parts=np.array(strips))
+    _draw_round(np.vstack(verts), np.vstack(normals), slices, stacks, wire, stacks, False)
 
 
 def glutSolidCone(base, height, slices, stacks):
@@ -293,22 +304,7 @@ def _cylinder(radius, height, slices, stacks, wire):
     z = f32(z - z_step)
     verts += [_rings(s, c, radius, z, slices), np.array([[0, 0, height]], f32)]
     normals += [np.tile(np.array([0, 0, 1], f32), (slices, 1)), np.array([[0, 0, 1]], f32)]
-    verts, normals = np.vstack(verts).astype(f32), np.vstack(normals).astype(f32)
-    nvert = len(verts)
-    j = np.arange(slices)
-    if wire:
-        stack_loops = 1 + (np.arange(stacks + 1)[:, None] + 1) * slices + j[None, :]
-        lines = np.stack([1 + j + slices, 1 + j + (stacks + 1) * slices], axis=1).reshape(1, -1)
-        _draw(verts, normals, C.GL_LINES, parts=lines)
-        _draw(verts, normals, C.GL_LINE_LOOP, parts=stack_loops)
-        return
-    strips = [_strip(np.zeros(slices, int), j + 1)]
-    for i in range(stacks):
-        off = 1 + (i + 1) * slices
-        strips.append(_strip(off + j, off + j + slices))
-    off = 1 + (stacks + 2) * slices
-    strips.append(_strip(off + j, np.full(slices, nvert - 1)))
-    _draw(verts, normals, C.GL_TRIANGLE_STRIP, parts=np.array(strips))
+    _draw_round(np.vstack(verts), np.vstack(normals), slices, stacks, wire, stacks + 1, True)
 
 
 def glutSolidCylinder(radius, height, slices, stacks):

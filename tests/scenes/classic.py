@@ -4,20 +4,7 @@ import math
 
 from . import scene
 from .core import _clear, perspective
-
-
-def _sphere(gl, r, slices, stacks):
-    """A lit sphere of quad strips with normals (the scenes' own, not GLU's)."""
-    for j in range(stacks):
-        t0, t1 = math.pi * j / stacks, math.pi * (j + 1) / stacks
-        gl.glBegin(gl.GL_QUAD_STRIP)
-        for i in range(slices + 1):
-            p = 2 * math.pi * i / slices
-            for t in (t1, t0):
-                n = (math.sin(t) * math.cos(p), math.cos(t), math.sin(t) * math.sin(p))
-                gl.glNormal3f(*n)
-                gl.glVertex3f(r * n[0], r * n[1], r * n[2])
-        gl.glEnd()
+from .lighting import sphere as _sphere
 
 
 def _light(gl):

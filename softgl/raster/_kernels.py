@@ -12,7 +12,7 @@ from .._jit import helper, kernel, kernel_parallel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, apply_fog, \
     compare, fragment, unorm8
 from ..fragment._shading import shade
-from ._snap import SUBPIXEL
+from ._snap import SUBPIXEL, SUBPIXEL_BITS
 
 DEPTH_MAX = (1 << 24) - 1
 
@@ -30,7 +30,8 @@ def _z24(z):
 COLOR, PHONG, VISIBILITY = 0, 1, 2
 
 
-BAND_ROWS = 16            # rows are dealt to threads in interleaved bands of this many
+BAND_BITS = 4
+BAND_ROWS = 1 << BAND_BITS  # rows are dealt to threads in interleaved bands of this many
 
 
 @helper
@@ -107,17 +108,18 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         cy = fixed[i2, 1]
         # bounding box of pixel centres, within the clip rectangle: most small triangles of a
         # dense mesh hold no pixel centre and end here
-        x0 = max(-((-min(ax, min(bx, cx))) // SUBPIXEL), rect[0])
-        y0 = max(-((-min(ay, min(by, cy))) // SUBPIXEL), rect[1])
-        x1 = min(max(ax, max(bx, cx)) // SUBPIXEL + 1, rect[2])
-        y1 = min(max(ay, max(by, cy)) // SUBPIXEL + 1, rect[3])
+        # (an arithmetic shift is floor division by SUBPIXEL, for negative values too)
+        x0 = max(-((-min(ax, min(bx, cx))) >> SUBPIXEL_BITS), rect[0])
+        y0 = max(-((-min(ay, min(by, cy))) >> SUBPIXEL_BITS), rect[1])
+        x1 = min((max(ax, max(bx, cx)) >> SUBPIXEL_BITS) + 1, rect[2])
+        y1 = min((max(ay, max(by, cy)) >> SUBPIXEL_BITS) + 1, rect[3])
         if x0 >= x1 or y0 >= y1:
             continue
         # leave the triangles that miss this band's rows to the other threads (band 0 sees
         # them all when it has to store the planes)
         if not store and nbands > 1:
-            c0 = y0 // BAND_ROWS
-            c1 = (y1 - 1) // BAND_ROWS
+            c0 = y0 >> BAND_BITS
+            c1 = (y1 - 1) >> BAND_BITS
             if c1 - c0 + 1 < nbands:
                 mine = False
                 for c in range(c0, c1 + 1):
@@ -201,7 +203,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         fx = np.int64(x0) * SUBPIXEL
         narrow = x1 - x0 <= 8
         for py in range(y0, y1):
-            if (py // BAND_ROWS) % nbands != band:
+            if (py >> BAND_BITS) % nbands != band:
                 continue
             fy = np.int64(py) * SUBPIXEL
             E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
@@ -274,7 +276,7 @@ def shade_visible(color, ids, rect, planes, back, lights, nlights, material, mod
     h, w = ids.shape
     rgba = np.empty(4)
     for py in range(max(rect[1], 0), min(rect[3], h)):
-        if (py // BAND_ROWS) % nbands != band:
+        if (py >> BAND_BITS) % nbands != band:
             continue
         wy = py + 0.5
         for px in range(max(rect[0], 0), min(rect[2], w)):

@@ -6,6 +6,7 @@ import numpy as np
 from .._jit import helper
 
 SUBPIXEL = 256
+SUBPIXEL_BITS = 8                   # SUBPIXEL == 1 << SUBPIXEL_BITS: floor division is a shift
 COORD_LIMIT = float(1 << 24)        # window coordinates are clamped here before snapping
 
 

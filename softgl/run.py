@@ -182,6 +182,7 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
     cfg = glut_window.config
     sink = FrameSink(output, max(frames, len(keys) + 1), fps, progress)
     cfg.frames, cfg.keys, cfg.size, cfg.fps, cfg.on_frame = frames, list(keys), size, fps, sink
+    cfg.managed = True
     if window:
         from softgl import viewer
         cfg.driver = viewer.run_window
@@ -208,7 +209,7 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
         return 1, sink
     finally:
         sys.argv, sys.path[:] = old_argv, old_path
-        cfg.driver = None
+        cfg.driver, cfg.managed = None, False
     if sink.count == 0:
         # the program drew without glutMainLoop (or exited first): keep what its window shows
         st = glut_window.state

@@ -28,7 +28,10 @@ ENUMS = MODES + [gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_CULL_FACE, gl.GL_LIGHTING,
                  gl.GL_COLOR_MATERIAL, gl.GL_POLYGON_OFFSET_FILL, gl.GL_FRONT, gl.GL_BACK,
                  gl.GL_LESS, gl.GL_GREATER, gl.GL_ALWAYS, gl.GL_SRC_ALPHA, gl.GL_ONE,
                  gl.GL_INCR, gl.GL_INVERT, gl.GL_FLAT, gl.GL_SMOOTH, gl.GL_PHONG_WIN,
-                 gl.GL_MODELVIEW, gl.GL_PROJECTION, 0, 1, 0x1234, 0xFFFF, -1]
+                 gl.GL_MODELVIEW, gl.GL_PROJECTION, gl.GL_LINE_STIPPLE, gl.GL_FOG,
+                 gl.GL_CLIP_PLANE0, gl.GL_CLIP_PLANE5, gl.GL_POINT, gl.GL_LINE, gl.GL_FILL,
+                 gl.GL_FRONT_AND_BACK, gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE, gl.GL_EXP2,
+                 0, 1, 0x1234, 0xFFFF, -1]
 
 number = st.one_of(st.sampled_from(NASTY), st.floats(-4, 4, allow_nan=False, width=32))
 small_int = st.integers(-40, 60)
@@ -86,6 +89,26 @@ ops = st.one_of(
     st.builds(lambda n, k: _call("arrays", n, k), st.integers(0, 12), st.integers(0, 16)),
     st.builds(lambda m, i: _call("elements", m, i), enum, st.lists(st.integers(0, 40), max_size=12)),
     st.builds(lambda m, f, c: _call("glDrawArrays", m, f, c), enum, st.integers(-2, 8), st.integers(-2, 20)),
+    # the classic calls: polygon modes, stipple, fog, clip planes, pixel rectangles, lists
+    st.builds(lambda f, m: _call("glPolygonMode", f, m), enum, enum),
+    st.builds(lambda f, p: _call("glLineStipple", f, p), small_int, st.integers(-5, 0x1FFFF)),
+    st.builds(lambda p, v: _call("glFogf", p, v),
+              st.sampled_from([gl.GL_FOG_START, gl.GL_FOG_END, gl.GL_FOG_DENSITY, gl.GL_FOG_MODE, 0]),
+              st.one_of(number, st.sampled_from([float(gl.GL_LINEAR), float(gl.GL_EXP)]))),
+    st.builds(lambda p, v: _call("glClipPlane", p, v), enum, st.lists(number, min_size=4, max_size=4)),
+    st.builds(lambda *v: _call("glRasterPos4f", *v), number, number, number, number),
+    st.builds(lambda w, h, xo, yo, xm, ym: _call("glBitmap", w, h, xo, yo, xm, ym, bytes(range(256)) * 4),
+              st.integers(-1, 40), st.integers(-1, 30), number, number, number, number),
+    st.builds(lambda w, h, f: _call("glDrawPixels", w, h, f, gl.GL_UNSIGNED_BYTE, bytes(4 * 40 * 40)),
+              st.integers(-1, 40), st.integers(-1, 40),
+              st.sampled_from([gl.GL_RGBA, gl.GL_RGB, gl.GL_LUMINANCE, gl.GL_DEPTH_COMPONENT, 0])),
+    st.builds(lambda x, y: _call("glPixelZoom", x, y), number, number),
+    st.builds(lambda *v: _call("glRectf", *v), number, number, number, number),
+    st.builds(lambda n, m: _call("glNewList", n, m), st.integers(-1, 3), enum),
+    st.just(_call("glEndList")),
+    st.builds(lambda n: _call("glCallList", n), st.integers(0, 3)),
+    st.builds(lambda m: _call("glPushAttrib", m), st.sampled_from([0xFFFFFFFF, 0x8, 0x1000, 0x40])),
+    st.just(_call("glPopAttrib")),
 )
 
 
@@ -96,7 +119,9 @@ def clip_box(ctx):
     return clip_rect(s.viewport, s.scissor, s.enabled[gl.GL_SCISSOR_TEST], W, H)
 
 
-DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements"}
+DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements", "glRectf"}
+WINDOW_DRAWS = {"glBitmap", "glDrawPixels"}     # limited by the window and scissor, not the viewport
+ANYWHERE = {"glCallList", "glEndList"}         # a list may change the viewport as it replays
 
 
 def clear_box(ctx):
@@ -117,9 +142,11 @@ def run_sequence(seq):
     fb.stencil[...] = 77
     allowed = np.zeros((H, W), bool)
     for name, args in seq:
-        if name in DRAWS or name == "glClear":
+        if name in DRAWS or name == "glClear" or name in WINDOW_DRAWS:
             x0, y0, x1, y1 = clip_box(ctx) if name in DRAWS else clear_box(ctx)
             allowed[y0:max(y1, y0), x0:max(x1, x0)] = True
+        elif name in ANYWHERE:
+            allowed[...] = True
         before = copy.deepcopy(ctx.state)
         try:
             if name == "arrays":                    # client arrays of n vertices, k colours
@@ -198,6 +225,8 @@ def main(argv=None):
         fuzz()
     except Exception as e:                       # hypothesis re-raises the shrunk failure
         failed = 1
+        import traceback
+        traceback.print_exc()
         print(f"FAILED: {type(e).__name__}: {e}", file=sys.stderr)
     print(f"fuzz: {counter['ran'] - failed} passed, {failed} failed")
     return failed

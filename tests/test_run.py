@@ -106,3 +106,19 @@ def test_pyopengl_helpers_are_served_and_missing_parts_say_so(tmp_path):
     assert "OK 3.0 b'z' c_float" in r.stdout
     assert r.returncode == 1
     assert "softgl run does not provide OpenGL.GL.shaders" in r.stderr
+
+
+def test_a_program_with_its_own_loop_ends_after_the_frames(tmp_path):
+    prog = tmp_path / "own_loop.py"
+    prog.write_text(
+        "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nn = [0]\n"
+        "def display():\n    n[0] += 1\n    glClearColor(n[0] / 10.0, 0, 0, 1)\n"
+        "    glClear(GL_COLOR_BUFFER_BIT)\n"
+        "glutInit()\nglutCreateWindow('own loop')\nglutDisplayFunc(display)\n"
+        "glutVisibilityFunc(lambda s: print('visible', s))\n"
+        "while True:\n    glutPostRedisplay()\n    glutMainLoopEvent()\n")
+    out = str(tmp_path / "own.png")
+    r = softgl("run", "--frames", "4", "--output", out, str(prog))
+    assert r.returncode == 0, r.stderr
+    assert "visible 1" in r.stdout                      # GLUT_VISIBLE when first shown
+    assert tuple(load(out)[0, 0]) == (102, 0, 0)        # the fourth frame: 0.4 red

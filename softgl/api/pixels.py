@@ -222,11 +222,11 @@ def _to_rgba(values, fmt):
 def _covered(start, zoom, n, limit):
     """Window pixels whose centres a zoomed row of ``n`` source pixels covers, and for each the
     source pixel: the pixels x with centre in [start + zoom * i, start + zoom * (i + 1))."""
-    if zoom == 0 or n == 0:
+    if zoom == 0 or n == 0 or not (np.isfinite(start) and np.isfinite(zoom)):
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     a, b = sorted((start, start + zoom * n))
-    lo = max(int(np.ceil(a - 0.5)), 0)
-    hi = min(int(np.ceil(b - 0.5)), limit)
+    lo = int(np.clip(np.ceil(a - 0.5), 0, limit))
+    hi = int(np.clip(np.ceil(b - 0.5), 0, limit))
     x = np.arange(lo, hi)
     src = np.floor((x + 0.5 - start) / zoom).astype(np.int64)
     keep = (src >= 0) & (src < n)

@@ -302,7 +302,8 @@ def glClipPlane(ctx, plane, equation):
     # stored in eye coordinates: (p1 p2 p3 p4) (M^-1), M the modelview when it is specified
     from ..geometry.matrices import inverse
     eye_from_object = ctx.state.eye_from_object
-    p_eye = np.asarray(p_obj, np.float64) @ inverse(eye_from_object)
+    with np.errstate(all="ignore"):                 # a singular or non-finite modelview
+        p_eye = np.asarray(p_obj, np.float64) @ inverse(eye_from_object)
     planes = list(ctx.state.clip_planes)
     planes[plane - C.GL_CLIP_PLANE0] = tuple(float(v) for v in p_eye)
     ctx.state.clip_planes = planes
@@ -328,7 +329,7 @@ def _fog(ctx, pname, values):
     if v.size == 0:
         raise ValueError("glFog needs a value")
     if pname == C.GL_FOG_MODE:
-        mode = int(v[0])
+        mode = int(v[0]) if np.isfinite(v[0]) else -1
         if mode not in _FOG_MODES:
             reject(C.GL_INVALID_ENUM)
         st.fog_mode = mode

@@ -222,10 +222,16 @@ def glutLeaveMainLoop():
 
 
 def glutMainLoopEvent():
-    """One round of the headless loop: advance the clock one frame and display."""
+    """One round of the headless loop (freeglut's, for programs that run their own loop):
+    advance the clock one frame and display.  Under ``softgl run`` the program's loop ends,
+    as if by glutLeaveMainLoop, once the frames asked for are rendered."""
     from .window import config
-    state.advance(1000.0 / config.fps)
-    state.render_frame(-1)
+    if state.event_frames > 0:
+        state.advance(1000.0 / config.fps)
+    state.render_frame(state.event_frames)
+    state.event_frames += 1
+    if config.managed and state.event_frames >= config.frames:
+        raise LeaveMainLoop()
 
 
 def glutExit():

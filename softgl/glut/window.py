@@ -28,6 +28,7 @@ class Config:
         self.fps = 30.0            # virtual clock: each frame advances it by 1000 / fps ms
         self.on_frame = None       # f(index, (H, W, 4) uint8 image), after each displayed frame
         self.driver = None         # None: headless; else a callable(glut_state) that runs the loop
+        self.managed = False       # run by softgl run: a program's own loop ends after the frames
 
 
 config = Config()
@@ -44,6 +45,7 @@ class Window:
         self.callbacks = {}
         self.redisplay = True
         self.needs_reshape = True
+        self.shown = False
         self.menus = {}
 
     def resize(self, width, height):
@@ -78,6 +80,7 @@ class GlutState:
         self.modifiers = 0
         self.options = {}
         self.in_main_loop = False
+        self.event_frames = 0      # frames rendered by glutMainLoopEvent
 
     # --- the clock ---------------------------------------------------------------------
     def elapsed_ms(self):
@@ -129,11 +132,16 @@ class GlutState:
         return True
 
     def reshape(self, w):
+        first = not w.shown
         w.needs_reshape = False
+        w.shown = True
         if not self.call(w, "reshape", w.width, w.height):
             self.make_current(w.id)
             from ..gl import glViewport
             glViewport(0, 0, w.width, w.height)        # GLUT's default reshape
+        if first:                                      # the window has just been mapped
+            self.call(w, "visibility", G.GLUT_VISIBLE)
+            self.call(w, "window_status", G.GLUT_FULLY_RETAINED)
 
     def display(self, w):
         w.redisplay = False

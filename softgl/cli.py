@@ -85,6 +85,8 @@ def run(args):
         keys = parse_keys(args.keys)
     except ValueError as e:
         raise UsageError(str(e)) from None
+    if args.window:
+        _check_window()
     status, sink = run_program(args.program, args.args, frames=args.frames, output=args.output,
                                size=args.size, keys=keys, fps=args.fps, window=args.window)
     if args.output and status == 0 and sink.count:
@@ -95,6 +97,19 @@ def run(args):
         print(f"softgl: {args.program} created no window: nothing written", file=sys.stderr)
         return 1
     return status
+
+
+def _check_window():
+    """--window needs Tk and, on X11 systems, a display."""
+    try:
+        import tkinter  # noqa: F401
+    except ImportError:
+        raise UsageError("--window needs Tk (tkinter), which this Python lacks; run without"
+                         " --window to render offscreen") from None
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or
+                                                 os.environ.get("WAYLAND_DISPLAY")):
+        raise UsageError("--window needs a display and DISPLAY is not set; run without --window"
+                         " to render offscreen (or under Xvfb)")
 
 
 def _check_writable(path):

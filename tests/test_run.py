@@ -10,8 +10,9 @@ from tests.glut_programs import ROOT, load, program, run_softgl
 
 
 def softgl(*args, timeout=300):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     return subprocess.run([sys.executable, "-m", "softgl", *args], capture_output=True,
-                          text=True, timeout=timeout, cwd=ROOT)
+                          text=True, timeout=timeout, cwd=ROOT, env=env)
 
 
 def test_png_is_the_last_frame_and_keys_reach_the_callbacks(tmp_path):
@@ -80,6 +81,7 @@ def test_program_error_is_reported_with_its_own_traceback(tmp_path):
     (["run", "--frames", "0", program("gears.py")], "expected a positive integer"),
     (["run", "missing_program.py"], "no such program"),
     (["run", "--output", "/no/such/folder/x.png", program("gears.py")], "does not exist"),
+    (["run", "--window", program("gears.py")], "needs a display"),
 ])
 def test_bad_command_lines_give_one_line_and_exit_2(args, message):
     r = softgl(*args)

@@ -299,6 +299,7 @@ def _unfilled(ctx, batch, colors, back, rect, fs, fsf):
         _segments(ctx, batch.pos_clip[v], edge_attrs, None if batch.user is None else
                   batch.user[v], segs, segs[:, 1], resets, rect, fs, fsf)
 
+
 def _assemble_clip(st, batch, attrs):
     """Assembly and homogeneous clipping of the batch's triangles carrying ``attrs`` (N, K).
 

@@ -80,8 +80,9 @@ def run_window(state):
             if event.keysym in _SPECIAL:
                 state.call(win, "special" + suffix, _SPECIAL[event.keysym], event.x, event.y)
             else:
-                ch = _CHARS.get(event.keysym) or (event.char.encode("latin-1", "replace")
-                                                   if event.char else None)
+                ch = _CHARS.get(event.keysym)
+                if ch is None and event.char:
+                    ch = event.char.encode("latin-1", "replace")
                 if ch:
                     state.call(win, "keyboard" + suffix, ch, event.x, event.y)
         return on_key

@@ -63,7 +63,7 @@ def test_vertices_before_any_glcolor_take_the_colour_current_at_the_call():
 
 
 def test_arguments_are_copied_when_recorded():
-    ctx = softgl.Context(4, 4)
+    softgl.Context(4, 4)
     color = [0.0, 1.0, 0.0, 1.0]
     glNewList(1, GL_COMPILE)
     glClearColor(*color)
@@ -72,6 +72,7 @@ def test_arguments_are_copied_when_recorded():
     color[0] = 1.0                                            # changed after compiling
     glCallList(1)
     np.testing.assert_array_equal(glGetLightfv(GL_LIGHT0, GL_DIFFUSE), [0, 1, 0, 1])
+    np.testing.assert_array_equal(glGetFloatv(GL_COLOR_CLEAR_VALUE), [0, 1, 0, 1])
 
 
 def test_vertex_arrays_are_dereferenced_when_compiled():

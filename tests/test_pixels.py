@@ -20,7 +20,7 @@ def red(ctx):
 
 
 def test_raster_position_transforms_and_validates():
-    ctx = softgl.Context(8, 6)
+    softgl.Context(8, 6)
     pixel_space(8, 6)
     glRasterPos2f(2.25, 3.5)
     np.testing.assert_allclose(glGetFloatv(GL_CURRENT_RASTER_POSITION), [2.25, 3.5, 0.5, 1])

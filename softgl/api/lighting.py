@@ -25,6 +25,8 @@ def _color_or_vector(values, n, is_color):
         if a is not None and a.size == 3:
             return np.append(a, 1.0)
     return as_vector(values, n, "params")
+
+
 _LIGHT_SCALARS = (C.GL_SPOT_EXPONENT, C.GL_SPOT_CUTOFF, C.GL_CONSTANT_ATTENUATION,
                   C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION)
 _LIGHT_SIZES = {C.GL_AMBIENT: 4, C.GL_DIFFUSE: 4, C.GL_SPECULAR: 4, C.GL_POSITION: 4,

@@ -282,4 +282,3 @@ def glDeleteLists(ctx, list, range):
 @entry
 def glIsList(ctx, list):
     return C.GL_TRUE if as_int(list, "list") in ctx.lists else C.GL_FALSE
-

@@ -80,7 +80,6 @@ def triangles(mode, n, any_clipped=False):
     raise ValueError(mode)
 
 
-
 def edge_flags(mode, n, any_clipped=False):
     """(T, 3) booleans aligned with ``triangles(mode, n, any_clipped)``: whether each
     triangle's edges v0->v1, v1->v2, v2->v0 are edges of the primitive (for glPolygonMode

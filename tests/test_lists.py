@@ -147,3 +147,20 @@ def test_misuse_sets_the_gl_error(calls, error):
         assert glGetError() == error
     finally:
         softgl.ERROR_CHECKING = True
+
+
+def test_glrect_between_begin_and_end_adds_nothing():
+    softgl.Context(8, 8)
+    softgl.ERROR_CHECKING = False
+    try:
+        glBegin(GL_TRIANGLES)
+        glVertex2f(-1, -1)
+        glRectf(-1, -1, 1, 1)
+        glVertex2f(1, -1)
+        glVertex2f(0, 1)
+        glEnd()
+        assert glGetError() == GL_INVALID_OPERATION
+        img = softgl.current_context().image()
+        assert img[..., 0].any() and not img[0, 0, 0]      # one triangle, not the full square
+    finally:
+        softgl.ERROR_CHECKING = True

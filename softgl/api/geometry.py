@@ -516,7 +516,10 @@ def glArrayElement(ctx, i):
 
 # --- glRect (2.10): a polygon in the z = 0 plane ---------------------------------------------
 
-def _rect(x1, y1, x2, y2):
+@entry
+def _rect(ctx, x1, y1, x2, y2):
+    """glRect is glBegin(GL_POLYGON), four glVertex2, glEnd; refused between glBegin and glEnd
+    (GL_INVALID_OPERATION, by @entry) before any vertex is added."""
     glBegin(C.GL_POLYGON)
     _vertex(x1, y1)
     _vertex(x2, y1)
@@ -569,9 +572,10 @@ def draw_group(mode, pos, normals=None):
     (N, 3) with NaN rows where no glNormal precedes the vertex (it keeps the previous normal),
     or None (all take the current normal)."""
     ctx = current()
-    glBegin(mode)
     st = ctx.state
-    if st.begin_mode is None:                   # glBegin refused (and reported) the call
+    inside = st.begin_mode is not None
+    glBegin(mode)
+    if inside or st.begin_mode is None:         # glBegin refused (and reported) the call
         return
     n = len(pos)
     pos4 = np.ones((n, 4))

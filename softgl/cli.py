@@ -90,7 +90,7 @@ def run(args):
     status, sink = run_program(args.program, args.args, frames=args.frames, output=args.output,
                                size=args.size, keys=keys, fps=args.fps, window=args.window)
     if args.output and status == 0 and sink.count:
-        h, w = sink.last.shape[:2]
+        h, w = sink.shape
         print(f"wrote {args.output} ({w}x{h}, {sink.count} frame{'s' * (sink.count != 1)})",
               file=sys.stderr)
     elif args.output and sink.count == 0 and status == 0:

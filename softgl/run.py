@@ -115,6 +115,9 @@ class FrameSink:
         self.last = None
         self.count = 0
         self._writer = None
+        self._shape = None
+        # an animation is written beside its destination and renamed when complete
+        self._partial = f"{output}.part{os.path.splitext(output)[1]}" if output else None
 
     def __call__(self, index, image):
         rgb = np.ascontiguousarray(image[..., :3])
@@ -132,25 +135,39 @@ class FrameSink:
         if self._writer is None:
             import imageio.v2 as imageio
             if self.kind == ".gif":
-                self._writer = imageio.get_writer(self.output, mode="I",
+                self._writer = imageio.get_writer(self._partial, mode="I",
                                                   duration=1000.0 / self.fps, loop=0)
             else:
-                self._writer = imageio.get_writer(self.output, fps=self.fps, codec="libx264",
+                self._writer = imageio.get_writer(self._partial, fps=self.fps, codec="libx264",
                                                   quality=8, macro_block_size=1,
                                                   pixelformat="yuv420p")
-        if self.kind == ".mp4":                  # yuv420p needs even dimensions: pad
             h, w = rgb.shape[:2]
-            if h % 2 or w % 2:
-                rgb = np.pad(rgb, ((0, h % 2), (0, w % 2), (0, 0)), mode="edge")
-        self._writer.append_data(rgb)
+            if self.kind == ".mp4":              # yuv420p needs even dimensions
+                h, w = h + h % 2, w + w % 2
+            self._shape = (h, w)
+        # every frame of an animation has the first one's size: a resized window's frames are
+        # cropped or padded (at the top and right) to it
+        h, w = self._shape
+        rgb = rgb[:h, :w]
+        if rgb.shape[:2] != (h, w):
+            rgb = np.pad(rgb, ((0, h - rgb.shape[0]), (0, w - rgb.shape[1]), (0, 0)), mode="edge")
+        self._writer.append_data(np.ascontiguousarray(rgb))
+
+    @property
+    def shape(self):
+        """(height, width) of what is written: the animation's frames, or the last frame."""
+        return self._shape or (self.last.shape[:2] if self.last is not None else (0, 0))
 
     def discard(self):
-        """After a failed run: no output file (a half-written animation is removed)."""
+        """After a failed or interrupted run: no output file (a half-written animation is
+        removed)."""
         if self._writer is not None:
-            self._writer.close()
-            self._writer = None
-            if os.path.exists(self.output):
-                os.remove(self.output)
+            try:
+                self._writer.close()
+            finally:
+                self._writer = None
+                if os.path.exists(self._partial):
+                    os.remove(self._partial)
         if self.progress and self.count:
             print(file=sys.stderr)
 
@@ -160,6 +177,7 @@ class FrameSink:
         if self._writer is not None:
             self._writer.close()
             self._writer = None
+            os.replace(self._partial, self.output)
         elif self.kind is not None and self.last is not None:
             from PIL import Image
             Image.fromarray(self.last).save(self.output)
@@ -202,6 +220,7 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
     except glut_window.LeaveMainLoop:
         pass
     except KeyboardInterrupt:
+        sink.discard()
         raise
     except BaseException as e:                  # noqa: B902 - the program's own error
         sink.discard()

@@ -124,3 +124,21 @@ def test_a_program_with_its_own_loop_ends_after_the_frames(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "visible 1" in r.stdout                      # GLUT_VISIBLE when first shown
     assert tuple(load(out)[0, 0]) == (102, 0, 0)        # the fourth frame: 0.4 red
+
+
+def test_frames_of_a_resized_window_keep_the_animations_size(tmp_path):
+    import imageio.v2 as imageio
+    prog = tmp_path / "resize.py"
+    prog.write_text(
+        "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nn = [0]\n"
+        "def display():\n    glClearColor(0, 0.5, 0, 1)\n    glClear(GL_COLOR_BUFFER_BIT)\n"
+        "def idle():\n    n[0] += 1\n    if n[0] == 2:\n        glutReshapeWindow(100, 80)\n"
+        "    glutPostRedisplay()\n"
+        "glutInit()\nglutInitWindowSize(64, 48)\nglutCreateWindow('r')\nglutDisplayFunc(display)\n"
+        "glutIdleFunc(idle)\nglutMainLoop()\n")
+    out = str(tmp_path / "r.gif")
+    r = softgl("run", "--frames", "5", "--output", out, str(prog))
+    assert r.returncode == 0, r.stderr
+    frames = imageio.mimread(out)
+    assert len(frames) == 5 and all(f.shape[:2] == (48, 64) for f in frames)
+    assert not os.path.exists(out + ".part.gif")

@@ -131,7 +131,7 @@ def test_frames_of_a_resized_window_keep_the_animations_size(tmp_path):
     prog = tmp_path / "resize.py"
     prog.write_text(
         "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nn = [0]\n"
-        "def display():\n    glClearColor(0, 0.5, 0, 1)\n    glClear(GL_COLOR_BUFFER_BIT)\n"
+        "def display():\n    glClearColor(0, 0.1 * n[0], 0, 1)\n    glClear(GL_COLOR_BUFFER_BIT)\n"
         "def idle():\n    n[0] += 1\n    if n[0] == 2:\n        glutReshapeWindow(100, 80)\n"
         "    glutPostRedisplay()\n"
         "glutInit()\nglutInitWindowSize(64, 48)\nglutCreateWindow('r')\nglutDisplayFunc(display)\n"

@@ -6,6 +6,8 @@ import sys
 import numpy as np
 import pytest
 
+from softgl.gl import GL_CURRENT_RASTER_POSITION, glGetFloatv, glWindowPos2i
+
 from tests.glut_programs import ROOT, load, program, run_softgl
 
 
@@ -142,3 +144,14 @@ def test_frames_of_a_resized_window_keep_the_animations_size(tmp_path):
     frames = imageio.mimread(out)
     assert len(frames) == 5 and all(f.shape[:2] == (48, 64) for f in frames)
     assert not os.path.exists(out + ".part.gif")
+
+
+def test_glut_text_advances_by_freeglut_metrics(ctx):
+    from softgl import glut
+    ctx.make_current()
+    glWindowPos2i(0, 0)
+    glut.glutBitmapString(glut.GLUT_BITMAP_HELVETICA_18, b"Hello, GLUT")
+    assert glGetFloatv(GL_CURRENT_RASTER_POSITION)[0] == 101     # as freeglut 3.4 measures it
+    assert glut.glutBitmapLength(glut.GLUT_BITMAP_TIMES_ROMAN_24, "W") == 23
+    assert glut.glutBitmapHeight(glut.GLUT_BITMAP_9_BY_15) == 16
+    assert glut.glutBitmapWidth(glut.GLUT_BITMAP_8_BY_13, "i") == 8

@@ -239,6 +239,9 @@ def _segments(ctx, pos_clip, attrs, user, segs, provoking, resets, rect, fs, fsf
             return
     width = float(min(max(np.ceil(st.line_width - 0.5), 1.0), setup.MAX_WIDTH))
     win, fixed, vary, tris = setup.line_setup(wa, wb, ca, cb, width, fb.height)
+    if fs[ops.K.FS_STIPPLE]:                           # polygon stipple is for polygons
+        fs = fs.copy()
+        fs[ops.K.FS_STIPPLE] = 0
     vary = np.ascontiguousarray(vary)
     _draw_triangles(ctx, (win, fixed, vary, tris, tris[:, 0].copy()), vary, vary, rect, fs, fsf,
                     _kernels.COLOR, False, False, polygon=False)

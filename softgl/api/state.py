@@ -280,6 +280,8 @@ def glPolygonStipple(ctx, mask):
         mask, (bytes, bytearray)) else bytes(mask[:128])
     if len(data) < 128:
         raise ValueError(f"glPolygonStipple needs a 32x32 bit mask (128 bytes), got {len(data)}")
+    if ctx.state.pixel_store[C.GL_UNPACK_LSB_FIRST]:      # kept most significant bit first
+        data = bytes(np.packbits(np.unpackbits(np.frombuffer(data, np.uint8), bitorder="little")))
     ctx.state.polygon_stipple = data
 
 

@@ -18,7 +18,9 @@ FS_MASK_R = 14                    # 14..17: colour mask r, g, b, a
 FS_ALPHA_TEST, FS_ALPHA_FUNC = 18, 19
 FS_FOG = 20                       # 0 off, else FOG_LINEAR / FOG_EXP / FOG_EXP2
 FS_FOG_COLUMN = 21                # the varying (column of vary) that holds the fog coordinate
-FS_SIZE = 22
+FS_STIPPLE = 22                   # polygon stipple on (filled polygons only)
+FS_STIPPLE_ROWS = 23              # 23..54: the 32 rows of the pattern, bit 31 = x 0, from y 0
+FS_SIZE = 55
 # fsf (float64) layout
 FSF_BLEND_COLOR = 0               # 0..3
 FSF_ALPHA_REF = 4

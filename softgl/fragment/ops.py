@@ -29,6 +29,11 @@ def pack(st):
     fs[K.FS_ALPHA_FUNC] = st.alpha_func[0] - C.GL_NEVER
     fsf[K.FSF_BLEND_COLOR:K.FSF_BLEND_COLOR + 4] = st.blend_color
     fsf[K.FSF_ALPHA_REF] = st.alpha_func[1]
+    if en[C.GL_POLYGON_STIPPLE]:
+        fs[K.FS_STIPPLE] = 1
+        rows = np.frombuffer(st.polygon_stipple, np.uint8).reshape(32, 4).astype(np.int64)
+        fs[K.FS_STIPPLE_ROWS:K.FS_STIPPLE_ROWS + 32] = \
+            (rows[:, 0] << 24) | (rows[:, 1] << 16) | (rows[:, 2] << 8) | rows[:, 3]
     if en[C.GL_FOG]:
         fs[K.FS_FOG] = _FOG_MODES[st.fog_mode]
         fs[K.FS_FOG_COLUMN] = 4                       # after the colour; PHONG says otherwise

@@ -9,8 +9,8 @@ import numpy as np
 from numba import prange
 
 from .._jit import helper, kernel, kernel_parallel
-from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, apply_fog, \
-    compare, fragment, unorm8
+from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, FS_STIPPLE, \
+    FS_STIPPLE_ROWS, apply_fog, compare, fragment, unorm8
 from ..fragment._shading import shade
 from ._snap import SUBPIXEL, SUBPIXEL_BITS
 
@@ -95,6 +95,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
     flat = np.empty(4)
     store = out_planes.shape[0] == tris.shape[0] and band == 0
     fog = fs[FS_FOG] if mode != VISIBILITY else 0
+    stipple = fs[FS_STIPPLE]
     fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
     for t in range(tris.shape[0]):
         i0 = tris[t, 0]
@@ -228,6 +229,9 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                                                             _span_end(E2, s2, b2, x0, x1)))
             wy = py + 0.5
             for px in range(xs, xe):
+                if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
+                    if (fs[FS_STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+                        continue
                 wx = px + 0.5
                 z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
                 if mode == VISIBILITY:

@@ -177,3 +177,34 @@ def bitmaps_and_pixels(gl, glu, w, h):
     gl.glPixelZoom(3.0, 2.0)
     gl.glDrawPixels(16, 8, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, rgba)
     gl.glPixelZoom(1.0, 1.0)
+
+
+@scene("polygon_stipple")
+def polygon_stipple(gl, glu, w, h):
+    _clear(gl)
+    perspective(gl, glu, w, h, 45, 1, 20)
+    # a 32x32 pattern: diagonal stripes with a notch, rows from the bottom, MSB = x 0
+    pattern = bytes(((0xF0F0F0F0 >> (y % 8) | (0x80000000 >> y)) >> (24 - 8 * b)) & 0xFF
+                    for y in range(32) for b in range(4))
+    gl.glPolygonStipple(pattern)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(1, 0.5, 0)
+    gl.glVertex3f(-2.5, -1.5, -6)
+    gl.glVertex3f(-0.2, -1.5, -6)
+    gl.glColor3f(0, 0.5, 1)
+    gl.glVertex3f(-0.2, 1.5, -6)
+    gl.glVertex3f(-2.5, 1.5, -6)
+    gl.glEnd()
+    gl.glTranslatef(1.3, 0, -5)
+    gl.glRotatef(30, 1, 1, 0)
+    _light(gl)
+    _sphere(gl, 0.9, 16, 10)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glLoadIdentity()
+    gl.glColor3f(1, 1, 1)
+    gl.glBegin(gl.GL_LINES)                        # lines are not polygon-stippled
+    gl.glVertex3f(-2.5, -1.8, -6)
+    gl.glVertex3f(2.5, -1.8, -6)
+    gl.glEnd()

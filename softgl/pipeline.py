@@ -406,7 +406,8 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
         fs[ops.K.FS_FOG_COLUMN] = 6                   # the fog coordinate is |z| of the eye position
     two_pass = en[C.GL_DEPTH_TEST] and st.depth_mask and \
         st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
-            en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST] or en[C.GL_FOG])
+            en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST] or en[C.GL_FOG] or
+            en[C.GL_COLOR_LOGIC_OP])
     if not two_pass:
         _draw_triangles(ctx, prims, vary, vary, rect, fs, fsf, _kernels.PHONG, False,
                         lm.two_side, shading_state=state)

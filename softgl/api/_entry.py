@@ -37,7 +37,8 @@ NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
                 "glDisableClientState", "glVertexPointer", "glColorPointer", "glNormalPointer",
                 "glPixelStorei", "glPixelStoref", "glPushClientAttrib", "glPopClientAttrib",
                 "glNewList", "glEndList", "glGenLists", "glDeleteLists", "glBegin",
-                "glDrawArrays", "glDrawElements", "glRenderMode", "glSelectBuffer",
+                "glDrawArrays", "glDrawElements", "glDrawRangeElements", "glMultiDrawArrays",
+                "glInterleavedArrays", "glRenderMode", "glSelectBuffer",
                 "glFeedbackBuffer"}
 
 

@@ -37,7 +37,7 @@ GROUPS = {
                          (C.GL_NORMALIZE, C.GL_RESCALE_NORMAL) + _CLIP_PLANES),
     C.GL_ENABLE_BIT: ((), None),                   # None: every capability
     C.GL_COLOR_BUFFER_BIT: (("clear_color", "color_mask", "blend_func", "blend_color",
-                             "alpha_func", "draw_buffer"),
+                             "blend_equation", "logic_op", "alpha_func", "draw_buffer"),
                             (C.GL_ALPHA_TEST, C.GL_BLEND, C.GL_DITHER, C.GL_COLOR_LOGIC_OP)),
     C.GL_HINT_BIT: (("hints",), ()),
     C.GL_EVAL_BIT: ((), ()),

@@ -596,3 +596,75 @@ def draw_group(mode, pos, normals=None):
         np.broadcast_to(np.asarray(st.color, np.float64), (n, 4))).tobytes())
     st.imm_nrm.frombytes(np.ascontiguousarray(nrm).tobytes())
     glEnd()
+
+
+@entry
+def glDrawRangeElements(ctx, mode, start, end, count, type, indices):
+    """GL 1.2: glDrawElements with a promise that the indices lie in [start, end]."""
+    if as_int(end, "end") < as_int(start, "start"):
+        reject(C.GL_INVALID_VALUE)
+    glDrawElements(mode, count, type, indices)
+
+
+@entry
+def glMultiDrawArrays(ctx, mode, first, count, drawcount=None):
+    """GL 1.4: one glDrawArrays per (first, count) pair."""
+    firsts = np.asarray(first).reshape(-1)
+    counts = np.asarray(count).reshape(-1)
+    n = min(len(firsts), len(counts)) if drawcount is None else as_int(drawcount, "drawcount")
+    if n < 0:
+        reject(C.GL_INVALID_VALUE)
+    for f, c in zip(firsts[:n].tolist(), counts[:n].tolist()):
+        glDrawArrays(mode, f, c)
+
+
+# glInterleavedArrays formats (2.8): (colour size, colour type, normal?, vertex size, texcoords)
+_INTERLEAVED = {
+    C.GL_V2F: (0, None, False, 2, 0), C.GL_V3F: (0, None, False, 3, 0),
+    C.GL_C4UB_V2F: (4, C.GL_UNSIGNED_BYTE, False, 2, 0),
+    C.GL_C4UB_V3F: (4, C.GL_UNSIGNED_BYTE, False, 3, 0),
+    C.GL_C3F_V3F: (3, C.GL_FLOAT, False, 3, 0), C.GL_N3F_V3F: (0, None, True, 3, 0),
+    C.GL_C4F_N3F_V3F: (4, C.GL_FLOAT, True, 3, 0), C.GL_T2F_V3F: (0, None, False, 3, 2),
+    C.GL_T4F_V4F: (0, None, False, 4, 4), C.GL_T2F_C4UB_V3F: (4, C.GL_UNSIGNED_BYTE, False, 3, 2),
+    C.GL_T2F_C3F_V3F: (3, C.GL_FLOAT, False, 3, 2), C.GL_T2F_N3F_V3F: (0, None, True, 3, 2),
+    C.GL_T2F_C4F_N3F_V3F: (4, C.GL_FLOAT, True, 3, 2),
+    C.GL_T4F_C4F_N3F_V4F: (4, C.GL_FLOAT, True, 4, 4),
+}
+
+
+@entry
+def glInterleavedArrays(ctx, format, stride, pointer):
+    """Set and enable the vertex, colour and normal arrays from one interleaved array (texture
+    coordinates are skipped: softgl has no textures yet)."""
+    fmt, stride = as_enum(format, "format"), as_int(stride, "stride")
+    if fmt not in _INTERLEAVED:
+        reject(C.GL_INVALID_ENUM)
+    if stride < 0:
+        reject(C.GL_INVALID_VALUE)
+    csize, ctype, normal, vsize, tsize = _INTERLEAVED[fmt]
+    f = 4                                                # sizeof(GLfloat)
+    coffset = tsize * f
+    csize_bytes = csize * (1 if ctype == C.GL_UNSIGNED_BYTE else f)
+    noffset = coffset + csize_bytes
+    voffset = noffset + (3 * f if normal else 0)
+    stride = stride or voffset + vsize * f
+    data = _as_pointer(pointer, C.GL_FLOAT, "glInterleavedArrays") if not isinstance(
+        pointer, (bytes, bytearray, memoryview)) else np.frombuffer(pointer, np.uint8)
+    raw = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+    st = ctx.state
+
+    def set_array(which, size, gltype, offset):
+        a = st.arrays[which]
+        a.size, a.type, a.stride, a.data, a.source = size, gltype, stride, raw[offset:], pointer
+        st.client_enabled[which] = True
+
+    set_array(C.GL_VERTEX_ARRAY, vsize, C.GL_FLOAT, voffset)
+    if csize:
+        set_array(C.GL_COLOR_ARRAY, csize, ctype, coffset)
+    else:
+        st.client_enabled[C.GL_COLOR_ARRAY] = False
+    if normal:
+        set_array(C.GL_NORMAL_ARRAY, 3, C.GL_FLOAT, noffset)
+    else:
+        st.client_enabled[C.GL_NORMAL_ARRAY] = False
+    st.client_enabled[C.GL_TEXTURE_COORD_ARRAY] = bool(tsize)

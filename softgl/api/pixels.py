@@ -289,3 +289,47 @@ def _write_depth(ctx, xs, ys, z):
     d = np.round((near + z * (far - near)) * DEPTH_MAX).astype(np.uint32)
     if st.depth_mask:
         fb.depth[ys, xs] = d
+
+
+@entry
+def glCopyPixels(ctx, x, y, width, height, type):
+    """Copy a rectangle of the framebuffer to the raster position (4.3.3): colours go through
+    the fragment operations as glDrawPixels would draw them; depth and stencil are copied."""
+    x, y, width, height = (as_int(v) for v in (x, y, width, height))
+    gltype = as_enum(type, "type")
+    if width < 0 or height < 0:
+        reject(C.GL_INVALID_VALUE)
+    if gltype not in (C.GL_COLOR, C.GL_DEPTH, C.GL_STENCIL):
+        reject(C.GL_INVALID_ENUM)
+    st, fb = ctx.state, ctx.framebuffer
+    if not st.raster_valid or width == 0 or height == 0:
+        return
+    # the source: pixels outside the window read as undefined; softgl reads them as zero
+    src = {C.GL_COLOR: fb.color, C.GL_DEPTH: fb.depth, C.GL_STENCIL: fb.stencil}[gltype]
+    block = np.zeros((height, width) + src.shape[2:], src.dtype)
+    sx0, sy0 = max(x, 0), max(y, 0)
+    sx1, sy1 = min(x + width, fb.width), min(y + height, fb.height)
+    if sx1 > sx0 and sy1 > sy0:
+        block[sy0 - y:sy1 - y, sx0 - x:sx1 - x] = src[sy0:sy1, sx0:sx1]
+    x0, y0 = (float(np.floor(v + 0.5)) for v in st.raster_pos[:2])
+    zx, zy = st.pixel_zoom
+    xs, si = _covered(x0, zx, width, fb.width)
+    ys, sj = _covered(y0, zy, height, fb.height)
+    if len(xs) == 0 or len(ys) == 0:
+        return
+    gx, gy = np.meshgrid(xs, ys)
+    gi, gj = np.meshgrid(si, sj)
+    if gltype == C.GL_COLOR:
+        rgba = block[gj, gi].reshape(-1, 4).astype(np.float64) / 255.0
+        _emit(ctx, gx.reshape(-1).astype(np.float64), gy.reshape(-1).astype(np.float64), rgba)
+        return
+    keep = np.ones(gx.shape, bool)
+    if st.enabled[C.GL_SCISSOR_TEST]:
+        sx, sy, sw, sh = st.scissor
+        keep = (gx >= sx) & (gx < sx + sw) & (gy >= sy) & (gy < sy + sh)
+    if gltype == C.GL_DEPTH and st.depth_mask:
+        fb.depth[gy[keep], gx[keep]] = block[gj[keep], gi[keep]]
+    elif gltype == C.GL_STENCIL:
+        m = np.uint8(st.stencil_writemask & 0xFF)
+        old = fb.stencil[gy[keep], gx[keep]]
+        fb.stencil[gy[keep], gx[keep]] = (old & ~m) | (block[gj[keep], gi[keep]] & m)

@@ -72,6 +72,8 @@ _QUERIES = {
     C.GL_NORMAL_ARRAY_TYPE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].type,)),
     C.GL_NORMAL_ARRAY_STRIDE: _S(lambda c: (c.state.arrays[C.GL_NORMAL_ARRAY].stride,)),
     C.GL_POLYGON_MODE: _S(lambda c: c.state.polygon_mode),
+    C.GL_BLEND_EQUATION: _S(lambda c: (c.state.blend_equation,)),
+    C.GL_LOGIC_OP_MODE: _S(lambda c: (c.state.logic_op,)),
     C.GL_LINE_STIPPLE_REPEAT: _S(lambda c: (c.state.line_stipple[0],)),
     C.GL_LINE_STIPPLE_PATTERN: _S(lambda c: (c.state.line_stipple[1],)),
     C.GL_FOG_MODE: _S(lambda c: (c.state.fog_mode,)),

@@ -15,6 +15,8 @@ BLEND_FACTORS = (C.GL_ZERO, C.GL_ONE, C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR, 
                  C.GL_ONE_MINUS_CONSTANT_COLOR, C.GL_CONSTANT_ALPHA, C.GL_ONE_MINUS_CONSTANT_ALPHA,
                  C.GL_SRC_ALPHA_SATURATE)
 FACES = (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK)
+BLEND_EQUATIONS = (C.GL_FUNC_ADD, C.GL_FUNC_SUBTRACT, C.GL_FUNC_REVERSE_SUBTRACT, C.GL_MIN,
+                   C.GL_MAX)
 
 
 def _clamp01(x):
@@ -231,6 +233,23 @@ def glBlendFunc(ctx, sfactor, dfactor):
     if s not in BLEND_FACTORS or d not in BLEND_FACTORS[:-1]:   # SATURATE is source-only in 1.x
         reject(C.GL_INVALID_ENUM)
     ctx.state.blend_func = (s, d)
+
+
+@entry
+def glBlendEquation(ctx, mode):
+    mode = as_enum(mode, "mode")
+    if mode not in BLEND_EQUATIONS:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.blend_equation = mode
+
+
+@entry
+def glLogicOp(ctx, opcode):
+    """The logic op for GL_COLOR_LOGIC_OP (GL_CLEAR ... GL_SET): it replaces blending."""
+    op = as_enum(opcode, "opcode")
+    if not C.GL_CLEAR <= op <= C.GL_SET:
+        reject(C.GL_INVALID_ENUM)
+    ctx.state.logic_op = op
 
 
 @entry

@@ -20,7 +20,9 @@ FS_FOG = 20                       # 0 off, else FOG_LINEAR / FOG_EXP / FOG_EXP2
 FS_FOG_COLUMN = 21                # the varying (column of vary) that holds the fog coordinate
 FS_STIPPLE = 22                   # polygon stipple on (filled polygons only)
 FS_STIPPLE_ROWS = 23              # 23..54: the 32 rows of the pattern, bit 31 = x 0, from y 0
-FS_SIZE = 55
+FS_BLEND_EQUATION = 55            # 0 add, 1 subtract, 2 reverse subtract, 3 min, 4 max
+FS_LOGIC_OP = 56                  # -1 off, else 0..15 as GL_CLEAR + i (replaces blending)
+FS_SIZE = 57
 # fsf (float64) layout
 FSF_BLEND_COLOR = 0               # 0..3
 FSF_ALPHA_REF = 4
@@ -141,6 +143,60 @@ def apply_fog(rgba, c, fs, fsf):
 
 
 @helper
+def _equation(eq, s, d, fs_, fd):
+    """The blend equation (GL 1.4 / ARB_imaging) on one channel, clamped to [0, 1]."""
+    if eq == 0:
+        v = s * fs_ + d * fd
+    elif eq == 1:
+        v = s * fs_ - d * fd
+    elif eq == 2:
+        v = d * fd - s * fs_
+    elif eq == 3:
+        v = min(s, d)                      # MIN and MAX take no factors
+    else:
+        v = max(s, d)
+    return min(max(v, 0.0), 1.0)
+
+
+@helper
+def _logic(op, s, d):
+    """Logic op ``op`` (GL_CLEAR + op) on two 8-bit values."""
+    if op == 0:
+        v = 0
+    elif op == 1:
+        v = s & d
+    elif op == 2:
+        v = s & ~d
+    elif op == 3:
+        v = s
+    elif op == 4:
+        v = ~s & d
+    elif op == 5:
+        v = d
+    elif op == 6:
+        v = s ^ d
+    elif op == 7:
+        v = s | d
+    elif op == 8:
+        v = ~(s | d)
+    elif op == 9:
+        v = ~(s ^ d)
+    elif op == 10:
+        v = ~d
+    elif op == 11:
+        v = s | ~d
+    elif op == 12:
+        v = ~s
+    elif op == 13:
+        v = ~s | d
+    elif op == 14:
+        v = ~(s & d)
+    else:
+        v = 255
+    return np.uint8(v & 0xFF)
+
+
+@helper
 def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
     if fs[FS_ALPHA_TEST] != 0:
@@ -174,6 +230,13 @@ def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     g = min(max(g, 0.0), 1.0)
     b = min(max(b, 0.0), 1.0)
     a = min(max(a, 0.0), 1.0)
+    op = fs[FS_LOGIC_OP]
+    if op >= 0:                                      # logic op (4.1.10): instead of blending
+        rgba8 = (unorm8(r), unorm8(g), unorm8(b), unorm8(a))
+        for c in range(4):
+            if fs[FS_MASK_R + c] != 0:
+                color[y, x, c] = _logic(op, np.int64(rgba8[c]), np.int64(color[y, x, c]))
+        return
     if fs[FS_BLEND] != 0:
         dr = color[y, x, 0] / 255.0
         dg = color[y, x, 1] / 255.0
@@ -181,10 +244,11 @@ def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
         da = color[y, x, 3] / 255.0
         s0, s1, s2, s3 = _factor4(fs[FS_BLEND_SRC], r, g, b, a, dr, dg, db, da, fsf)
         d0, d1, d2, d3 = _factor4(fs[FS_BLEND_DST], r, g, b, a, dr, dg, db, da, fsf)
-        r = min(max(r * s0 + dr * d0, 0.0), 1.0)
-        g = min(max(g * s1 + dg * d1, 0.0), 1.0)
-        b = min(max(b * s2 + db * d2, 0.0), 1.0)
-        a = min(max(a * s3 + da * d3, 0.0), 1.0)
+        eq = fs[FS_BLEND_EQUATION]
+        r = _equation(eq, r, dr, s0, d0)
+        g = _equation(eq, g, dg, s1, d1)
+        b = _equation(eq, b, db, s2, d2)
+        a = _equation(eq, a, da, s3, d3)
     if fs[FS_MASK_R] != 0:
         color[y, x, 0] = unorm8(r)
     if fs[FS_MASK_R + 1] != 0:

@@ -2,7 +2,7 @@
 import numpy as np
 
 from .. import constants as C
-from ..api.state import BLEND_FACTORS, STENCIL_OPS
+from ..api.state import BLEND_EQUATIONS, BLEND_FACTORS, STENCIL_OPS
 from . import _ops as K
 
 
@@ -25,6 +25,8 @@ def pack(st):
     fs[K.FS_BLEND_SRC] = BLEND_FACTORS.index(st.blend_func[0])
     fs[K.FS_BLEND_DST] = BLEND_FACTORS.index(st.blend_func[1])
     fs[K.FS_MASK_R:K.FS_MASK_R + 4] = st.color_mask
+    fs[K.FS_BLEND_EQUATION] = BLEND_EQUATIONS.index(st.blend_equation)
+    fs[K.FS_LOGIC_OP] = st.logic_op - C.GL_CLEAR if en[C.GL_COLOR_LOGIC_OP] else -1
     fs[K.FS_ALPHA_TEST] = en[C.GL_ALPHA_TEST]
     fs[K.FS_ALPHA_FUNC] = st.alpha_func[0] - C.GL_NEVER
     fsf[K.FSF_BLEND_COLOR:K.FSF_BLEND_COLOR + 4] = st.blend_color

@@ -105,6 +105,8 @@ class State:
         self.stencil_op = (C.GL_KEEP, C.GL_KEEP, C.GL_KEEP)  # sfail, dpfail, dppass
         self.stencil_writemask = 0xFF
         self.blend_func = (C.GL_ONE, C.GL_ZERO)
+        self.blend_equation = C.GL_FUNC_ADD
+        self.logic_op = C.GL_COPY
         self.blend_color = (0.0, 0.0, 0.0, 0.0)
         self.alpha_func = (C.GL_ALWAYS, 0.0)
 

@@ -208,3 +208,45 @@ def polygon_stipple(gl, glu, w, h):
     gl.glVertex3f(-2.5, -1.8, -6)
     gl.glVertex3f(2.5, -1.8, -6)
     gl.glEnd()
+
+
+@scene("logic_ops_blend_equations_copy_pixels")
+def logic_ops_blend_equations_copy_pixels(gl, glu, w, h):
+    import numpy as np
+    _clear(gl, (0.2, 0.4, 0.6, 1.0))
+    gl.glViewport(0, 0, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, w, 0, h, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    # interleaved colour + vertex arrays: a fan of coloured triangles
+    verts = []
+    for i in range(8):
+        a = 2 * math.pi * i / 7
+        verts += [1.0 - i / 8, 0.3 + i / 12, i / 8, 40 + 30 * math.cos(a), 60 + 30 * math.sin(a), 0]
+    data = np.array([[0.9, 0.9, 0.9, 40, 60, 0]] + [verts[k:k + 6] for k in range(0, 48, 6)],
+                    np.float32)
+    gl.glInterleavedArrays(gl.GL_C3F_V3F, 0, data)
+    gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 0, len(data))
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)                 # XOR rubber band, as drawing programs do
+    for k, op in enumerate((gl.GL_XOR, gl.GL_INVERT, gl.GL_AND_REVERSE, gl.GL_OR)):
+        gl.glLogicOp(op)
+        gl.glColor3f(1.0, 0.5 + 0.1 * k, 0.25)
+        gl.glRectf(10 + 20 * k, 20 + 10 * k, 60 + 20 * k, 50 + 10 * k)
+    gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    for k, eq in enumerate((gl.GL_FUNC_SUBTRACT, gl.GL_FUNC_REVERSE_SUBTRACT, gl.GL_MIN,
+                            gl.GL_MAX)):
+        gl.glBlendEquation(eq)
+        gl.glColor4f(0.3 + 0.15 * k, 0.6, 0.2, 1.0)
+        gl.glRectf(100 + 14 * k, 10, 112 + 14 * k, 100)
+    gl.glBlendEquation(gl.GL_FUNC_ADD)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glRasterPos2f(100.3, 104.0)                    # a copy of the fan, twice as wide
+    gl.glPixelZoom(2.0, 1.0)
+    gl.glCopyPixels(8, 28, 28, 14, gl.GL_COLOR)
+    gl.glPixelZoom(1.0, 1.0)

@@ -31,6 +31,7 @@ ENUMS = MODES + [gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_CULL_FACE, gl.GL_LIGHTING,
                  gl.GL_MODELVIEW, gl.GL_PROJECTION, gl.GL_LINE_STIPPLE, gl.GL_FOG,
                  gl.GL_CLIP_PLANE0, gl.GL_CLIP_PLANE5, gl.GL_POINT, gl.GL_LINE, gl.GL_FILL,
                  gl.GL_FRONT_AND_BACK, gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE, gl.GL_EXP2,
+                 gl.GL_COLOR_LOGIC_OP, gl.GL_POLYGON_STIPPLE,
                  0, 1, 0x1234, 0xFFFF, -1]
 
 number = st.one_of(st.sampled_from(NASTY), st.floats(-4, 4, allow_nan=False, width=32))
@@ -108,6 +109,11 @@ ops = st.one_of(
     st.just(_call("glEndList")),
     st.builds(lambda n: _call("glCallList", n), st.integers(0, 3)),
     st.builds(lambda m: _call("glPushAttrib", m), st.sampled_from([0xFFFFFFFF, 0x8, 0x1000, 0x40])),
+    st.builds(lambda o: _call("glLogicOp", o), st.sampled_from([gl.GL_XOR, gl.GL_SET, gl.GL_CLEAR, 0])),
+    st.builds(lambda e: _call("glBlendEquation", e),
+              st.sampled_from([gl.GL_FUNC_SUBTRACT, gl.GL_MIN, gl.GL_MAX, gl.GL_FUNC_ADD, 0])),
+    st.builds(lambda *v: _call("glCopyPixels", *v), small_int, small_int, small_int, small_int,
+              st.sampled_from([gl.GL_COLOR, gl.GL_DEPTH, gl.GL_STENCIL, 0])),
     st.just(_call("glPopAttrib")),
 )
 
@@ -120,7 +126,7 @@ def clip_box(ctx):
 
 
 DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements", "glRectf"}
-WINDOW_DRAWS = {"glBitmap", "glDrawPixels"}     # limited by the window and scissor, not the viewport
+WINDOW_DRAWS = {"glBitmap", "glDrawPixels", "glCopyPixels"}     # limited by the window and scissor, not the viewport
 ANYWHERE = {"glCallList", "glEndList"}         # a list may change the viewport as it replays
 
 

@@ -170,7 +170,10 @@ def run_sequence(seq):
             else:
                 getattr(gl, name)(*args)
         except (softgl.GLError, TypeError, ValueError) as e:
-            if isinstance(e, softgl.GLError) and name != "glEnd":
+            # (a list that ran reports the failure of a command in it, after running on)
+            from_list = getattr(e, "baseOperation", None) is not None and \
+                getattr(e.baseOperation, "__name__", name) != name
+            if isinstance(e, softgl.GLError) and name != "glEnd" and not from_list:
                 assert _same_state(before, ctx.state), f"{name}{args} changed state on error"
         assert fb.color.shape == (H, W, 4) and fb.color.dtype == np.uint8
         assert fb.depth.shape == (H, W) and fb.depth.dtype == np.uint32

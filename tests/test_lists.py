@@ -164,3 +164,31 @@ def test_glrect_between_begin_and_end_adds_nothing():
         assert img[..., 0].any() and not img[0, 0, 0]      # one triangle, not the full square
     finally:
         softgl.ERROR_CHECKING = True
+
+
+@pytest.mark.parametrize("mode", [GL_COMPILE, GL_COMPILE_AND_EXECUTE])
+def test_a_list_runs_on_past_a_failing_command_and_reports_it_after(mode):
+    softgl.Context(4, 4)
+    glNewList(1, mode)
+    glTranslatef(1, 0, 0)
+    glEnable(0)                                               # GL_INVALID_ENUM when it runs
+    glTranslatef(0, 2, 0)
+    if mode == GL_COMPILE:
+        glEndList()
+        run = lambda: glCallList(1)                           # noqa: E731
+    else:
+        run = glEndList
+    with pytest.raises(softgl.GLError) as e:
+        run()
+    assert e.value.err == GL_INVALID_ENUM and e.value.baseOperation.__name__ == "glEnable"
+    m = glGetFloatv(GL_MODELVIEW_MATRIX)
+    assert (m[3][0], m[3][1]) == (1, 2)                       # the rest of the list ran
+    assert glGetError() == GL_NO_ERROR                        # raised, so cleared
+    assert glIsList(1)
+    softgl.ERROR_CHECKING = False
+    try:
+        glCallList(1)
+        assert glGetError() == GL_INVALID_ENUM
+        assert glGetError() == GL_NO_ERROR
+    finally:
+        softgl.ERROR_CHECKING = True

@@ -23,12 +23,31 @@ def reject(code):
 
 def record_error(ctx, code, fn, args):
     st = ctx.state
+    if st.list_depth > 0:
+        # A display list runs on after a command of it fails (5.4); under error checking the
+        # first failure is raised when the outermost glCallList / glEndList returns.
+        if st.deferred_error is None:
+            st.deferred_error = (code, fn, args)
+        if st.pending_error == C.GL_NO_ERROR:
+            st.pending_error = code
+        return None
     if sys.modules["softgl"].ERROR_CHECKING:
         # PyOpenGL calls glGetError after each call, which also clears the flag.
         st.pending_error = C.GL_NO_ERROR
         raise GLError(err=code, baseOperation=fn, cArguments=args)
     if st.pending_error == C.GL_NO_ERROR:
         st.pending_error = code
+
+
+def raise_deferred(ctx):
+    """After a display list has run (outermost level): raise its first failure, as PyOpenGL's
+    check after glCallList would, when error checking is on."""
+    st = ctx.state
+    failure, st.deferred_error = st.deferred_error, None
+    if failure is not None and sys.modules["softgl"].ERROR_CHECKING:
+        st.pending_error = C.GL_NO_ERROR
+        code, fn, args = failure
+        raise GLError(err=code, baseOperation=fn, cArguments=args)
 
 
 # Commands executed immediately even while a display list is compiled (5.4), besides every

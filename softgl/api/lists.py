@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import constants as C
 from .. import pipeline
-from ._entry import as_enum, as_int, entry, reject
+from ._entry import as_enum, as_int, entry, raise_deferred, reject
 
 MAX_LIST_NESTING = 64                 # GL_MAX_LIST_NESTING, as Mesa
 UNSET_COLOR = (float("nan"),) * 4
@@ -173,6 +173,8 @@ def execute(ctx, name):
                 st.normal = op[1]
     finally:
         st.list_depth -= 1
+    if st.list_depth == 0:
+        raise_deferred(ctx)
 
 
 # --- entry points -----------------------------------------------------------------------

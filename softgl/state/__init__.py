@@ -162,6 +162,7 @@ class State:
         self.list_base = 0
         self.compiling = None
         self.list_depth = 0
+        self.deferred_error = None     # (code, fn, args): a failure inside a list being run
 
         # glBegin/glEnd
         self.begin_mode = None     # the mode between glBegin and glEnd, else None

@@ -33,12 +33,15 @@ if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_reset_after_fork)
 
 
+_CPUS = max(1, min(os.cpu_count() or 1, 8))     # (os.cpu_count reads sysfs: slow per draw)
+
+
 def thread_count():
     try:
         n = int(os.environ.get("SOFTGL_THREADS", "0"))
     except ValueError:
         n = 0
-    return n if n > 0 else max(1, min(os.cpu_count() or 1, 8))
+    return n if n > 0 else _CPUS
 
 
 def parts_for(work, grain=4096):

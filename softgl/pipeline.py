@@ -376,7 +376,10 @@ def _triangles(ctx, batch, colors, back, rect, fs, fsf):
         return
     attrs = prims[2]
     fog = attrs[:, -1:] if batch.fog is not None else attrs[:, :0]
-    vary = np.ascontiguousarray(np.hstack([attrs[:, :4], fog]))
+    if back is None and batch.fog is None:
+        vary = np.ascontiguousarray(attrs)            # the colours themselves: no copy
+    else:
+        vary = np.ascontiguousarray(np.hstack([attrs[:, :4], fog]))
     vary_back = np.ascontiguousarray(np.hstack([attrs[:, 4:8], fog])) if back is not None else vary
     _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, _kernels.COLOR,
                     st.shade_model == C.GL_FLAT, back is not None)

@@ -323,10 +323,10 @@ _ARRAY_NAMES = {C.GL_VERTEX_ARRAY: "vertex", C.GL_COLOR_ARRAY: "colour",
                 C.GL_NORMAL_ARRAY: "normal"}
 
 
-def _fetch(a, indices, which):
+def _fetch(a, indices, which, out=None):
     """Gather elements ``indices`` (an index array, or a range as a slice) of client array
     ``a`` -> float64 (M, size), normalised as the spec says for colours and normals of integer
-    type."""
+    type; into the first columns of ``out`` (M, >= size) when given."""
     dtype = np.dtype(_GL_DTYPES[a.type])
     raw = a.data.reshape(-1).view(np.uint8)
     stride = a.stride or a.size * dtype.itemsize
@@ -337,6 +337,9 @@ def _fetch(a, indices, which):
         raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
                          f" array, which holds {count} elements")
     view = np.ndarray(buffer=raw, dtype=dtype, shape=(count, a.size), strides=(stride, dtype.itemsize))
+    if out is not None and dtype.kind == "f":
+        out[:, :a.size] = view[indices]                 # converted as it is copied
+        return out[:, :a.size]
     out = view[indices].astype(np.float64)
     if which != C.GL_VERTEX_ARRAY and dtype.kind in "iu":
         bits = dtype.itemsize * 8
@@ -373,10 +376,13 @@ def _gather(ctx, indices):
     arrays."""
     st = ctx.state
     n = indices.stop - indices.start if isinstance(indices, slice) else indices.size
-    pos = _fetch(st.arrays[C.GL_VERTEX_ARRAY], indices, C.GL_VERTEX_ARRAY)
-    pos4 = np.zeros((n, 4))
-    pos4[:, 3] = 1.0
-    pos4[:, :pos.shape[1]] = pos
+    pos4 = np.empty((n, 4))
+    pos = _fetch(st.arrays[C.GL_VERTEX_ARRAY], indices, C.GL_VERTEX_ARRAY, pos4)
+    size = pos.shape[1]
+    if pos.base is not pos4:                            # integer vertices came back converted
+        pos4[:, :size] = pos
+    if size < 4:
+        pos4[:, size:] = (0.0, 0.0, 1.0)[size - 1:]    # z = 0, w = 1 where not given
     if st.client_enabled[C.GL_COLOR_ARRAY]:
         c = _fetch(st.arrays[C.GL_COLOR_ARRAY], indices, C.GL_COLOR_ARRAY)
         color = np.ones((n, 4))
@@ -403,8 +409,9 @@ def _draw_indices(ctx, mode, indices, elements=False):
     order = None
     if elements:
         lo, hi = int(indices.min()), int(indices.max())
+        _check_range(ctx, hi)
         if hi - lo + 1 <= 2 * indices.size + 1024:      # dense: the range
-            order = indices - lo
+            order = np.subtract(indices, lo, dtype=np.int64)
             indices = slice(lo, hi + 1)
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
@@ -479,10 +486,11 @@ def glDrawElements(ctx, mode, count, type, indices):
     if count < 0:
         reject(C.GL_INVALID_VALUE)
     idx = _as_indices(indices, gltype, count)
-    if idx.size:
+    chunks = _chunks(mode, count)
+    if len(chunks) > 1:
         _check_range(ctx, int(idx.max()))          # before any chunk is drawn
-    for a, b in _chunks(mode, count):
-        _draw_indices(ctx, mode, idx[a:b].astype(np.int64), elements=True)
+    for a, b in chunks:
+        _draw_indices(ctx, mode, idx[a:b], elements=True)
 
 
 def glDrawElementsub(mode, indices):

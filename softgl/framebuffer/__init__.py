@@ -36,8 +36,11 @@ class Framebuffer:
             return
         if color is not None and any(color_mask):
             rgba = np.round(np.clip(np.asarray(color, dtype=np.float64), 0, 1) * 255)
-            channels = [i for i in range(4) if color_mask[i]]
-            self.color[y0:y1, x0:x1, channels] = rgba.astype(np.uint8)[channels]
+            if all(color_mask):
+                self.color[y0:y1, x0:x1] = rgba.astype(np.uint8)
+            else:
+                channels = [i for i in range(4) if color_mask[i]]
+                self.color[y0:y1, x0:x1, channels] = rgba.astype(np.uint8)[channels]
         if depth is not None:
             self.depth[y0:y1, x0:x1] = depth_to_fixed(depth)
         if stencil is not None and stencil_writemask & 0xFF:

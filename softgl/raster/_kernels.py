@@ -9,8 +9,8 @@ import numpy as np
 from numba import prange
 
 from .._jit import helper, kernel, kernel_parallel
-from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, FS_STIPPLE, \
-    FS_STIPPLE_ROWS, apply_fog, compare, fragment, unorm8
+from ..fragment._ops import FS_ALPHA_TEST, FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_FOG, FS_FOG_COLUMN, \
+    FS_MASK_R, FS_STENCIL_TEST, FS_STIPPLE, FS_STIPPLE_ROWS, apply_fog, compare, fragment, unorm8
 from ..fragment._shading import shade
 from ._snap import SUBPIXEL, SUBPIXEL_BITS
 
@@ -96,6 +96,10 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
     store = out_planes.shape[0] == tris.shape[0] and band == 0
     fog = fs[FS_FOG] if mode != VISIBILITY else 0
     stipple = fs[FS_STIPPLE]
+    # the depth test may come first when nothing before it (alpha, stencil) can act on a
+    # fragment that fails it: it then decides without the colour
+    early_z = mode != VISIBILITY and fs[FS_DEPTH_TEST] != 0 and fs[FS_ALPHA_TEST] == 0 and \
+        fs[FS_STENCIL_TEST] == 0
     fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
     for t in range(tris.shape[0]):
         i0 = tris[t, 0]
@@ -122,11 +126,9 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
             c0 = y0 >> BAND_BITS
             c1 = (y1 - 1) >> BAND_BITS
             if c1 - c0 + 1 < nbands:
-                mine = False
-                for c in range(c0, c1 + 1):
-                    if c % nbands == band:
-                        mine = True
-                if not mine:
+                # the bands c0 .. c1 (mod nbands): is this one among them?
+                first = c0 % nbands
+                if (band - first) % nbands > c1 - c0:
                     continue
         area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
         if area == 0:
@@ -144,41 +146,6 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
             bx, cx = cx, bx
             by, cy = cy, by
         back = two_side and not front
-        # plane equations of 1/w, z and varying/w, from the snapped positions
-        src = vary_back if (back and mode == COLOR) else vary
-        for j in range(3):
-            i = i0 if j == 0 else (i1 if j == 1 else i2)
-            oow = win[i, 3]
-            q[j, 0] = oow
-            q[j, 1] = win[i, 2]
-            for c in range(k - 2):
-                q[j, 2 + c] = src[i, c] * oow
-        inv_sub = 1.0 / SUBPIXEL
-        fx0 = ax * inv_sub + 0.5
-        fy0 = ay * inv_sub + 0.5
-        dx1 = (bx - ax) * inv_sub
-        dy1 = (by - ay) * inv_sub
-        dx2 = (cx - ax) * inv_sub
-        dy2 = (cy - ay) * inv_sub
-        inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
-        for c in range(k):
-            dq1 = q[1, c] - q[0, c]
-            dq2 = q[2, c] - q[0, c]
-            dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
-            dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
-            pl[c, 0] = q[0, c] - dqdx * fx0 - dqdy * fy0
-            pl[c, 1] = dqdx
-            pl[c, 2] = dqdy
-        if offset_factor != 0.0 or offset_units != 0.0:
-            m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
-            pl[1, 0] += m * offset_factor + offset_units
-        if use_flat:
-            f = flat_idx[t]
-            for c in range(4):
-                flat[c] = vary_back[f, c] if back else vary[f, c]
-        if store:
-            out_planes[t] = pl
-            out_back[t] = back
         # --- rasterization: the covered pixels of this band's rows -------------------------
         # Edge e runs from vertex e to e+1; E = dx * (py - ya) - dy * (px - xa) >= bias, the
         # bias 0 where the edge owns the pixel centres on it (the tie rule), else 1.  Each
@@ -203,8 +170,15 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         s2 = -e2dy * SUBPIXEL
         fx = np.int64(x0) * SUBPIXEL
         narrow = x1 - x0 <= 8
+        ready = False
+        # whose rows are these: the band of row y0, then the next one every BAND_ROWS rows (an
+        # integer division per row would cost more than a small triangle's pixels)
+        owner = (y0 >> BAND_BITS) % nbands
         for py in range(y0, y1):
-            if (py >> BAND_BITS) % nbands != band:
+            if py != y0 and py & (BAND_ROWS - 1) == 0:
+                owner = owner + 1 if owner + 1 < nbands else 0
+            mine = owner == band
+            if not mine and (ready or not store):
                 continue
             fy = np.int64(py) * SUBPIXEL
             E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
@@ -227,6 +201,48 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                                                               _span_start(E2, s2, b2, x0, x1)))
                 xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
                                                             _span_end(E2, s2, b2, x0, x1)))
+            if xs >= xe:
+                continue
+            if not ready:
+                # plane equations of 1/w, z and varying/w, from the snapped positions: set up
+                # at the first covered row (most small triangles of a dense mesh cover none)
+                src = vary_back if (back and mode == COLOR) else vary
+                for j in range(3):
+                    i = i0 if j == 0 else (i1 if j == 1 else i2)
+                    oow = win[i, 3]
+                    q[j, 0] = oow
+                    q[j, 1] = win[i, 2]
+                    for c in range(k - 2):
+                        q[j, 2 + c] = src[i, c] * oow
+                inv_sub = 1.0 / SUBPIXEL
+                fx0 = ax * inv_sub + 0.5
+                fy0 = ay * inv_sub + 0.5
+                dx1 = (bx - ax) * inv_sub
+                dy1 = (by - ay) * inv_sub
+                dx2 = (cx - ax) * inv_sub
+                dy2 = (cy - ay) * inv_sub
+                inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
+                for c in range(k):
+                    dq1 = q[1, c] - q[0, c]
+                    dq2 = q[2, c] - q[0, c]
+                    dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
+                    dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
+                    pl[c, 0] = q[0, c] - dqdx * fx0 - dqdy * fy0
+                    pl[c, 1] = dqdx
+                    pl[c, 2] = dqdy
+                if offset_factor != 0.0 or offset_units != 0.0:
+                    m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
+                    pl[1, 0] += m * offset_factor + offset_units
+                if use_flat:
+                    f = flat_idx[t]
+                    for c in range(4):
+                        flat[c] = vary_back[f, c] if back else vary[f, c]
+                if store:
+                    out_planes[t] = pl
+                    out_back[t] = back
+                ready = True
+            if not mine:
+                continue                  # (band 0 storing the planes of another band's triangle)
             wy = py + 0.5
             for px in range(xs, xe):
                 if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
@@ -242,6 +258,8 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
                              color, depth, stencil, fs, fsf)
                 else:
+                    if early_z and not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                        continue                   # hidden: nothing to interpolate or light
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
                     if mode == PHONG:

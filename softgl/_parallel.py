@@ -44,9 +44,16 @@ def thread_count():
     return n if n > 0 else _CPUS
 
 
-def parts_for(work, grain=4096):
-    """How many parts a piece of work is worth: one per ``grain`` items, at most the threads."""
-    return int(max(1, min(thread_count(), work // grain)))
+# A parallel launch costs 0.2 to 1 ms (measured on a 2-vCPU VM: the workqueue's threads sleep
+# between launches and must be woken), so work is split only when each part would take several
+# times that.
+PART_NS = 2_000_000
+
+
+def parts_for(cost_ns):
+    """How many parts a piece of work is worth, from an estimate of its serial time in
+    nanoseconds: one per PART_NS, at most the threads."""
+    return int(max(1, min(thread_count(), cost_ns // PART_NS)))
 
 
 def launch(parallel_kernel, serial_kernel, args, parts):

@@ -16,7 +16,7 @@ from ._parallel import launch, parts_for
 from .fragment import ops, shading
 from .primitive import assembly, clip, viewport
 from .raster import _kernels, setup
-from .raster._snap import snap_array
+from .raster._snap import SUBPIXEL_BITS, snap_array
 from .vertex import _kernels as _vertex_kernels
 from .vertex import lighting, transform
 
@@ -140,7 +140,8 @@ def _vertex_stage(st, batch, lit, want_eye):
         np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
         np.ascontiguousarray(mv), normal_matrix, nscale, normalize,
         vp_scale, vp_trans, lit, two_side, lights, count, material, model,
-        clip_out, win, fixed, codes, front, back, eye, normal_eye), parts_for(n))
+        clip_out, win, fixed, codes, front, back, eye, normal_eye),
+        parts_for(n * (VERTEX_LIT_NS if lit else VERTEX_NS)))
     batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes
     if want_eye:
         batch.pos_eye, batch.normal_eye = eye, normal_eye
@@ -342,6 +343,10 @@ def _assemble_clip(st, batch, attrs):
 
 
 _CULL = {C.GL_FRONT: 1, C.GL_BACK: 2, C.GL_FRONT_AND_BACK: 3}
+# Rough serial costs (ns, measured on the benchmark machine) that decide whether a kernel is
+# worth splitting across threads (softgl._parallel.parts_for): per vertex, per triangle, per
+# pixel of the draw's bounding box.
+VERTEX_NS, VERTEX_LIT_NS, TRIANGLE_NS, PIXEL_NS, PHONG_PIXEL_NS = 15, 40, 20, 60, 150
 _NO_LIGHTS = (np.zeros((8, shading.K.LIGHT_COLS)), 0, np.zeros((2, shading.K.MAT_COLS)),
               np.zeros(shading.K.MODEL_COLS))
 _NO_IDS = np.zeros((1, 1), np.int32)
@@ -362,8 +367,20 @@ def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, 
     launch(_kernels.draw_triangles_parallel, _kernels.draw_triangles,
            (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, tris, provoking, rect, cull,
             st.front_face == C.GL_CCW, two_side, use_flat, factor, units * setup.DEPTH_MRD, fs,
-            fsf, mode, ids, planes, back, *shading_state), parts_for(len(tris)))
+            fsf, mode, ids, planes, back, *shading_state),
+           parts_for(len(tris) * TRIANGLE_NS + _pixels_under(fixed, rect) *
+                     (PHONG_PIXEL_NS if mode == _kernels.PHONG else PIXEL_NS)))
     return planes, back
+
+
+def _pixels_under(fixed, rect):
+    """How many pixels of the clip rectangle the bounding box of a draw's vertices covers."""
+    if len(fixed) == 0:
+        return 0
+    x, y = fixed[:, 0], fixed[:, 1]             # (per column: NumPy reduces axis 0 slowly)
+    w = min(int(x.max() >> SUBPIXEL_BITS) + 1, rect[2]) - max(int(x.min() >> SUBPIXEL_BITS), rect[0])
+    h = min(int(y.max() >> SUBPIXEL_BITS) + 1, rect[3]) - max(int(y.min() >> SUBPIXEL_BITS), rect[1])
+    return max(int(w), 0) * max(int(h), 0)
 
 
 def _triangles(ctx, batch, colors, back, rect, fs, fsf):
@@ -419,8 +436,9 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     win = prims[0]
     box = rect.copy()
     if np.isfinite(win[:, :2]).all():
-        lo = np.floor(win[:, :2].min(axis=0)).astype(np.int64) - 1
-        hi = np.ceil(win[:, :2].max(axis=0)).astype(np.int64) + 1
+        x, y = win[:, 0], win[:, 1]             # (per column: NumPy reduces axis 0 slowly)
+        lo = np.floor([x.min(), y.min()]).astype(np.int64) - 1
+        hi = np.ceil([x.max(), y.max()]).astype(np.int64) + 1
         box = np.array([max(rect[0], lo[0]), max(rect[1], lo[1]),
                         min(rect[2], hi[0]), min(rect[3], hi[1])], np.int64)
     if box[2] <= box[0] or box[3] <= box[1]:
@@ -431,4 +449,4 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
                                    False, lm.two_side, ids, len(prims[3]), state)
     launch(_kernels.shade_visible_parallel, _kernels.shade_visible,
            (fb.color, ids, box, planes, back, lights, n, material, model, fs),
-           parts_for((box[2] - box[0]) * (box[3] - box[1]) // 8))
+           parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))

@@ -101,6 +101,12 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
     early_z = mode != VISIBILITY and fs[FS_DEPTH_TEST] != 0 and fs[FS_ALPHA_TEST] == 0 and \
         fs[FS_STENCIL_TEST] == 0
     fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
+    # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
+    # a small triangle's pixels)
+    nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
+    band_of = np.empty(nchunks, np.int64)
+    for c in range(nchunks):
+        band_of[c] = c % nbands
     for t in range(tris.shape[0]):
         i0 = tris[t, 0]
         i1 = tris[t, 1]
@@ -123,12 +129,14 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         # leave the triangles that miss this band's rows to the other threads (band 0 sees
         # them all when it has to store the planes)
         if not store and nbands > 1:
-            c0 = y0 >> BAND_BITS
+            c0 = min(max(y0, 0) >> BAND_BITS, nchunks - 1)
             c1 = (y1 - 1) >> BAND_BITS
             if c1 - c0 + 1 < nbands:
-                # the bands c0 .. c1 (mod nbands): is this one among them?
-                first = c0 % nbands
-                if (band - first) % nbands > c1 - c0:
+                # the rows are dealt to the bands c0 .. c1 (mod nbands): is this one of them?
+                d = band - band_of[c0]
+                if d < 0:
+                    d += nbands
+                if d > c1 - c0:
                     continue
         area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
         if area == 0:

@@ -111,12 +111,19 @@ def _factor4(f, sr, sg, sb, sa, dr, dg, db, da, fsf):
     return k, k, k, 1.0
 
 
+_ROUND = 6755399441055744.0      # 1.5 * 2**52: adding then subtracting it rounds half to even
+
+
 @helper
 def unorm8(c):
     """[0, 1] -> 8-bit unorm exactly as llvmpipe converts it: c * (255/256) rounded to float32,
-    then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick)."""
+    then rounded half-to-even to a multiple of 1/256 (its float-to-unorm "mantissa" trick).
+    (The rounding is done by adding and subtracting _ROUND: np.rint is a library call, which
+    cost more than the rest of a fragment.)"""
+    if not (c > 0.0):                # also NaN
+        return np.uint8(0)
     t = np.float32(np.float32(c) * np.float32(0.99609375))
-    return np.uint8(np.rint(np.float64(t) * 256.0))
+    return np.uint8((np.float64(t) * 256.0 + _ROUND) - _ROUND)
 
 
 @helper
@@ -194,6 +201,32 @@ def _logic(op, s, d):
     else:
         v = 255
     return np.uint8(v & 0xFF)
+
+
+@helper
+def early_depth(fs):
+    """Can the depth test run before a fragment's colour is known?  Yes when it is on and
+    nothing before it (alpha test, stencil test) could act on a fragment that fails it."""
+    return fs[FS_DEPTH_TEST] != 0 and fs[FS_ALPHA_TEST] == 0 and fs[FS_STENCIL_TEST] == 0
+
+
+@helper
+def plain(fs):
+    """Is the rest of the fragment operations, for a fragment that passed an early depth test,
+    only "write its depth and its colour"?  (No blending, logic op or colour mask.)"""
+    return early_depth(fs) and fs[FS_DEPTH_MASK] != 0 and fs[FS_BLEND] == 0 and \
+        fs[FS_LOGIC_OP] < 0 and fs[FS_MASK_R] != 0 and fs[FS_MASK_R + 1] != 0 and \
+        fs[FS_MASK_R + 2] != 0 and fs[FS_MASK_R + 3] != 0
+
+
+@helper
+def write_plain(x, y, z24, r, g, b, a, color, depth):
+    """What fragment() does when ``plain``, for a fragment that passed the depth test."""
+    depth[y, x] = np.uint32(z24)
+    color[y, x, 0] = unorm8(min(r, 1.0))
+    color[y, x, 1] = unorm8(min(g, 1.0))
+    color[y, x, 2] = unorm8(min(b, 1.0))
+    color[y, x, 3] = unorm8(min(a, 1.0))
 
 
 @helper

@@ -9,8 +9,8 @@ import numpy as np
 from numba import prange
 
 from .._jit import helper, kernel, kernel_parallel
-from ..fragment._ops import FS_ALPHA_TEST, FS_DEPTH_FUNC, FS_DEPTH_TEST, FS_FOG, FS_FOG_COLUMN, \
-    FS_MASK_R, FS_STENCIL_TEST, FS_STIPPLE, FS_STIPPLE_ROWS, apply_fog, compare, fragment, unorm8
+from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, FS_STIPPLE, \
+    FS_STIPPLE_ROWS, apply_fog, compare, early_depth, fragment, plain, unorm8, write_plain
 from ..fragment._shading import shade
 from ._snap import SUBPIXEL, SUBPIXEL_BITS
 
@@ -90,16 +90,15 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
     height, width = depth.shape
     k = 2 + vary.shape[1]
     pl = np.empty((k, 3))
-    q = np.empty((3, k))
     rgba = np.empty(4)
     flat = np.empty(4)
     store = out_planes.shape[0] == tris.shape[0] and band == 0
     fog = fs[FS_FOG] if mode != VISIBILITY else 0
     stipple = fs[FS_STIPPLE]
-    # the depth test may come first when nothing before it (alpha, stencil) can act on a
-    # fragment that fails it: it then decides without the colour
-    early_z = mode != VISIBILITY and fs[FS_DEPTH_TEST] != 0 and fs[FS_ALPHA_TEST] == 0 and \
-        fs[FS_STENCIL_TEST] == 0
+    # the depth test may come first (it then decides without the colour), and may leave only
+    # the writes of the fragment operations to do
+    early_z = mode != VISIBILITY and early_depth(fs)
+    direct = early_z and plain(fs)
     fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
     # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
     # a small triangle's pixels)
@@ -181,7 +180,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         ready = False
         # whose rows are these: the band of row y0, then the next one every BAND_ROWS rows (an
         # integer division per row would cost more than a small triangle's pixels)
-        owner = (y0 >> BAND_BITS) % nbands
+        owner = band_of[min(y0 >> BAND_BITS, nchunks - 1)]
         for py in range(y0, y1):
             if py != y0 and py & (BAND_ROWS - 1) == 0:
                 owner = owner + 1 if owner + 1 < nbands else 0
@@ -214,14 +213,6 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
             if not ready:
                 # plane equations of 1/w, z and varying/w, from the snapped positions: set up
                 # at the first covered row (most small triangles of a dense mesh cover none)
-                src = vary_back if (back and mode == COLOR) else vary
-                for j in range(3):
-                    i = i0 if j == 0 else (i1 if j == 1 else i2)
-                    oow = win[i, 3]
-                    q[j, 0] = oow
-                    q[j, 1] = win[i, 2]
-                    for c in range(k - 2):
-                        q[j, 2 + c] = src[i, c] * oow
                 inv_sub = 1.0 / SUBPIXEL
                 fx0 = ax * inv_sub + 0.5
                 fy0 = ay * inv_sub + 0.5
@@ -230,14 +221,20 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                 dx2 = (cx - ax) * inv_sub
                 dy2 = (cy - ay) * inv_sub
                 inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
-                for c in range(k):
-                    dq1 = q[1, c] - q[0, c]
-                    dq2 = q[2, c] - q[0, c]
-                    dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
-                    dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
-                    pl[c, 0] = q[0, c] - dqdx * fx0 - dqdy * fy0
-                    pl[c, 1] = dqdx
-                    pl[c, 2] = dqdy
+                w0 = win[i0, 3]
+                w1 = win[i1, 3]
+                w2 = win[i2, 3]
+                _plane(pl, 0, w0, w1, w2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
+                _plane(pl, 1, win[i0, 2], win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_area,
+                       fx0, fy0)
+                if back and mode == COLOR:
+                    for c in range(k - 2):
+                        _plane(pl, 2 + c, vary_back[i0, c] * w0, vary_back[i1, c] * w1,
+                               vary_back[i2, c] * w2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
+                else:
+                    for c in range(k - 2):
+                        _plane(pl, 2 + c, vary[i0, c] * w0, vary[i1, c] * w1, vary[i2, c] * w2,
+                               dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
                 if offset_factor != 0.0 or offset_units != 0.0:
                     m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
                     pl[1, 0] += m * offset_factor + offset_units
@@ -262,12 +259,13 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
                         depth[py, px] = np.uint32(z24)
                         ids[py, px] = t
-                elif use_flat and mode == COLOR and fog == 0:
-                    fragment(px, py, z24, flat[0], flat[1], flat[2], flat[3],
-                             color, depth, stencil, fs, fsf)
+                    continue
+                if early_z and not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                    continue                       # hidden: nothing to interpolate or light
+                if use_flat and mode == COLOR and fog == 0:
+                    for c in range(4):
+                        rgba[c] = flat[c]
                 else:
-                    if early_z and not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                        continue                   # hidden: nothing to interpolate or light
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
                     if mode == PHONG:
@@ -280,8 +278,25 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                             rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
                     if fog != 0:                           # fog (3.10), per fragment
                         apply_fog(rgba, _at(pl, fog_plane, wx, wy) * inv, fs, fsf)
+                if direct:                 # the depth test passed above: write, as fragment()
+                    write_plain(px, py, z24, max(rgba[0], 0.0), max(rgba[1], 0.0),
+                                max(rgba[2], 0.0), max(rgba[3], 0.0), color, depth)
+                else:
                     fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                              color, depth, stencil, fs, fsf)
+
+
+@helper
+def _plane(pl, c, v0, v1, v2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0):
+    """Row c of pl: the plane through the values v0, v1, v2 at the triangle's vertices (vertex 0
+    at pixel-centre offset fx0, fy0; the others dx, dy from it): value at (0, 0), d/dx, d/dy."""
+    dq1 = v1 - v0
+    dq2 = v2 - v0
+    dqdx = (dq1 * dy2 - dq2 * dy1) * inv_area
+    dqdy = (dq2 * dx1 - dq1 * dx2) * inv_area
+    pl[c, 0] = v0 - dqdx * fx0 - dqdy * fy0
+    pl[c, 1] = dqdx
+    pl[c, 2] = dqdy
 
 
 @helper

@@ -59,8 +59,6 @@ def _cached(**options):
 kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
-kernel_parallel = _cached(parallel=True)
-
 helper = _cached(forceinline=True)
 """Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a
 call that passes arrays costs more than the work of a small helper."""

@@ -1,39 +1,39 @@
 """How softgl's kernels use several cores, safely.
 
-The serial kernels (draw_triangles, vertex_stage, shade_visible) each take a ``part`` of
-``parts``; small parallel wrappers run the parts in a Numba ``prange``, which compiles the
-serial body into a gufunc whose arrays are known not to alias - several times faster than the
-same loop compiled alone.
+The kernels that are worth splitting (vertex_stage, draw_triangles, shade_visible) each take a
+``part`` of ``parts``: vertex_stage a slice of the vertices, the raster kernels interleaved bands
+of rows, so that no two parts write the same pixel and every pixel still sees its primitives in
+order.  The kernels are compiled with ``nogil``: ``launch`` runs part 0 on the calling thread and
+the others on a small pool of Python threads, all at once.
 
-Safety: Numba's portable "workqueue" threading layer is fork-safe (a forked GNU OpenMP runtime
-hangs) but aborts the process when two threads enter parallel kernels at once, so softgl picks
-it unless the user chose a layer (NUMBA_THREADING_LAYER) and serialises its own parallel
-launches with one lock: any number of threads may render, each on its own context, and a
-process pool may fork after rendering.  ``SOFTGL_THREADS`` caps the number of threads.
+Why threads rather than Numba's ``prange``: on the 2-vCPU machines softgl is measured on, a
+Python thread hand-off costs no more than a Numba workqueue launch (both wait for the OS to wake
+a sleeping thread, 0.2 to 1 ms); the pool needs no second compiled copy of each kernel (which
+cost about 10 s of a first run), no Numba threading layer (the workqueue one aborts when two
+threads launch at once; GNU OpenMP is not fork-safe), and any number of user threads may render
+at once, each on its own context.  After a fork the child starts a pool of its own.
+
+``SOFTGL_THREADS`` caps the number of threads (default: the CPUs, at most 8).
 """
 import os
 import threading
-
-from numba.core import config as _numba_config
+from concurrent.futures import ThreadPoolExecutor
 
 from ._jit import announce_compile
 
-if not os.environ.get("NUMBA_THREADING_LAYER"):
-    _numba_config.THREADING_LAYER = "workqueue"
-
-launch_lock = threading.Lock()
+_CPUS = max(1, min(os.cpu_count() or 1, 8))     # (os.cpu_count reads sysfs: slow per draw)
+_pool = None
+_pool_lock = threading.Lock()
 
 
 def _reset_after_fork():
-    global launch_lock
-    launch_lock = threading.Lock()       # a lock held by another thread at fork stays held
+    global _pool, _pool_lock
+    _pool = None                         # (executor, size): its threads did not survive the fork
+    _pool_lock = threading.Lock()
 
 
 if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_reset_after_fork)
-
-
-_CPUS = max(1, min(os.cpu_count() or 1, 8))     # (os.cpu_count reads sysfs: slow per draw)
 
 
 def thread_count():
@@ -44,9 +44,8 @@ def thread_count():
     return n if n > 0 else _CPUS
 
 
-# A parallel launch costs 0.2 to 1 ms (measured on a 2-vCPU VM: the workqueue's threads sleep
-# between launches and must be woken), so work is split only when each part would take several
-# times that.
+# A part handed to another thread waits 0.2 to 1 ms for it to wake (measured on a 2-vCPU VM), so
+# work is split only when each part would take several times that.
 PART_NS = 2_000_000
 
 
@@ -56,13 +55,28 @@ def parts_for(cost_ns):
     return int(max(1, min(thread_count(), cost_ns // PART_NS)))
 
 
-def launch(parallel_kernel, serial_kernel, args, parts):
-    """Run ``kernel(*args, part, parts)`` for every part: one part directly, several through
-    the prange wrapper under the launch lock."""
+def _workers(n):
+    """The pool, with at least n threads."""
+    global _pool
+    with _pool_lock:
+        if _pool is None or _pool[1] < n:
+            if _pool is not None:
+                _pool[0].shutdown(wait=False)
+            _pool = (ThreadPoolExecutor(n, thread_name_prefix="softgl"), n)
+        return _pool[0]
+
+
+def launch(kernel, args, parts):
+    """Run ``kernel(*args, part, parts)`` for every part: part 0 here, the others at the same
+    time on the pool; returns when all are done (re-raising the first failure)."""
+    announce_compile(kernel)
     if parts <= 1:
-        announce_compile(serial_kernel)
-        serial_kernel(*args, 0, 1)
+        kernel(*args, 0, 1)
         return
-    announce_compile(parallel_kernel)
-    with launch_lock:
-        parallel_kernel(*args, parts)
+    pool = _workers(parts - 1)
+    others = [pool.submit(kernel, *args, p, parts) for p in range(1, parts)]
+    try:
+        kernel(*args, 0, parts)
+    finally:
+        for f in others:
+            f.result()

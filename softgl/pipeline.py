@@ -135,7 +135,7 @@ def _vertex_stage(st, batch, lit, want_eye):
     back = np.empty((n, 4)) if two_side else _NO_ROWS
     eye = np.empty((n, 3)) if want_eye else _NO_ROWS
     normal_eye = np.empty((n, 3)) if want_eye else _NO_ROWS
-    launch(_vertex_kernels.vertex_stage_parallel, _vertex_kernels.vertex_stage, (
+    launch(_vertex_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
         np.ascontiguousarray(batch.color, np.float64), transform.clip_from_object_f32(st.clip_from_eye, mv),
         np.ascontiguousarray(mv), normal_matrix, nscale, normalize,
@@ -364,7 +364,7 @@ def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, 
     cull = _CULL[st.cull_face] if polygon and st.enabled[C.GL_CULL_FACE] else 0
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
-    launch(_kernels.draw_triangles_parallel, _kernels.draw_triangles,
+    launch(_kernels.draw_triangles,
            (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, tris, provoking, rect, cull,
             st.front_face == C.GL_CCW, two_side, use_flat, factor, units * setup.DEPTH_MRD, fs,
             fsf, mode, ids, planes, back, *shading_state),
@@ -447,6 +447,6 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
     ids[box[1]:box[3], box[0]:box[2]] = -1
     planes, back = _draw_triangles(ctx, prims, vary, vary, box, fs, fsf, _kernels.VISIBILITY,
                                    False, lm.two_side, ids, len(prims[3]), state)
-    launch(_kernels.shade_visible_parallel, _kernels.shade_visible,
+    launch(_kernels.shade_visible,
            (fb.color, ids, box, planes, back, lights, n, material, model, fs),
            parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))

@@ -6,9 +6,7 @@ scissor) and then to the buffers' own shape, so no kernel can address a pixel ou
 buffers whatever the input was.
 """
 import numpy as np
-from numba import prange
-
-from .._jit import helper, kernel, kernel_parallel
+from .._jit import helper, kernel
 from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, FS_STIPPLE, \
     FS_STIPPLE_ROWS, apply_fog, compare, early_depth, fragment, plain, unorm8, write_plain
 from ..fragment._shading import shade
@@ -269,7 +267,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
                     if mode == PHONG:
-                        _phong(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                        _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
                     elif use_flat:
                         for c in range(4):
                             rgba[c] = flat[c]
@@ -311,6 +309,13 @@ def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
           _at(pl, 9, wx, wy) * inv, _at(pl, 10, wx, wy) * inv, _at(pl, 11, wx, wy) * inv,
           _at(pl, 2, wx, wy) * inv, _at(pl, 3, wx, wy) * inv, _at(pl, 4, wx, wy) * inv,
           _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out, True)
+
+
+@kernel
+def _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, out):
+    """_phong as a call, for draw_triangles: inlined there, the lighting equation added a third
+    to the compile time of the biggest kernel, and lighting a fragment costs more than a call."""
+    _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out)
 
 
 @kernel
@@ -366,24 +371,3 @@ def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
             for px in range(int(px0), int(px1)):
                 fragment(px, py, z24, rgba[i, 0], rgba[i, 1], rgba[i, 2], rgba[i, 3],
                          color, depth, stencil, fs, fsf)
-
-
-# --- the parallel wrappers (see softgl._parallel) -------------------------------------------
-
-@kernel_parallel
-def draw_triangles_parallel(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect,
-                            cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs,
-                            fsf, mode, ids, out_planes, out_back, lights, nlights, material,
-                            model, nbands):
-    for band in prange(nbands):
-        draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect, cull,
-                       front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
-                       ids, out_planes, out_back, lights, nlights, material, model, band, nbands)
-
-
-@kernel_parallel
-def shade_visible_parallel(color, ids, rect, planes, back, lights, nlights, material, model, fs,
-                           nbands):
-    for band in prange(nbands):
-        shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs,
-                      band, nbands)

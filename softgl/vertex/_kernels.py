@@ -10,9 +10,8 @@ per-fragment path uses (softgl.fragment._shading.shade).
 import math
 
 import numpy as np
-from numba import prange
 
-from .._jit import kernel, kernel_parallel
+from .._jit import kernel
 from ..fragment._shading import shade
 from ..primitive._clip_kernels import GUARD_BAND, W_MIN
 from ..raster._snap import snap
@@ -114,15 +113,3 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
                   True, lights, nlights, material, model, rgba, False)
             for c in range(4):
                 out_back[i, c] = np.float64(f32(rgba[c]))
-
-
-@kernel_parallel
-def vertex_stage_parallel(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
-                          vp_trans, lit, two_side, lights, nlights, material, model, out_clip,
-                          out_win, out_fixed, out_codes, out_front, out_back, out_eye, out_normal,
-                          parts):
-    """vertex_stage over ``parts`` slices in parallel (see softgl._parallel)."""
-    for part in prange(parts):
-        vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
-                     lit, two_side, lights, nlights, material, model, out_clip, out_win,
-                     out_fixed, out_codes, out_front, out_back, out_eye, out_normal, part, parts)

@@ -183,7 +183,7 @@ def machine():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__.split("\n")[0])
-    ap.add_argument("--frames", type=int, default=11)
+    ap.add_argument("--frames", type=int, default=21)
     ap.add_argument("--only", nargs="*", default=None, help="benchmark names to run")
     ap.add_argument("--json", default=os.path.join(HERE, "results.json"))
     ap.add_argument("--no-memory", action="store_true", help="skip the peak-memory processes")

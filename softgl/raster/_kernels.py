@@ -240,8 +240,10 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     f = flat_idx[t]
                     for c in range(4):
                         flat[c] = vary_back[f, c] if back else vary[f, c]
-                if store:
-                    out_planes[t] = pl
+                if store:                 # (element by element: a slice assignment compiles
+                    for c in range(k):    # a shape check that formats strings, seconds of it)
+                        for j in range(3):
+                            out_planes[t, c, j] = pl[c, j]
                     out_back[t] = back
                 ready = True
             if not mine:

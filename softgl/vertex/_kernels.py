@@ -1,5 +1,5 @@
 """Numba vertex kernel: transform, outcodes, window coordinates and lighting of every vertex of
-a draw in one parallel pass.
+a draw in one pass (split across threads when the draw is big: softgl._parallel).
 
 It computes exactly what the NumPy stages compute (softgl.vertex.transform, clip.outcodes,
 viewport.to_window, and softgl.vertex.lighting, which stays as the oracle the tests compare it

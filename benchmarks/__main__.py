@@ -5,8 +5,9 @@
 Each benchmark renders the same calls on both, alternating frame by frame after one warm-up
 frame each; a frame is the whole scene plus glFinish and glReadPixels.  Reports the median and
 the minimum milliseconds per frame, the ratio softgl / Mesa (of the medians), and the peak
-resident memory a fresh process adds to render two frames on each side (after its imports).  The cold-start benchmark
-times a new process from import to the first PNG written, with the kernel cache warm and empty.
+resident memory a fresh process adds to render two frames on each side (after its imports).  The
+cold-start benchmark times a new process from its start to the first PNG written, once with the
+kernel cache empty, then five times with it warm (the median and the minimum).
 """
 import argparse
 import json
@@ -148,6 +149,9 @@ print(time.perf_counter() - t)
 """
 
 
+WARM_STARTS = 5
+
+
 def cold_start(cache_dir, out):
     env = {**os.environ, "SOFTGL_CACHE_DIR": cache_dir, "SOFTGL_QUIET": "1"}
     t = time.perf_counter()
@@ -215,10 +219,14 @@ def main(argv=None):
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "cold.png")
             empty = cold_start(os.path.join(tmp, "cache"), out)
-            warm = cold_start(os.path.join(tmp, "cache"), out)
+            # one process start is one noisy sample: the warm start is the median of five
+            warms = [cold_start(os.path.join(tmp, "cache"), out) for _ in range(WARM_STARTS)]
+        warm = statistics.median(warms)
         rows.append({"benchmark": "cold-start", "what": "new process: import to first PNG (640x480 lecture scene)",
-                     "warm_cache_ms": warm, "empty_cache_ms": empty})
-        print(f"{'cold-start':14s} warm cache {warm:.0f} ms, empty cache {empty:.0f} ms")
+                     "warm_cache_ms": warm, "warm_cache_ms_min": min(warms), "warm_starts": len(warms),
+                     "empty_cache_ms": empty})
+        print(f"{'cold-start':14s} warm cache {warm:.0f} ms (median of {len(warms)}; min"
+              f" {min(warms):.0f}), empty cache {empty:.0f} ms")
     with open(args.json, "w") as f:
         json.dump({"machine": info, "date": time.strftime("%Y-%m-%d"), "results": rows}, f, indent=2)
     print(f"wrote {args.json}")

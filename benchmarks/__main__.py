@@ -6,8 +6,9 @@ Each benchmark renders the same calls on both, alternating frame by frame after 
 frame each; a frame is the whole scene plus glFinish and glReadPixels.  Reports the median and
 the minimum milliseconds per frame, the ratio softgl / Mesa (of the medians), and the peak
 resident memory a fresh process adds to render two frames on each side (after its imports).  The
-cold-start benchmark times a new process from its start to the first PNG written, once with the
-kernel cache empty, then five times with it warm (the median and the minimum).
+cold-start benchmark times a new process from its launch to its first PNG written, once with the
+kernel cache empty, then five times with it warm (the median and the minimum), and reports how
+long the process then takes to exit.
 """
 import argparse
 import json
@@ -138,14 +139,14 @@ def peak_mb(backend, func_name, w, h):
 
 
 COLD_SNIPPET = """
-import time; t = time.perf_counter()
+import time
 import softgl
 from softgl import gl, glu
 from softgl.demo import lecture_scene
 ctx = softgl.Context(640, 480)
 lecture_scene(gl, glu, 640, 480)
 ctx.save({out!r})
-print(time.perf_counter() - t)
+print(time.time())
 """
 
 
@@ -153,14 +154,18 @@ WARM_STARTS = 5
 
 
 def cold_start(cache_dir, out):
+    """Milliseconds from launching a new process to its first PNG written (the wall clock the
+    child reads right after writing it); the interpreter's exit afterwards is not counted.
+    Also returns the milliseconds the process took to exit after that."""
     env = {**os.environ, "SOFTGL_CACHE_DIR": cache_dir, "SOFTGL_QUIET": "1"}
-    t = time.perf_counter()
+    launched = time.time()
     r = subprocess.run([sys.executable, "-c", COLD_SNIPPET.format(out=out)], env=env,
                        capture_output=True, text=True, timeout=900)
-    wall = time.perf_counter() - t
+    exited = time.time()
     if r.returncode != 0:
         raise RuntimeError(r.stderr)
-    return wall * 1000
+    written = float(r.stdout.strip().splitlines()[-1])
+    return (written - launched) * 1000, (exited - written) * 1000
 
 
 def machine():
@@ -218,15 +223,16 @@ def main(argv=None):
     if not args.only or "cold-start" in args.only:
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "cold.png")
-            empty = cold_start(os.path.join(tmp, "cache"), out)
+            empty, _ = cold_start(os.path.join(tmp, "cache"), out)
             # one process start is one noisy sample: the warm start is the median of five
-            warms = [cold_start(os.path.join(tmp, "cache"), out) for _ in range(WARM_STARTS)]
-        warm = statistics.median(warms)
-        rows.append({"benchmark": "cold-start", "what": "new process: import to first PNG (640x480 lecture scene)",
+            runs = [cold_start(os.path.join(tmp, "cache"), out) for _ in range(WARM_STARTS)]
+        warms = [w for w, _ in runs]
+        warm, exit_ms = statistics.median(warms), statistics.median(e for _, e in runs)
+        rows.append({"benchmark": "cold-start", "what": "new process: launch to first PNG written (640x480 lecture scene)",
                      "warm_cache_ms": warm, "warm_cache_ms_min": min(warms), "warm_starts": len(warms),
-                     "empty_cache_ms": empty})
+                     "exit_after_png_ms": exit_ms, "empty_cache_ms": empty})
         print(f"{'cold-start':14s} warm cache {warm:.0f} ms (median of {len(warms)}; min"
-              f" {min(warms):.0f}), empty cache {empty:.0f} ms")
+              f" {min(warms):.0f}; then {exit_ms:.0f} ms to exit), empty cache {empty:.0f} ms")
     with open(args.json, "w") as f:
         json.dump({"machine": info, "date": time.strftime("%Y-%m-%d"), "results": rows}, f, indent=2)
     print(f"wrote {args.json}")

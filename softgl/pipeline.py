@@ -368,19 +368,25 @@ def _draw_triangles(ctx, prims, vary, vary_back, rect, fs, fsf, mode, use_flat, 
            (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, tris, provoking, rect, cull,
             st.front_face == C.GL_CCW, two_side, use_flat, factor, units * setup.DEPTH_MRD, fs,
             fsf, mode, ids, planes, back, *shading_state),
-           parts_for(len(tris) * TRIANGLE_NS + _pixels_under(fixed, rect) *
+           parts_for(len(tris) * TRIANGLE_NS + _area(_pixel_box(fixed, rect)) *
                      (PHONG_PIXEL_NS if mode == _kernels.PHONG else PIXEL_NS)))
     return planes, back
 
 
-def _pixels_under(fixed, rect):
-    """How many pixels of the clip rectangle the bounding box of a draw's vertices covers."""
+def _pixel_box(fixed, rect):
+    """The part (x0, y0, x1, y1) of the clip rectangle that holds every pixel centre the
+    snapped vertices ``fixed`` can cover (the bounds the triangle kernel takes them from)."""
     if len(fixed) == 0:
-        return 0
+        return np.array([rect[0], rect[1], rect[0], rect[1]], np.int64)
     x, y = fixed[:, 0], fixed[:, 1]             # (per column: NumPy reduces axis 0 slowly)
-    w = min(int(x.max() >> SUBPIXEL_BITS) + 1, rect[2]) - max(int(x.min() >> SUBPIXEL_BITS), rect[0])
-    h = min(int(y.max() >> SUBPIXEL_BITS) + 1, rect[3]) - max(int(y.min() >> SUBPIXEL_BITS), rect[1])
-    return max(int(w), 0) * max(int(h), 0)
+    return np.array([max(int(x.min()) >> SUBPIXEL_BITS, rect[0]),
+                     max(int(y.min()) >> SUBPIXEL_BITS, rect[1]),
+                     min((int(x.max()) >> SUBPIXEL_BITS) + 1, rect[2]),
+                     min((int(y.max()) >> SUBPIXEL_BITS) + 1, rect[3])], np.int64)
+
+
+def _area(box):
+    return max(int(box[2] - box[0]), 0) * max(int(box[3] - box[1]), 0)
 
 
 def _triangles(ctx, batch, colors, back, rect, fs, fsf):
@@ -433,15 +439,8 @@ def _triangles_per_fragment(ctx, batch, rect, fs, fsf):
                         lm.two_side, shading_state=state)
         return
     # The shading pass only needs the pixels the draw can cover.
-    win = prims[0]
-    box = rect.copy()
-    if np.isfinite(win[:, :2]).all():
-        x, y = win[:, 0], win[:, 1]             # (per column: NumPy reduces axis 0 slowly)
-        lo = np.floor([x.min(), y.min()]).astype(np.int64) - 1
-        hi = np.ceil([x.max(), y.max()]).astype(np.int64) + 1
-        box = np.array([max(rect[0], lo[0]), max(rect[1], lo[1]),
-                        min(rect[2], hi[0]), min(rect[3], hi[1])], np.int64)
-    if box[2] <= box[0] or box[3] <= box[1]:
+    box = _pixel_box(prims[1], rect)
+    if _area(box) == 0:
         return
     ids = fb.triangle_ids()
     ids[box[1]:box[3], box[0]:box[2]] = -1

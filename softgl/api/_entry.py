@@ -28,10 +28,7 @@ def record_error(ctx, code, fn, args):
         # first failure is raised when the outermost glCallList / glEndList returns.
         if st.deferred_error is None:
             st.deferred_error = (code, fn, args)
-        if st.pending_error == C.GL_NO_ERROR:
-            st.pending_error = code
-        return None
-    if sys.modules["softgl"].ERROR_CHECKING:
+    elif sys.modules["softgl"].ERROR_CHECKING:
         # PyOpenGL calls glGetError after each call, which also clears the flag.
         st.pending_error = C.GL_NO_ERROR
         raise GLError(err=code, baseOperation=fn, cArguments=args)

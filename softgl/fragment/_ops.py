@@ -221,7 +221,8 @@ def plain(fs):
 
 @helper
 def write_plain(x, y, z24, r, g, b, a, color, depth):
-    """What fragment() does when ``plain``, for a fragment that passed the depth test."""
+    """What fragment() does when ``plain``, for a fragment that passed the depth test (colours
+    clamped to [0, 1]: unorm8 gives 0 below)."""
     depth[y, x] = np.uint32(z24)
     color[y, x, 0] = unorm8(min(r, 1.0))
     color[y, x, 1] = unorm8(min(g, 1.0))

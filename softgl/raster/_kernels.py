@@ -262,25 +262,22 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                     continue
                 if early_z and not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
                     continue                       # hidden: nothing to interpolate or light
-                if use_flat and mode == COLOR and fog == 0:
+                inv = 0.0
+                if mode == PHONG or not use_flat or fog != 0:    # (flat colours need no 1/w)
+                    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                    inv = 1.0 / oow if oow != 0.0 else 0.0
+                if mode == PHONG:
+                    _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                elif use_flat:
                     for c in range(4):
                         rgba[c] = flat[c]
                 else:
-                    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-                    inv = 1.0 / oow if oow != 0.0 else 0.0
-                    if mode == PHONG:
-                        _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-                    elif use_flat:
-                        for c in range(4):
-                            rgba[c] = flat[c]
-                    else:
-                        for c in range(4):
-                            rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
-                    if fog != 0:                           # fog (3.10), per fragment
-                        apply_fog(rgba, _at(pl, fog_plane, wx, wy) * inv, fs, fsf)
+                    for c in range(4):
+                        rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
+                if fog != 0:                               # fog (3.10), per fragment
+                    apply_fog(rgba, _at(pl, fog_plane, wx, wy) * inv, fs, fsf)
                 if direct:                 # the depth test passed above: write, as fragment()
-                    write_plain(px, py, z24, max(rgba[0], 0.0), max(rgba[1], 0.0),
-                                max(rgba[2], 0.0), max(rgba[3], 0.0), color, depth)
+                    write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
                 else:
                     fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                              color, depth, stencil, fs, fsf)

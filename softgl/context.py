@@ -75,5 +75,14 @@ class Context:
         Image.fromarray(self.image(), "RGBA").save(path)
         return path
 
+    def _repr_png_(self):
+        """The colour buffer as PNG bytes: a context shows inline as its image in Jupyter."""
+        import io
+
+        from PIL import Image
+        buf = io.BytesIO()
+        Image.fromarray(self.image(), "RGBA").save(buf, format="PNG")
+        return buf.getvalue()
+
     def __repr__(self):
         return f"<softgl.Context {self.width}x{self.height}>"

@@ -61,3 +61,20 @@ def test_current_context_is_per_thread():
     assert seen["viewport"] == [0, 0, 3, 3]
     assert softgl.current_context() is main
     assert list(glGetIntegerv(GL_VIEWPORT)) == [0, 0, 2, 2]
+
+
+def test_a_context_shows_inline_as_its_png():
+    import io
+
+    from PIL import Image
+
+    import softgl
+    from softgl import gl
+    ctx = softgl.Context(6, 4)
+    gl.glClearColor(1, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    png = ctx._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    img = Image.open(io.BytesIO(png))
+    assert img.size == (6, 4)
+    assert (__import__("numpy").asarray(img) == ctx.image()).all()

@@ -4,8 +4,8 @@
 Kernels are compiled by Numba on first use and cached on disk, so only the first run on a
 machine pays for compilation.  Numba keys its cache on the timestamp of the file that defines a
 kernel, not on the files of the functions it inlines (the fragment operations live in another
-module than the rasterizers), so softgl keeps its cache in a directory named after a hash of its
-own sources: any change to softgl gives a fresh cache.  ``SOFTGL_CACHE_DIR`` overrides the base
+module than the rasterizers), so softgl keeps its cache in a directory named after a hash of the
+sources below its entry points: any change to the pipeline gives a fresh cache.  ``SOFTGL_CACHE_DIR`` overrides the base
 directory (default: ``$XDG_CACHE_HOME/softgl`` or ``~/.cache/softgl``).
 """
 import hashlib
@@ -21,12 +21,19 @@ _announced = False
 _lock = threading.Lock()
 
 
+# The layers above the pipeline: no kernel reads anything of theirs (layers point down), so an
+# edit there keeps the compiled kernels.
+_ENTRY_LAYERS = {"api", "glu", "glut", "toolkits", "gl.py", "run.py", "cli.py", "demo.py",
+                 "viewer.py", "__main__.py", "mesh.py", "batch.py", "lab.py"}
+
+
 def _source_hash():
     h = hashlib.sha1()
     for root, dirs, files in os.walk(_PACKAGE_DIR):
-        dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+        top = root == _PACKAGE_DIR
+        dirs[:] = sorted(d for d in dirs if d != "__pycache__" and not (top and d in _ENTRY_LAYERS))
         for name in sorted(files):
-            if name.endswith(".py"):
+            if name.endswith(".py") and not (top and name in _ENTRY_LAYERS):
                 with open(os.path.join(root, name), "rb") as f:
                     h.update(name.encode() + f.read())
     return h.hexdigest()[:12]

@@ -4,15 +4,15 @@ import math
 
 import numpy as np
 
-from .api._entry import as_float, as_vector
-from .api.matrix import glMultMatrixf, glOrtho
-from .geometry import matrices as M
-from .geometry.matrices import from_gl, to_gl
+from ..api._entry import as_float, as_vector
+from ..api.matrix import glMultMatrixf, glOrtho
+from ..geometry import matrices as M
+from ..geometry.matrices import from_gl, to_gl
 
 GLU_FALSE, GLU_TRUE = 0, 1
 
-from .geometry import quadrics as _q
-from .geometry.quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
+from . import quadrics as _q
+from .quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
                                 GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
                                 GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
 
@@ -90,7 +90,7 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return tuple((p[:3] / p[3]).tolist())
 
 
-# --- quadrics (softgl.geometry.quadrics tessellates them as SGI's GLU does) ------------------
+# --- quadrics (softgl.glu.quadrics tessellates them as SGI's GLU does) ------------------
 
 def _quadric(q, what):
     if not isinstance(q, _q.Quadric):

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from .. import constants as C
+from ..api.geometry import draw_group, glNormal3f
 
 f32 = np.float32
 
@@ -44,7 +45,6 @@ def _sincos(angles):
 def _group(mode, pos, normals=None):
     """One glBegin(mode) ... glEnd() group: pos (N, 3); normals (N, 3) float with NaN rows for
     "no glNormal before this vertex", or None for none at all."""
-    from ..api.geometry import draw_group
     draw_group(mode, np.asarray(pos, np.float64),
                None if normals is None else np.asarray(normals, np.float64))
 
@@ -148,7 +148,6 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
     if full:
         s[slices], c[slices] = s[0], c[0]
     if q.normals != GLU_NONE:
-        from ..api.geometry import glNormal3f
         glNormal3f(0.0, 0.0, 1.0 if q.orientation == GLU_OUTSIDE else -1.0)
 
     def radius(j):

@@ -4,7 +4,7 @@ and glReadPixels' bytes for GL_UNSIGNED_BYTE / arrays of shape (width, height[, 
 import numpy as np
 
 from .. import constants as C
-from ..framebuffer import DEPTH_MAX
+from ..pixels import transfer
 from ..geometry.matrices import to_gl
 from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM, PIXEL_STORE
 from ._entry import as_enum, as_int, entry, reject
@@ -173,12 +173,6 @@ def glGetBooleanv(ctx, pname, params=None):
 glGetInteger, glGetFloat, glGetDouble, glGetBoolean = glGetIntegerv, glGetFloatv, glGetDoublev, \
     glGetBooleanv
 
-_FORMAT_COMPONENTS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_RED: (0,),
-                      C.GL_GREEN: (1,), C.GL_BLUE: (2,), C.GL_ALPHA: (3,)}
-_READ_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32,
-               C.GL_UNSIGNED_INT: np.uint32, C.GL_UNSIGNED_SHORT: np.uint16}
-
-
 @entry
 def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
     """Read a rectangle of the framebuffer, as PyOpenGL returns it: GL_UNSIGNED_BYTE gives bytes
@@ -186,40 +180,10 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     same memory order.  Pixels outside the window read as 0."""
     x, y, w, h = (as_int(v, "glReadPixels") for v in (x, y, width, height))
     fmt, typ = as_enum(format, "format"), as_enum(type, "type")
-    if fmt not in _FORMAT_COMPONENTS and fmt not in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX):
+    if fmt not in transfer.READ_COMPONENTS and fmt not in (C.GL_DEPTH_COMPONENT, C.GL_STENCIL_INDEX):
         reject(C.GL_INVALID_ENUM)
-    if typ not in _READ_TYPES:
+    if typ not in transfer.READ_TYPES:
         reject(C.GL_INVALID_ENUM)
     if w < 0 or h < 0:
         reject(C.GL_INVALID_VALUE)
-    fb = ctx.framebuffer
-    if typ == C.GL_UNSIGNED_BYTE and fmt in (C.GL_RGBA, C.GL_RGB) and outputType is bytes and \
-            0 <= x and 0 <= y and x + w <= fb.width and y + h <= fb.height:
-        # the common case, straight from the colour buffer
-        block = fb.color[y:y + h, x:x + w]
-        return (block if fmt == C.GL_RGBA else block[..., :3]).tobytes()
-    if fmt == C.GL_DEPTH_COMPONENT:
-        src, scale = fb.depth, 1.0 / DEPTH_MAX
-    elif fmt == C.GL_STENCIL_INDEX:
-        src, scale = fb.stencil, None
-    else:
-        src, scale = fb.color[..., list(_FORMAT_COMPONENTS[fmt])], 1.0 / 255
-    comps = 1 if src.ndim == 2 else src.shape[2]
-    out = np.zeros((h, w, comps), np.float64)
-    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, fb.width), min(y + h, fb.height)
-    if x1 > x0 and y1 > y0:
-        block = src[y0:y1, x0:x1].astype(np.float64)
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = block.reshape(y1 - y0, x1 - x0, comps)
-    if fmt == C.GL_STENCIL_INDEX:
-        data = out                                  # stencil indices are not normalised
-        if typ == C.GL_FLOAT:
-            data = out
-    else:
-        data = out * scale                          # -> [0, 1]
-        if typ != C.GL_FLOAT:
-            data = np.round(data * float(np.iinfo(_READ_TYPES[typ]).max))
-    data = data.astype(_READ_TYPES[typ])
-    if typ == C.GL_UNSIGNED_BYTE and outputType is bytes:
-        return data.tobytes()
-    shape = (w, h) if comps == 1 else (w, h, comps)
-    return data.reshape(shape)
+    return transfer.read(ctx.framebuffer, x, y, w, h, fmt, typ, outputType is bytes)

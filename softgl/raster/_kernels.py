@@ -370,3 +370,28 @@ def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
             for px in range(int(px0), int(px1)):
                 fragment(px, py, z24, rgba[i, 0], rgba[i, 1], rgba[i, 2], rgba[i, 3],
                          color, depth, stencil, fs, fsf)
+
+
+@kernel
+def pixel_fragments(color, depth, stencil, xs, ys, z, rgba, clip_rect, fs, fsf):
+    """One fragment per pixel (xs[i], ys[i]) of a pixel rectangle or bitmap, with window depth
+    z[i] and colour rgba[i] (or z[0] / rgba[0] for all), inside clip_rect (x0, y0, x1, y1)."""
+    h, w = depth.shape
+    rx0 = max(clip_rect[0], 0)
+    ry0 = max(clip_rect[1], 0)
+    rx1 = min(clip_rect[2], w)
+    ry1 = min(clip_rect[3], h)
+    if z.shape[0] == 0 or rgba.shape[0] == 0:
+        return
+    per_z = z.shape[0] == xs.shape[0]
+    per_rgba = rgba.shape[0] == xs.shape[0]
+    n = min(xs.shape[0], ys.shape[0])
+    for i in range(n):
+        x = xs[i]
+        y = ys[i]
+        if x < rx0 or x >= rx1 or y < ry0 or y >= ry1:
+            continue
+        zi = i if per_z else 0
+        ci = i if per_rgba else 0
+        fragment(x, y, _z24(z[zi]), rgba[ci, 0], rgba[ci, 1], rgba[ci, 2], rgba[ci, 3],
+                 color, depth, stencil, fs, fsf)

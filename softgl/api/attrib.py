@@ -6,11 +6,13 @@ the groups); a pop restores exactly what its push saved.
 import copy
 
 from .. import constants as C
-from ..state import MAX_ATTRIB_STACK_DEPTH
+from ..state.limits import MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES, MAX_LIGHTS
 from ._entry import as_int, entry, reject
 
-_LIGHTS = tuple(C.GL_LIGHT0 + i for i in range(8))
-_CLIP_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(6))
+_LIGHTS = tuple(C.GL_LIGHT0 + i for i in range(MAX_LIGHTS))
+_CLIP_PLANES = tuple(C.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))
+_EVAL_MAPS = tuple(range(C.GL_MAP1_COLOR_4, C.GL_MAP1_COLOR_4 + 9)) + \
+    tuple(range(C.GL_MAP2_COLOR_4, C.GL_MAP2_COLOR_4 + 9))
 
 # bit -> (State fields, capabilities)
 GROUPS = {
@@ -29,7 +31,7 @@ GROUPS = {
     C.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color",
                     "fog_index"), (C.GL_FOG,)),
     C.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (C.GL_DEPTH_TEST,)),
-    C.GL_ACCUM_BUFFER_BIT: ((), ()),
+    C.GL_ACCUM_BUFFER_BIT: (("clear_accum",), ()),
     C.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask",
                                "clear_stencil"), (C.GL_STENCIL_TEST,)),
     C.GL_VIEWPORT_BIT: (("viewport", "depth_range"), ()),
@@ -40,7 +42,7 @@ GROUPS = {
                              "blend_equation", "logic_op", "alpha_func", "draw_buffer"),
                             (C.GL_ALPHA_TEST, C.GL_BLEND, C.GL_DITHER, C.GL_COLOR_LOGIC_OP)),
     C.GL_HINT_BIT: (("hints",), ()),
-    C.GL_EVAL_BIT: ((), ()),
+    C.GL_EVAL_BIT: (("eval_grid",), (C.GL_AUTO_NORMAL,) + _EVAL_MAPS),
     C.GL_LIST_BIT: (("list_base",), ()),
     C.GL_TEXTURE_BIT: ((), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D)),
     C.GL_SCISSOR_BIT: (("scissor",), (C.GL_SCISSOR_TEST,)),
@@ -57,7 +59,8 @@ def _save(st, mask, groups):
     for bit, (names, group_caps) in groups.items():
         if mask & bit:
             for name in names:
-                fields[name] = copy.deepcopy(getattr(st, name))
+                # a field made on first use (api/eval.py's grid) saves as None: its initial value
+                fields[name] = copy.deepcopy(getattr(st, name, None))
             for cap in (st.enabled if group_caps is None else group_caps):
                 caps[cap] = st.enabled[cap]
     return fields, caps
@@ -90,8 +93,7 @@ def glPopAttrib(ctx):
         # As Mesa: with colour material on, the restored material takes the colour that was
         # current *before* the pop (Mesa re-applies colour material before it restores the
         # current colour).
-        from .lighting import track_color_material
-        track_color_material(st, color_before)
+        st.track_color_material(color_before)
 
 
 @entry

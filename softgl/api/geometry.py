@@ -10,9 +10,7 @@ import numpy as np
 from .. import constants as C
 from .. import pipeline
 from ..context import current
-from . import lists
 from ._entry import as_enum, as_int, entry, reject
-from .lighting import track_color_material
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
 
 _GL_DTYPES = {
@@ -36,7 +34,7 @@ def _set_color(r, g, b, a=1.0):
     st = current().state
     st.color = (_num(r), _num(g), _num(b), _num(a))
     if st.enabled[C.GL_COLOR_MATERIAL] and st.begin_mode is None:
-        track_color_material(st)
+        st.track_color_material()
 
 
 def _set_normal(x, y, z):
@@ -186,10 +184,19 @@ def glColor3f(r, g, b):
     except TypeError:
         raise TypeError(f"glColor3f expects numbers, got {(r, g, b)!r}") from None
     if st.begin_mode is None and st.enabled[C.GL_COLOR_MATERIAL]:
-        track_color_material(st)
+        st.track_color_material()
 
 
 glVertex3d, glVertex2d, glNormal3d, glColor3d = glVertex3f, glVertex2f, glNormal3f, glColor3f
+
+
+def submit(ctx, batch):
+    """Draw ``batch``, or record it when a display list is being compiled."""
+    st = ctx.state
+    if st.compiling is not None:
+        st.compiling.record_batch(st, batch, False, None)
+    else:
+        pipeline.draw(ctx, batch)
 
 
 # --- glBegin / glEnd ----------------------------------------------------------------------
@@ -226,9 +233,9 @@ def glEnd(ctx):
             batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
                                    np.frombuffer(col, np.float64).reshape(-1, 4),
                                    np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
-            lists.submit(ctx, batch, end_of_begin=True, material_changes=changes)
+            st.compiling.record_batch(st, batch, True, changes)
         return
-    track_color_material(st)                  # the material follows the last colour
+    st.track_color_material()                 # the material follows the last colour
     if not pos:
         return
     colors = np.frombuffer(col, np.float64).reshape(-1, 4)
@@ -416,7 +423,7 @@ def _draw_indices(ctx, mode, indices, elements=False):
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal = _gather(ctx, indices)
-    lists.submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
+    submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
 
 
 def _check_mode(mode):

@@ -286,19 +286,7 @@ def glColorMaterial(ctx, face, mode):
         reject(C.GL_INVALID_ENUM)
     lm = ctx.state.lighting
     lm.color_material_face, lm.color_material_mode = face, mode
-    track_color_material(ctx.state)
-
-
-def track_color_material(st, color=None):
-    """With GL_COLOR_MATERIAL on, the current colour is written into the tracked material
-    properties (and stays there when it is turned off), as in GL and Mesa."""
-    if not st.enabled[C.GL_COLOR_MATERIAL] or st.compiling is not None:
-        return                      # while compiling a list, its glColor calls are recorded
-    lm = st.lighting
-    color = tuple(st.color if color is None else color)
-    for m in lm.materials(lm.color_material_face):
-        for prop in lm.color_material_properties():
-            setattr(m, prop, color)
+    ctx.state.track_color_material()
 
 
 query.register(C.GL_LIGHT_MODEL_AMBIENT, lambda c: c.state.lighting.model_ambient, "n")

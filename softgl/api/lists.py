@@ -16,9 +16,10 @@ import numpy as np
 
 from .. import constants as C
 from .. import pipeline
+from ..state.limits import MAX_LIST_NESTING
+from .geometry import glColor4f
 from ._entry import as_enum, as_int, entry, raise_deferred, reject
 
-MAX_LIST_NESTING = 64                 # GL_MAX_LIST_NESTING, as Mesa
 UNSET_COLOR = (float("nan"),) * 4
 UNSET_NORMAL = (float("nan"),) * 3
 
@@ -70,7 +71,6 @@ class RecordedBatch:
         return a
 
     def replay(self, ctx):
-        from .lighting import track_color_material
         st = ctx.state
         lm = st.lighting
         materials = None
@@ -90,7 +90,7 @@ class RecordedBatch:
             st.color = self.final_color
         if self.final_normal is not None:
             st.normal = self.final_normal
-        track_color_material(st)
+        st.track_color_material()
 
 
 class Compiling:
@@ -144,21 +144,11 @@ class Compiling:
         return self.ops
 
 
-def submit(ctx, batch, end_of_begin=False, material_changes=None):
-    """Draw ``batch``, or record it when a list is being compiled."""
-    st = ctx.state
-    if st.compiling is not None:
-        st.compiling.record_batch(st, batch, end_of_begin, material_changes)
-    else:
-        pipeline.draw(ctx, batch)
-
-
 def execute(ctx, name):
     st = ctx.state
     ops = ctx.lists.get(name)
     if ops is None or st.list_depth >= MAX_LIST_NESTING:
         return
-    from .geometry import glColor4f
     st.list_depth += 1
     try:
         for op in ops:

@@ -6,7 +6,10 @@ import numpy as np
 from .. import constants as C
 from ..pixels import transfer
 from ..geometry.matrices import to_gl
+from ..raster._snap import SUBPIXEL_BITS
 from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM, PIXEL_STORE
+from ..state.limits import (MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES, MAX_LIGHTS,
+                            MAX_LIST_NESTING)
 from ._entry import as_enum, as_int, entry, reject
 
 # Each query: name -> (function of the context returning a sequence, kind).
@@ -53,12 +56,13 @@ _QUERIES = {
     C.GL_MAX_PROJECTION_STACK_DEPTH: _S(lambda c: (c.state.stacks[C.GL_PROJECTION].max_depth,)),
     C.GL_MAX_TEXTURE_STACK_DEPTH: _S(lambda c: (c.state.stacks[C.GL_TEXTURE].max_depth,)),
     C.GL_MAX_VIEWPORT_DIMS: _S(lambda c: (MAX_VIEWPORT_DIM, MAX_VIEWPORT_DIM)),
-    C.GL_MAX_LIGHTS: _S(lambda c: (8,)),
-    C.GL_MAX_CLIP_PLANES: _S(lambda c: (6,)),
+    C.GL_MAX_LIGHTS: _S(lambda c: (MAX_LIGHTS,)),
+    C.GL_MAX_CLIP_PLANES: _S(lambda c: (MAX_CLIP_PLANES,)),
     C.GL_RED_BITS: _S(lambda c: (8,)), C.GL_GREEN_BITS: _S(lambda c: (8,)),
-    C.GL_BLUE_BITS: _S(lambda c: (8,)), C.GL_ALPHA_BITS: _S(lambda c: (8,)),
-    C.GL_DEPTH_BITS: _S(lambda c: (24,)), C.GL_STENCIL_BITS: _S(lambda c: (8,)),
-    C.GL_SUBPIXEL_BITS: _S(lambda c: (8,)),
+    C.GL_BLUE_BITS: _S(lambda c: (8,)), C.GL_ALPHA_BITS: _S(lambda c: (c.framebuffer.alpha_bits,)),
+    C.GL_DEPTH_BITS: _S(lambda c: (c.framebuffer.depth_bits,)),
+    C.GL_STENCIL_BITS: _S(lambda c: (c.framebuffer.stencil_bits,)),
+    C.GL_SUBPIXEL_BITS: _S(lambda c: (SUBPIXEL_BITS,)),
     C.GL_CURRENT_COLOR: _S(lambda c: c.state.color, "n"),
     C.GL_CURRENT_NORMAL: _S(lambda c: c.state.normal, "n"),
     C.GL_DOUBLEBUFFER: _S(lambda c: (False,), "b"),
@@ -91,11 +95,11 @@ _QUERIES = {
     C.GL_LIST_BASE: _S(lambda c: (c.state.list_base,)),
     C.GL_LIST_INDEX: _S(lambda c: (c.state.compiling.name if c.state.compiling else 0,)),
     C.GL_LIST_MODE: _S(lambda c: (c.state.compiling.mode if c.state.compiling else 0,)),
-    C.GL_MAX_LIST_NESTING: _S(lambda c: (64,)),
+    C.GL_MAX_LIST_NESTING: _S(lambda c: (MAX_LIST_NESTING,)),
     C.GL_ATTRIB_STACK_DEPTH: _S(lambda c: (len(c.state.attrib_stack),)),
     C.GL_CLIENT_ATTRIB_STACK_DEPTH: _S(lambda c: (len(c.state.client_attrib_stack),)),
-    C.GL_MAX_ATTRIB_STACK_DEPTH: _S(lambda c: (16,)),
-    C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: _S(lambda c: (16,)),
+    C.GL_MAX_ATTRIB_STACK_DEPTH: _S(lambda c: (MAX_ATTRIB_STACK_DEPTH,)),
+    C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: _S(lambda c: (MAX_ATTRIB_STACK_DEPTH,)),
     C.GL_DRAW_BUFFER: _S(lambda c: (c.state.draw_buffer,)),
     C.GL_READ_BUFFER: _S(lambda c: (c.state.read_buffer,)),
     C.GL_EDGE_FLAG: _S(lambda c: (c.state.edge_flag,), "b"),

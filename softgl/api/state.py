@@ -2,21 +2,9 @@
 import numpy as np
 
 from .. import constants as C
-from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM
+from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_CLIP_PLANES, MAX_VIEWPORT_DIM
+from ..state.enums import BLEND_EQUATIONS, BLEND_FACTORS, COMPARE_FUNCS, FACES, STENCIL_OPS
 from ._entry import as_bool, as_enum, as_float, as_int, as_vector, entry, reject
-
-COMPARE_FUNCS = (C.GL_NEVER, C.GL_LESS, C.GL_EQUAL, C.GL_LEQUAL, C.GL_GREATER, C.GL_NOTEQUAL,
-                 C.GL_GEQUAL, C.GL_ALWAYS)
-STENCIL_OPS = (C.GL_KEEP, C.GL_ZERO, C.GL_REPLACE, C.GL_INCR, C.GL_DECR, C.GL_INVERT,
-               C.GL_INCR_WRAP, C.GL_DECR_WRAP)
-BLEND_FACTORS = (C.GL_ZERO, C.GL_ONE, C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR, C.GL_DST_COLOR,
-                 C.GL_ONE_MINUS_DST_COLOR, C.GL_SRC_ALPHA, C.GL_ONE_MINUS_SRC_ALPHA,
-                 C.GL_DST_ALPHA, C.GL_ONE_MINUS_DST_ALPHA, C.GL_CONSTANT_COLOR,
-                 C.GL_ONE_MINUS_CONSTANT_COLOR, C.GL_CONSTANT_ALPHA, C.GL_ONE_MINUS_CONSTANT_ALPHA,
-                 C.GL_SRC_ALPHA_SATURATE)
-FACES = (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK)
-BLEND_EQUATIONS = (C.GL_FUNC_ADD, C.GL_FUNC_SUBTRACT, C.GL_FUNC_REVERSE_SUBTRACT, C.GL_MIN,
-                   C.GL_MAX)
 
 
 def _clamp01(x):
@@ -31,8 +19,7 @@ def _set_capability(ctx, cap, value):
         reject(C.GL_INVALID_ENUM)
     ctx.state.enabled[cap] = value
     if value and cap == C.GL_COLOR_MATERIAL:
-        from .lighting import track_color_material
-        track_color_material(ctx.state)
+        ctx.state.track_color_material()
 
 
 @entry
@@ -133,7 +120,8 @@ def glClear(ctx, mask):
              color_mask=st.color_mask,
              depth=st.clear_depth if (mask & C.GL_DEPTH_BUFFER_BIT and st.depth_mask) else None,
              stencil=st.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None,
-             stencil_writemask=st.stencil_writemask)
+             stencil_writemask=st.stencil_writemask,
+             accum=st.clear_accum if mask & C.GL_ACCUM_BUFFER_BIT else None)
 
 
 # --- rasterization state -------------------------------------------------------------
@@ -317,7 +305,7 @@ glEdgeFlagv = glEdgeFlag
 @entry
 def glClipPlane(ctx, plane, equation):
     plane = as_enum(plane, "plane")
-    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + 6:
+    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + MAX_CLIP_PLANES:
         reject(C.GL_INVALID_ENUM)
     p_obj = as_vector(equation, 4, "equation")
     # stored in eye coordinates: (p1 p2 p3 p4) (M^-1), M the modelview when it is specified
@@ -333,7 +321,7 @@ def glClipPlane(ctx, plane, equation):
 @entry
 def glGetClipPlane(ctx, plane):
     plane = as_enum(plane, "plane")
-    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + 6:
+    if not C.GL_CLIP_PLANE0 <= plane < C.GL_CLIP_PLANE0 + MAX_CLIP_PLANES:
         reject(C.GL_INVALID_ENUM)
     return np.array(ctx.state.clip_planes[plane - C.GL_CLIP_PLANE0], np.float64)
 
@@ -466,4 +454,5 @@ def glFinish(ctx):
 
 @entry
 def glFlush(ctx):
-    pass
+    if ctx.on_flush is not None:        # a single-buffered GLUT window: a frame is done
+        ctx.on_flush()

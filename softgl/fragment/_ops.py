@@ -32,7 +32,7 @@ FSF_SIZE = 12
 FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
 
 # Compare functions are GL_NEVER + i; stencil ops and blend factors are indices into the tuples
-# of softgl.api.state (STENCIL_OPS, BLEND_FACTORS).
+# of softgl.state.enums (STENCIL_OPS, BLEND_FACTORS).
 
 
 @helper

@@ -2,7 +2,7 @@
 import numpy as np
 
 from .. import constants as C
-from ..api.state import BLEND_EQUATIONS, BLEND_FACTORS, STENCIL_OPS
+from ..state.enums import BLEND_EQUATIONS, BLEND_FACTORS, STENCIL_OPS
 from . import _ops as K
 
 

@@ -8,8 +8,8 @@ import numpy as np
 
 from .. import constants as C
 
-MAX_LIGHTS = 8
-MAX_VIEWPORT_DIM = 16384          # GL_MAX_VIEWPORT_DIMS, as Mesa reports
+from .lighting import Lighting
+from .limits import MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES, MAX_LIGHTS, MAX_VIEWPORT_DIM  # noqa: F401
 STACK_DEPTHS = {C.GL_MODELVIEW: 32, C.GL_PROJECTION: 32, C.GL_TEXTURE: 10}
 
 # Capabilities glEnable accepts, with their initial values (table 6.x of the spec).
@@ -33,7 +33,7 @@ CAPABILITIES.update({cap: False for cap in (
     C.GL_INDEX_LOGIC_OP, C.GL_COLOR_SUM, C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP,
     C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE)})
 CAPABILITIES.update({C.GL_LIGHT0 + i: False for i in range(MAX_LIGHTS)})
-CAPABILITIES.update({C.GL_CLIP_PLANE0 + i: False for i in range(6)})
+CAPABILITIES.update({C.GL_CLIP_PLANE0 + i: False for i in range(MAX_CLIP_PLANES)})
 
 # glPixelStore parameters and their initial values
 PIXEL_STORE = {C.GL_PACK_ALIGNMENT: 4, C.GL_UNPACK_ALIGNMENT: 4, C.GL_PACK_ROW_LENGTH: 0,
@@ -41,7 +41,6 @@ PIXEL_STORE = {C.GL_PACK_ALIGNMENT: 4, C.GL_UNPACK_ALIGNMENT: 4, C.GL_PACK_ROW_L
                C.GL_PACK_SKIP_PIXELS: 0, C.GL_UNPACK_SKIP_PIXELS: 0,
                C.GL_PACK_SWAP_BYTES: 0, C.GL_UNPACK_SWAP_BYTES: 0,
                C.GL_PACK_LSB_FIRST: 0, C.GL_UNPACK_LSB_FIRST: 0}
-MAX_ATTRIB_STACK_DEPTH = 16
 
 CLIENT_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
                  C.GL_TEXTURE_COORD_ARRAY, C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
@@ -98,6 +97,7 @@ class State:
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
         self.clear_stencil = 0
+        self.clear_accum = (0.0, 0.0, 0.0, 0.0)     # GL_ACCUM_BUFFER_BIT (glClearAccum)
         self.color_mask = (True, True, True, True)
         self.depth_func = C.GL_LESS
         self.depth_mask = True
@@ -122,7 +122,7 @@ class State:
         self.line_stipple = (1, 0xFFFF)                  # repeat factor, pattern
 
         # GL_TRANSFORM_BIT: user clip planes, in eye space (transformed when specified, 2.12)
-        self.clip_planes = [(0.0, 0.0, 0.0, 0.0)] * 6
+        self.clip_planes = [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES
 
         # GL_FOG_BIT (3.10)
         self.fog_mode = C.GL_EXP
@@ -155,7 +155,6 @@ class State:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
 
-        from .lighting import Lighting
         self.lighting = Lighting()
 
         # display lists (GL_LIST_BIT: the base); the list being compiled, and the call depth
@@ -167,6 +166,13 @@ class State:
         # glBegin/glEnd
         self.begin_mode = None     # the mode between glBegin and glEnd, else None
         self.pending_error = C.GL_NO_ERROR
+
+    def track_color_material(self, color=None):
+        """With GL_COLOR_MATERIAL on, the current colour (or ``color``) is written into the
+        tracked material properties, and stays there when it is turned off, as in GL and Mesa.
+        (While a list is compiled its glColor calls are recorded instead.)"""
+        if self.enabled[C.GL_COLOR_MATERIAL] and self.compiling is None:
+            self.lighting.track_color(self.color if color is None else color)
 
     @property
     def current_stack(self):

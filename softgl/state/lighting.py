@@ -4,7 +4,7 @@ Positions and spot directions are stored in eye coordinates, transformed by the 
 current when glLight was called (2.14.1).  Defaults are table 2.10 of the spec.
 """
 from .. import constants as C
-from . import MAX_LIGHTS
+from .limits import MAX_LIGHTS
 
 
 class Light:
@@ -55,6 +55,13 @@ class Lighting:
         """The Material objects a face token names."""
         return {C.GL_FRONT: (self.front,), C.GL_BACK: (self.back,),
                 C.GL_FRONT_AND_BACK: (self.front, self.back)}[face]
+
+    def track_color(self, color):
+        """GL_COLOR_MATERIAL: ``color`` written into the tracked properties of the tracked
+        faces."""
+        for m in self.materials(self.color_material_face):
+            for prop in self.color_material_properties():
+                setattr(m, prop, tuple(color))
 
     def color_material_properties(self):
         """Names of the material properties GL_COLOR_MATERIAL replaces."""

@@ -1,7 +1,9 @@
 """softgl.gl: the OpenGL 1.x names with PyOpenGL's signatures (use as ``from softgl.gl import *``)."""
 from .constants import *  # noqa: F401,F403
+from .api.accum import *  # noqa: F401,F403
 from .api.attrib import *  # noqa: F401,F403
 from .api.compat import *  # noqa: F401,F403
+from .api.eval import *  # noqa: F401,F403
 from .api.geometry import *  # noqa: F401,F403
 from .api.lighting import *  # noqa: F401,F403
 from .api.lists import *  # noqa: F401,F403
@@ -11,9 +13,9 @@ from .api.query import *  # noqa: F401,F403
 from .api.state import *  # noqa: F401,F403
 from .errors import GLError  # noqa: F401
 
-from .api import attrib as _a, compat as _c, geometry as _g, lighting as _l, lists as _li, matrix as _m, \
+from .api import accum as _ac, attrib as _a, compat as _c, eval as _e, geometry as _g, lighting as _l, lists as _li, matrix as _m, \
     pixels as _p, query as _q, state as _s
 
-__all__ = sorted({n for mod in (_a, _c, _g, _l, _li, _m, _p, _q, _s) for n in vars(mod)
+__all__ = sorted({n for mod in (_ac, _a, _c, _e, _g, _l, _li, _m, _p, _q, _s) for n in vars(mod)
                   if n.startswith("gl") and callable(getattr(mod, n))}
                  | {n for n in globals() if n.startswith("GL_")} | {"GLError"})

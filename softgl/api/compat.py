@@ -4,7 +4,7 @@ features softgl does not have yet, so that classic programs run.
 PyOpenGL adds type-generic wrappers to the GL namespace: ``glColor(*args)`` picks glColor3/4
 from the argument count, ``glRotate`` is glRotated, and so on.  Texture calls are accepted and
 draw nothing textured (softgl has no textures yet): a program that textures its quads still
-runs, with one warning.  Evaluators and NURBS raise NotImplementedError naming the call.
+runs, with one warning.  Features still missing raise NotImplementedError naming the call.
 """
 import sys
 
@@ -106,12 +106,6 @@ def _not_yet(name, what):
     return call
 
 
-for _name in ("glMap1f", "glMap1d", "glMap2f", "glMap2d", "glMapGrid1f", "glMapGrid1d",
-              "glMapGrid2f", "glMapGrid2d", "glEvalMesh1", "glEvalMesh2", "glEvalCoord1f",
-              "glEvalCoord2f", "glEvalPoint1", "glEvalPoint2"):
-    globals()[_name] = _not_yet(_name, "evaluators")
-for _name in ("glAccum", "glClearAccum"):
-    globals()[_name] = _not_yet(_name, "accumulation buffer")
 for _name in ("glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInitNames",
               "glPushName", "glPopName", "glLoadName"):
     globals()[_name] = _not_yet(_name, "selection or feedback mode")

@@ -1,4 +1,5 @@
-"""The ``softgl`` command line: ``softgl demo`` renders the built-in scene."""
+"""The ``softgl`` command line: ``softgl demo`` renders the built-in scene, ``softgl run`` runs a
+PyOpenGL/GLUT program headless, ``softgl view`` renders a mesh file."""
 import argparse
 import os
 import sys
@@ -54,7 +55,27 @@ def _parser():
                    help="show the frames live in a Tk window, with keyboard and mouse")
     r.add_argument("program", metavar="PROGRAM.py", help="the program to run")
     r.add_argument("args", nargs=argparse.REMAINDER, help="the program's own arguments")
+    v = sub.add_parser("view", help="render a mesh file (OBJ, STL, PLY, OFF, glTF/GLB), lit",
+                       description="Render a mesh lit and framed from its bounding sphere: a"
+                       " PNG, or a turntable as a GIF or MP4.")
+    v.add_argument("mesh", metavar="MESH", help="the mesh file")
+    v.add_argument("--output", metavar="PATH",
+                   help="out.png, or out.gif / out.mp4 for a turntable (default MESH.png here)")
+    v.add_argument("--turntable", type=_positive, metavar="N",
+                   help=f"N frames of one turn about the vertical axis (default {_TURNTABLE}"
+                   " for a GIF or MP4)")
+    v.add_argument("--shading", choices=("flat", "gouraud", "phong"), default="phong",
+                   help="flat (face normals), gouraud (per vertex) or phong (per fragment,"
+                   " the default)")
+    v.add_argument("--size", type=_size, default=(800, 600), metavar="WxH",
+                   help="image size (default 800x600)")
+    v.add_argument("--shadow", action="store_true",
+                   help="on a ground plane, with the mesh's planar shadow")
+    v.add_argument("--fps", type=float, default=30.0, help="frames per second of a GIF/MP4")
     return p
+
+
+_TURNTABLE = 60                 # frames of a GIF / MP4 turntable when --turntable is not given
 
 
 def _positive(text):
@@ -70,11 +91,24 @@ def _positive(text):
 _OUTPUTS = (".png", ".gif", ".mp4")
 
 
+# softgl run's own options: after PROGRAM.py they are the program's arguments
+_RUN_OPTIONS = ("--frames", "--output", "--size", "--keys", "--fps", "--window")
+
+
 def run(args):
     from softgl.glut.window import parse_keys
     from softgl.run import run as run_program
     if not os.path.isfile(args.program):
         raise UsageError(f"no such program: {args.program}")
+    misplaced = [a for a in args.args if a.split("=", 1)[0] in _RUN_OPTIONS]
+    if misplaced:
+        print(f"softgl: {' '.join(misplaced)} after {os.path.basename(args.program)} go"
+              f"{'es' * (len(misplaced) == 1)} to the program; softgl's options come before it"
+              f" (softgl run {misplaced[0]} ... {os.path.basename(args.program)})",
+              file=sys.stderr)
+    if args.output is None and not args.window:
+        # the last frame beside the user, named after the program
+        args.output = os.path.splitext(os.path.basename(args.program))[0] + ".png"
     if args.output:
         if os.path.splitext(args.output)[1].lower() not in _OUTPUTS:
             raise UsageError(f"--output must end in .png, .gif or .mp4, got {args.output}")
@@ -87,9 +121,10 @@ def run(args):
         raise UsageError(str(e)) from None
     if args.window:
         _check_window()
+    before = _stamp(args.output)
     status, sink = run_program(args.program, args.args, frames=args.frames, output=args.output,
                                size=args.size, keys=keys, fps=args.fps, window=args.window)
-    if args.output and status == 0 and sink.count:
+    if args.output and sink.count and _stamp(args.output) not in (None, before):
         h, w = sink.shape
         print(f"wrote {args.output} ({w}x{h}, {sink.count} frame{'s' * (sink.count != 1)})",
               file=sys.stderr)
@@ -97,6 +132,69 @@ def run(args):
         print(f"softgl: {args.program} created no window: nothing written", file=sys.stderr)
         return 1
     return status
+
+
+def _stamp(path):
+    """The file's modification time (ns), None when there is none: tells a file this run wrote
+    from one left by an earlier run."""
+    try:
+        return os.stat(path).st_mtime_ns if path else None
+    except OSError:
+        return None
+
+
+def view(args):
+    from softgl.mesh import MeshError, load
+    if not args.output:
+        args.output = os.path.splitext(os.path.basename(args.mesh))[0] + ".png"
+    kind = os.path.splitext(args.output)[1].lower()
+    if kind not in _OUTPUTS:
+        raise UsageError(f"--output must end in .png, .gif or .mp4, got {args.output}")
+    if kind == ".png" and args.turntable:
+        raise UsageError("--turntable writes every frame: give an --output ending in .gif or .mp4")
+    if not 0 < args.fps <= 1000:
+        raise UsageError(f"--fps must be between 0 and 1000, got {args.fps}")
+    _check_writable(args.output)
+    start = time.perf_counter()
+    try:
+        mesh = load(args.mesh)
+    except MeshError as e:
+        raise UsageError(str(e)) from None
+    frames = 1 if kind == ".png" else (args.turntable or _TURNTABLE)
+    loaded = time.perf_counter()
+    try:
+        _view_frames(mesh, args, frames)
+    except OSError as e:
+        raise UsageError(f"cannot write {args.output}: {e.strerror or e}") from None
+    done = time.perf_counter()
+    print(f"wrote {args.output} ({args.size[0]}x{args.size[1]}, {mesh.triangles:,} triangles, "
+          f"{frames} frame{'s' * (frames != 1)}, {args.shading} shading): read in "
+          f"{loaded - start:.2f} s, rendered in {done - loaded:.2f} s")
+
+
+def _view_frames(mesh, args, frames):
+    """Render the frames into softgl.run's FrameSink, which writes a GIF / MP4 under a temporary
+    name and renames it when complete; nothing is left behind when a frame fails."""
+    import softgl
+    from softgl import gl, glu
+    from softgl.mesh import view_scene
+    from softgl.run import FrameSink
+    w, h = args.size
+    ctx = softgl.Context(w, h)
+    sink = FrameSink(args.output, frames, args.fps, progress=frames > 1)
+    try:
+        for i in range(frames):
+            view_scene(gl, glu, mesh, w, h, args.shading, angle=360.0 * i / frames,
+                       shadow=args.shadow)
+            gl.glFinish()
+            sink(i, ctx.image())
+        sink.close()
+    except BaseException:
+        sink.discard()
+        if os.path.splitext(args.output)[1].lower() == ".png" and sink.count and \
+                os.path.exists(args.output):
+            os.remove(args.output)      # a PNG cut short while it was being written
+        raise
 
 
 def _check_window():
@@ -152,6 +250,8 @@ def main(argv=None):
             demo(args)
         elif args.command == "run":
             return run(args)
+        elif args.command == "view":
+            view(args)
         else:
             _parser().print_help()
             return 2

@@ -53,3 +53,52 @@ def test_bad_options_give_one_line_and_nonzero_exit(args, message):
     assert r.returncode != 0
     assert message in r.stderr
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+# --- softgl run's defaults: never silent --------------------------------------------------------
+
+PROGRAMS = os.path.join(os.path.dirname(__file__), "programs")
+
+
+def run_program(*args, cwd):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    return subprocess.run([sys.executable, "-m", "softgl", "run", *args], capture_output=True,
+                          text=True, cwd=cwd, timeout=300, env=dict(env, SOFTGL_QUIET="1"))
+
+
+def test_run_without_output_writes_program_png_here_and_says_so(tmp_path):
+    r = run_program(os.path.join(PROGRAMS, "gears.py"), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr.strip() == "wrote gears.png (300x300, 1 frame)"
+    with Image.open(tmp_path / "gears.png") as im:
+        assert im.size == (300, 300)
+        assert len(np.unique(np.asarray(im.convert("RGB")).reshape(-1, 3), axis=0)) > 20
+
+
+def test_softgl_options_after_the_program_are_the_programs_and_softgl_says_so_once(tmp_path):
+    r = run_program(os.path.join(PROGRAMS, "gears.py"), "--output", "g.png", "--frames=3",
+                    cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert lines[0] == ("softgl: --output --frames=3 after gears.py go to the program; softgl's"
+                        " options come before it (softgl run --output ... gears.py)")
+    assert sum("go to the program" in line for line in lines) == 1
+    assert lines[-1] == "wrote gears.png (300x300, 1 frame)"     # the default, one frame
+    assert sorted(os.listdir(tmp_path)) == ["gears.png"]
+
+
+def test_run_of_a_program_without_a_window_says_nothing_was_written(tmp_path):
+    prog = tmp_path / "quiet.py"
+    prog.write_text("print('no window')\n")
+    r = run_program(str(prog), cwd=tmp_path)
+    assert r.returncode == 1
+    assert "quiet.py created no window: nothing written" in r.stderr
+    assert sorted(os.listdir(tmp_path)) == ["quiet.py"]
+
+
+def test_a_failed_run_does_not_claim_an_earlier_file(tmp_path):
+    (tmp_path / "raises.png").write_bytes(b"an earlier run's")
+    r = run_program("--frames", "3", os.path.join(PROGRAMS, "raises.py"), cwd=tmp_path)
+    assert r.returncode == 1
+    assert "wrote" not in r.stderr and "KeyError" in r.stderr
+    assert (tmp_path / "raises.png").read_bytes() == b"an earlier run's"

@@ -4,7 +4,7 @@ import threading
 import numpy as np
 
 from . import errors
-from .framebuffer import Framebuffer
+from .framebuffer import ACCUM_CHOICES, DEPTH_CHOICES, STENCIL_CHOICES, Framebuffer
 from .state import MAX_VIEWPORT_DIM, State
 
 _tls = threading.local()
@@ -25,40 +25,65 @@ def current_or_none():
 
 
 class Context:
-    """An offscreen OpenGL 1.x context: RGBA8 colour, 24-bit depth, 8-bit stencil.
+    """An offscreen OpenGL 1.x context: RGBA8 colour, and by default a 24-bit depth and an 8-bit
+    stencil buffer.
 
-    Creating it makes it current in the calling thread.  Several contexts may exist; each thread
-    has its own current one (``make_current``).
+    ``depth`` (0 or 24), ``stencil`` (0 or 8), ``accum`` (0 or 16: signed 16-bit RGBA, as
+    Mesa's) and ``alpha`` (False: RGB, alpha reads as 1) choose the buffers, as a GLUT display
+    mode or an OSMesa context does.  Creating it makes it current in the calling thread.
+    Several contexts may exist; each thread has its own current one (``make_current``).
     """
 
-    def __init__(self, width, height):
+    def __init__(self, width, height, *, depth=24, stencil=8, accum=0, alpha=True):
         for name, v in (("width", width), ("height", height)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
                 raise TypeError(f"Context {name} must be an int, got {type(v).__name__}")
             if not 1 <= v <= MAX_VIEWPORT_DIM:
                 raise ValueError(f"Context size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}"
                                  f" (GL_MAX_VIEWPORT_DIMS) in each dimension")
+        bits = {}
+        for name, v, choices, what in (
+                ("depth", depth, DEPTH_CHOICES, "a 24-bit depth buffer"),
+                ("stencil", stencil, STENCIL_CHOICES, "an 8-bit stencil buffer"),
+                ("accum", accum, ACCUM_CHOICES, "a 16-bit (per channel) accumulation buffer")):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+                raise TypeError(f"Context {name} must be a number of bits (int), got "
+                                f"{type(v).__name__} {v!r}")
+            if int(v) not in choices:
+                raise ValueError(f"Context {name}={v}: softgl has {what} or none, so {name} must"
+                                 f" be {' or '.join(map(str, choices))}")
+            bits[name] = int(v)
+        if not isinstance(alpha, (bool, np.bool_)):
+            raise TypeError(f"Context alpha must be True or False, got {type(alpha).__name__}"
+                            f" {alpha!r}")
+        self._buffers = dict(depth_bits=bits["depth"], stencil_bits=bits["stencil"],
+                             accum_bits=bits["accum"], alpha_bits=8 if alpha else 0)
         self.width = int(width)
         self.height = int(height)
         self.state = State(self.width, self.height)
         self.lists = {}                 # display lists: name -> recorded entries
-        try:
-            self.framebuffer = Framebuffer(self.width, self.height)
-        except MemoryError:
-            need = self.width * self.height * 9 / 2 ** 20       # RGBA8 + 24/8 depth-stencil
-            raise MemoryError(f"cannot allocate a {width}x{height} context: its buffers need "
-                              f"{need:.0f} MiB") from None
+        self.on_flush = None            # f(): called by glFlush (a GLUT window counts frames)
+        self.framebuffer = self._new_framebuffer()
         self.make_current()
 
+    def _new_framebuffer(self):
+        try:
+            return Framebuffer(self.width, self.height, **self._buffers)
+        except MemoryError:
+            per_pixel = 9 + (8 if self._buffers["accum_bits"] else 0)   # RGBA8, Z24S8, accum
+            need = self.width * self.height * per_pixel / 2 ** 20
+            raise MemoryError(f"cannot allocate a {self.width}x{self.height} context: its "
+                              f"buffers need {need:.0f} MiB") from None
+
     def resize(self, width, height):
-        """New buffers of ``width`` x ``height`` (contents undefined, as after a window resize);
-        all GL state is kept."""
+        """New buffers of ``width`` x ``height`` (contents undefined, as after a window resize),
+        the same kinds as before; all GL state is kept."""
         for name, v in (("width", width), ("height", height)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or \
                     not 1 <= v <= MAX_VIEWPORT_DIM:
                 raise ValueError(f"window size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}")
         self.width, self.height = int(width), int(height)
-        self.framebuffer = Framebuffer(self.width, self.height)
+        self.framebuffer = self._new_framebuffer()
 
     def make_current(self):
         """Make this context current in the calling thread."""

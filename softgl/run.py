@@ -39,6 +39,16 @@ _BYTES = {"as_8_bit": _as_8_bit, "bytes": bytes, "unicode": str, "integer_types"
           "long": int}
 
 
+def _as_int(value):
+    """PyOpenGL's OpenGL._scalar.as_int: a glGet answer (a number or a 1-element array) as an
+    int."""
+    return int(np.asarray(value).reshape(-1)[0])
+
+
+def _end_abandoned_block():
+    """PyOpenGL's OpenGL.error.end_abandoned_block: nothing to end on softgl."""
+
+
 class NullFunctionError(RuntimeError):
     """PyOpenGL's error for a GL function the implementation lacks."""
 
@@ -66,15 +76,23 @@ def install_pyopengl():
     from softgl import gl, glu, glut
     from softgl.errors import GLError
     error = _module("OpenGL.error", [], {"GLError": GLError, "Error": GLError,
-                                         "NullFunctionError": NullFunctionError})
+                                         "NullFunctionError": NullFunctionError,
+                                         "end_abandoned_block": _end_abandoned_block})
     GL = _module("OpenGL.GL", [gl], {**_GL_TYPES, "as_8_bit": _as_8_bit})
     GLU = _module("OpenGL.GLU", [glu])
     GLUT = _module("OpenGL.GLUT", [glut], {"as_8_bit": _as_8_bit})
     constants = _module("OpenGL.constants", [], {**_GL_TYPES, **{
         n: getattr(gl, n) for n in ("GL_TRUE", "GL_FALSE", "GL_NONE")}})
     _bytes = _module("OpenGL._bytes", [], _BYTES)
+    _scalar = _module("OpenGL._scalar", [], {"as_int": _as_int})
+    raw = _module("OpenGL.raw", [])
+    raw_gl = _module("OpenGL.raw.GL", [])
+    raw_types = _module("OpenGL.raw.GL._types", [], _GL_TYPES)
+    raw.__path__ = raw_gl.__path__ = []
+    raw.GL, raw_gl._types = raw_gl, raw_types
     pkg = _module("OpenGL", [], {"GL": GL, "GLU": GLU, "GLUT": GLUT, "error": error,
                                  "constants": constants, "_bytes": _bytes,
+                                 "_scalar": _scalar, "raw": raw,
                                  "ERROR_CHECKING": softgl.ERROR_CHECKING,
                                  "ERROR_LOGGING": False, "ERROR_ON_COPY": False,
                                  "CONTEXT_CHECKING": False, "FULL_LOGGING": False,
@@ -84,7 +102,8 @@ def install_pyopengl():
     modules = {"OpenGL": pkg, "OpenGL.GL": GL, "OpenGL.GLU": GLU, "OpenGL.GLUT": GLUT,
                "OpenGL.error": error, "OpenGL.constants": constants, "OpenGL._bytes": _bytes,
                "OpenGL.GLUT.freeglut": GLUT, "OpenGL.GLUT.special": GLUT,
-               "OpenGL.GLUT.fonts": GLUT}
+               "OpenGL.GLUT.fonts": GLUT, "OpenGL._scalar": _scalar, "OpenGL.raw": raw,
+               "OpenGL.raw.GL": raw_gl, "OpenGL.raw.GL._types": raw_types}
     for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
         del sys.modules[name]                     # PyOpenGL's, if anything imported them
     sys.modules.update(modules)
@@ -193,19 +212,54 @@ def _program_traceback(exc):
     return "".join(lines)
 
 
+def serve_toolkits(session):
+    """Install the import hook that serves pygame, glfw and Tk for ``session``; returns it
+    (and the servers, for what they made)."""
+    from softgl import toolkits
+    from softgl.toolkits import glfw as tk_glfw, pygame as tk_pygame, tk as tk_tk
+    pygame_server, pygame_patches = tk_pygame.hook_entries(session)
+    glfw_server, glfw_patches = tk_glfw.hook_entries(session)
+    tk_server, tk_patches, tk_served, tk_paths = tk_tk.hook_entries(session)
+    hook = toolkits.ImportHook({**pygame_patches, **glfw_patches, **tk_patches}, tk_served,
+                               tk_paths)
+    toolkits.install_hook(hook)
+    return hook, (pygame_server, glfw_server, tk_server)
+
+
+def _last_image(servers):
+    """What a toolkit program's GL display shows, when it swapped no frame."""
+    pygame_server, glfw_server, tk_server = servers
+    if pygame_server.display is not None:
+        return pygame_server.display.image()
+    if glfw_server.windows:
+        return glfw_server.windows[0].context.image()
+    if tk_server.contexts and tk_server.contexts[0].context is not None:
+        return tk_server.contexts[0].context.image()
+    return None
+
+
 def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, window=False,
-        progress=True):
-    """Run ``program`` (a path) as __main__ with ``args``; returns (exit status, FrameSink)."""
+        progress=True, on_frame=None):
+    """Run ``program`` (a path) as __main__ with ``args``; returns (exit status, FrameSink).
+    ``on_frame(index, image)``, if given, also sees every frame."""
     from softgl.glut import window as glut_window
+    from softgl.toolkits import FramesDone, Session, remove_hook
     cfg = glut_window.config
     sink = FrameSink(output, max(frames, len(keys) + 1), fps, progress)
-    cfg.frames, cfg.keys, cfg.size, cfg.fps, cfg.on_frame = frames, list(keys), size, fps, sink
+
+    def frame(index, image):
+        sink(index, image)
+        if on_frame is not None:
+            on_frame(index, image)
+    cfg.frames, cfg.keys, cfg.size, cfg.fps, cfg.on_frame = frames, list(keys), size, fps, frame
     cfg.managed = True
     if window:
         from softgl import viewer
         cfg.driver = viewer.run_window
     glut_window.state.reset()
     install_pyopengl()
+    session = Session(frames, keys, size, fps, frame, window)
+    hook, servers = serve_toolkits(session)
     old_argv, old_path = sys.argv, list(sys.path)
     sys.argv = [program, *args]
     sys.path.insert(0, os.path.dirname(os.path.abspath(program)))
@@ -217,7 +271,7 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
         status = code if isinstance(code, int) else (0 if code is None else 1)
         if not isinstance(code, (int, type(None))):
             print(code, file=sys.stderr)
-    except glut_window.LeaveMainLoop:
+    except (glut_window.LeaveMainLoop, FramesDone):
         pass
     except KeyboardInterrupt:
         sink.discard()
@@ -229,10 +283,14 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
     finally:
         sys.argv, sys.path[:] = old_argv, old_path
         cfg.driver, cfg.managed = None, False
+        remove_hook(hook)
     if sink.count == 0:
-        # the program drew without glutMainLoop (or exited first): keep what its window shows
+        # the program drew without a main loop or a swap (or exited first): keep what its
+        # window shows
         st = glut_window.state
-        if st.windows:
-            sink(0, st.windows[min(st.windows)].context.image())
+        image = st.windows[min(st.windows)].context.image() if st.windows else \
+            _last_image(servers)
+        if image is not None:
+            sink(0, image)
     sink.close()
     return status, sink

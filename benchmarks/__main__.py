@@ -233,6 +233,9 @@ def main(argv=None):
                      "exit_after_png_ms": exit_ms, "empty_cache_ms": empty})
         print(f"{'cold-start':14s} warm cache {warm:.0f} ms (median of {len(warms)}; min"
               f" {min(warms):.0f}; then {exit_ms:.0f} ms to exit), empty cache {empty:.0f} ms")
+    if not args.only or "batch" in args.only:          # softgl.batch: all cores against one
+        from benchmarks.batch import speedup
+        rows.append(speedup())
     with open(args.json, "w") as f:
         json.dump({"machine": info, "date": time.strftime("%Y-%m-%d"), "results": rows}, f, indent=2)
     print(f"wrote {args.json}")

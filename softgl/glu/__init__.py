@@ -1,5 +1,5 @@
-"""softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject and the quadrics
-(GLU 1.3)."""
+"""softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject, the quadrics, the
+polygon tessellator (GLU 1.3)."""
 import math
 
 import numpy as np
@@ -12,6 +12,8 @@ from ..geometry.matrices import from_gl, to_gl
 GLU_FALSE, GLU_TRUE = 0, 1
 
 from . import quadrics as _q
+from . import tess as _tess
+from .tess import *  # noqa: F401,F403  (gluNewTess & co., GLU_TESS_*)
 from .quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
                                 GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
                                 GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
@@ -23,9 +25,13 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "GLU_FALSE", "GLU_TRUE", "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE",
            "GLU_FILL", "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_ERROR",
            "GLU_INVALID_ENUM", "GLU_INVALID_VALUE", "GLU_VERSION", "GLU_EXTENSIONS",
-           "gluGetString", "gluNewNurbsRenderer", "gluNewTess", "gluBuild2DMipmaps"]
+           "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps",
+           "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_OUT_OF_MEMORY",
+           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION"] + _tess.__all__
 
 GLU_VERSION, GLU_EXTENSIONS = 100800, 100801
+GLU_VERSION_1_1 = GLU_VERSION_1_2 = GLU_VERSION_1_3 = 1       # glu.h's feature macros
+GLU_OUT_OF_MEMORY, GLU_INCOMPATIBLE_GL_VERSION, GLU_INVALID_OPERATION = 100902, 100903, 100904
 
 
 def gluPerspective(fovy, aspect, zNear, zFar):
@@ -158,10 +164,44 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
                     loops, as_float(start), as_float(sweep))
 
 
-_GLU_ERRORS = {GLU_INVALID_ENUM: b"invalid enumerant", GLU_INVALID_VALUE: b"invalid value"}
+_GLU_ERRORS = {GLU_INVALID_ENUM: b"invalid enumerant", GLU_INVALID_VALUE: b"invalid value",
+               GLU_OUT_OF_MEMORY: b"out of memory",
+               GLU_INCOMPATIBLE_GL_VERSION: b"incompatible gl version",
+               GLU_INVALID_OPERATION: b"invalid operation", 0x8031: b"table too large"}
+# SGI GLU's messages (libutil/glue.c) for GLU_TESS_ERROR1..6 and GLU_NURBS_ERROR1..37
+_TESS_ERRORS = (b"gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+                b"gluTessBeginContour() must precede a gluTessEndContour()",
+                b"gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+                b"gluTessEndContour() must follow a gluTessBeginContour()",
+                b"a coordinate is too large", b"need combine callback")
+_NURBS_ERRORS = (
+    b"spline order un-supported", b"too few knots", b"valid knot range is empty",
+    b"decreasing knot sequence knot", b"knot multiplicity greater than order of spline",
+    b"gluEndCurve() must follow gluBeginCurve()", b"gluBeginCurve() must precede gluEndCurve()",
+    b"missing or extra geometric data", b"can't draw piecewise linear trimming curves",
+    b"missing or extra domain data", b"missing or extra domain data",
+    b"gluEndTrim() must precede gluEndSurface()",
+    b"gluBeginSurface() must precede gluEndSurface()",
+    b"curve of improper type passed as trim curve",
+    b"gluBeginSurface() must precede gluBeginTrim()", b"gluEndTrim() must follow gluBeginTrim()",
+    b"gluBeginTrim() must precede gluEndTrim()", b"invalid or missing trim curve",
+    b"gluBeginTrim() must precede gluPwlCurve()",
+    b"piecewise linear trimming curve referenced twice",
+    b"piecewise linear trimming curve and nurbs curve mixed",
+    b"improper usage of trim data type", b"nurbs curve referenced twice",
+    b"nurbs curve and piecewise linear trimming curve mixed", b"nurbs surface referenced twice",
+    b"invalid property", b"gluEndSurface() must follow gluBeginSurface()",
+    b"intersecting or misoriented trim curves", b"intersecting trim curves", b"UNUSED",
+    b"unconnected trim curves", b"unknown knot error", b"negative vertex count encountered",
+    b"negative byte-stride encounteed", b"unknown type descriptor",
+    b"null control point reference", b"duplicate point on piecewise linear trimming curve")
 
 
 def gluErrorString(code):
+    if 100251 <= code <= 100287:
+        return _NURBS_ERRORS[code - 100251]
+    if 100151 <= code <= 100156:
+        return _TESS_ERRORS[code - 100151]
     return _GLU_ERRORS.get(code, {0: b"no error", 0x500: b"invalid enumerant",
                                   0x501: b"invalid value", 0x502: b"invalid operation",
                                   0x503: b"stack overflow", 0x504: b"stack underflow",
@@ -169,7 +209,9 @@ def gluErrorString(code):
 
 
 def gluGetString(name):
-    return {GLU_VERSION: b"1.3", GLU_EXTENSIONS: b""}.get(name, None)
+    """GLU_VERSION and GLU_EXTENSIONS as Mesa's (SGI) GLU reports them; None otherwise."""
+    return {GLU_VERSION: b"1.3",
+            GLU_EXTENSIONS: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}.get(name)
 
 
 def _not_yet(name, what):
@@ -180,7 +222,6 @@ def _not_yet(name, what):
 
 
 gluNewNurbsRenderer = _not_yet("gluNewNurbsRenderer", "NURBS")
-gluNewTess = _not_yet("gluNewTess", "tessellator")
 
 
 def gluBuild2DMipmaps(*args):

@@ -45,6 +45,7 @@ MAP1_SIZES = {C.GL_MAP1_VERTEX_3: 3, C.GL_MAP1_VERTEX_4: 4, C.GL_MAP1_INDEX: 1,
               C.GL_MAP1_TEXTURE_COORD_2: 2, C.GL_MAP1_TEXTURE_COORD_3: 3,
               C.GL_MAP1_TEXTURE_COORD_4: 4}
 MAP2_SIZES = {t + (C.GL_MAP2_COLOR_4 - C.GL_MAP1_COLOR_4): k for t, k in MAP1_SIZES.items()}
+_ANY_SIZES = {**MAP1_SIZES, **MAP2_SIZES}
 _INITIAL = {"vertex": (0.0, 0.0, 0.0, 1.0), "index": (1.0,), "color": (1.0, 1.0, 1.0, 1.0),
             "normal": (0.0, 0.0, 1.0), "texcoord": (0.0, 0.0, 0.0, 1.0)}
 
@@ -141,6 +142,15 @@ def _horner_surf(cn, u, v):
     return _horner([cn[i, 0] for i in range(uorder)], u)
 
 
+class _Scratch(dict):
+    """Mesa's DCN scratch net.  For uorder > vorder >= 3 its last bilinear step runs one
+    iteration past the points the first step wrote, reading scratch memory never set; what it
+    computes from them is never used in the point or the derivatives.  Unset entries read 0."""
+
+    def __missing__(self, key):
+        return f32(0)
+
+
 def _de_casteljau_surf(cn, u, v):
     """_math_de_casteljau_surf: the point and the (unscaled) partial derivatives, each (N, k),
     with Mesa's case analysis and operation order."""
@@ -153,7 +163,7 @@ def _de_casteljau_surf(cn, u, v):
         zero = np.zeros(np.broadcast_shapes(u.shape, cn.shape[2:]), f32)
         return _horner_surf(cn, u, v), zero, zero
     CN = lambda i, j: cn[i, j]  # noqa: E731
-    D = {}                                          # DCN(i, j) -> (N, k)
+    D = _Scratch()                                  # DCN(i, j) -> (N, k)
     if minorder < 3:
         if uorder == vorder:                        # both 2 (or 1: treated as bilinear by Mesa)
             du = vs * (CN(1, 0) - CN(0, 0)) + v * (CN(1, 1) - CN(0, 1))
@@ -389,11 +399,15 @@ def _map1(target, u1, u2, stride, order, points, what):
     u1, u2 = f32(as_float(u1, "u1")), f32(as_float(u2, "u2"))
     stride, order = as_int(stride, "stride"), as_int(order, "order")
     _check_map_common(u1, u2, order)
-    k = MAP1_SIZES.get(target)
+    # Mesa's order of checks: the target's size (of any map target), the stride, then whether
+    # the target is a 1D map
+    k = _ANY_SIZES.get(target)
     if k is None:
         reject(C.GL_INVALID_ENUM)
     if stride < k:
         reject(C.GL_INVALID_VALUE)
+    if target not in MAP1_SIZES:
+        reject(C.GL_INVALID_ENUM)
     flat = points.reshape(-1)
     need = (order - 1) * stride + k
     if flat.size < need:
@@ -415,11 +429,13 @@ def _map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points, what
     for order in (uorder, vorder):
         if order < 1 or order > MAX_EVAL_ORDER:
             reject(C.GL_INVALID_VALUE)
-    k = MAP2_SIZES.get(target)
+    k = _ANY_SIZES.get(target)
     if k is None:
         reject(C.GL_INVALID_ENUM)
     if ustride < k or vstride < k:
         reject(C.GL_INVALID_VALUE)
+    if target not in MAP2_SIZES:
+        reject(C.GL_INVALID_ENUM)
     flat = points.reshape(-1)
     need = (uorder - 1) * ustride + (vorder - 1) * vstride + k
     if flat.size < need:

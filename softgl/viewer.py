@@ -128,3 +128,104 @@ def run_window(state):
     if e is not None and not isinstance(e, LeaveMainLoop):
         raise e
     config.frames = shown["index"]
+
+
+class LiveEvent:
+    """One input event of a LiveWindow: ``kind`` is "key", "button", "motion", "resize" or
+    "close"; the other fields are those the kind has."""
+
+    def __init__(self, kind, **fields):
+        self.kind = kind
+        self.keysym = self.char = None
+        self.down = False
+        self.button = 0
+        self.x = self.y = 0
+        self.width = self.height = 0
+        self.shift = self.ctrl = self.alt = False
+        self.__dict__.update(fields)
+
+    def __repr__(self):
+        return f"LiveEvent({self.kind}, {self.__dict__})"
+
+
+class LiveWindow:
+    """A Tk window for a program that runs its own loop (glfw's): each frame is pushed with
+    ``show``, and ``events()`` returns the keyboard, mouse, resize and close events since the
+    last call.  No GL driver is involved: softgl renders, Tk shows."""
+
+    def __init__(self, title, width, height):
+        try:
+            import tkinter as tk
+        except ImportError as e:                 # Python without Tk
+            raise RuntimeError(f"softgl run --window needs Tk (tkinter): {e}") from None
+        try:
+            self.root = tk.Tk()
+        except tk.TclError as e:
+            raise RuntimeError(f"softgl run --window cannot open a window: {e} (is DISPLAY"
+                               " set?)") from None
+        self.root.title(title or "softgl")
+        self.view = tk.Label(self.root, bd=0, highlightthickness=0, width=width, height=height)
+        self.view.pack(fill=tk.BOTH, expand=True)
+        self.size = (width, height)
+        self.queue = []
+        self.closed = False
+        self.photo = None
+
+        def mods(event):
+            return dict(shift=bool(event.state & 0x1), ctrl=bool(event.state & 0x4),
+                        alt=bool(event.state & 0x8))
+
+        def key(down):
+            return lambda e: self.queue.append(LiveEvent("key", keysym=e.keysym, char=e.char,
+                                                         down=down, x=e.x, y=e.y, **mods(e)))
+
+        def button(down):
+            return lambda e: self.queue.append(LiveEvent("button", button=e.num, down=down,
+                                                         x=e.x, y=e.y, **mods(e)))
+
+        def resize(e):
+            if (e.width, e.height) != self.size and e.width > 1 and e.height > 1:
+                self.size = (e.width, e.height)
+                self.queue.append(LiveEvent("resize", width=e.width, height=e.height))
+
+        def close():
+            self.closed = True
+            self.queue.append(LiveEvent("close"))
+
+        self.root.bind("<KeyPress>", key(True))
+        self.root.bind("<KeyRelease>", key(False))
+        self.view.bind("<ButtonPress>", button(True))
+        self.view.bind("<ButtonRelease>", button(False))
+        self.view.bind("<Motion>", lambda e: self.queue.append(LiveEvent("motion", x=e.x,
+                                                                         y=e.y)))
+        self.view.bind("<Configure>", resize)
+        self.root.protocol("WM_DELETE_WINDOW", close)
+        self.root.update()
+
+    def show(self, image):
+        """Show ``image`` ((H, W, 3 or 4) uint8, top row first)."""
+        if self.closed:
+            return
+        from PIL import Image, ImageTk
+        self.photo = ImageTk.PhotoImage(Image.fromarray(image[..., :3]))
+        h, w = image.shape[:2]
+        self.view.configure(image=self.photo, width=w, height=h)
+        self.root.update()
+
+    def events(self):
+        if not self.closed:
+            self.root.update()
+        queue, self.queue = self.queue, []
+        return queue
+
+    def set_title(self, title):
+        if not self.closed:
+            self.root.title(title)
+
+    def close(self):
+        if not self.closed:
+            self.closed = True
+            try:
+                self.root.destroy()
+            except Exception:                    # noqa: BLE001 - already gone
+                pass

@@ -80,9 +80,6 @@ def mesa_servers(session):
             self.width, self.height = width, height
 
     class MesaGlfwServer(tk_glfw.GlfwServer):
-        def init(self):
-            return self.originals["init"]()
-
         def terminate(self):
             super().terminate()
             self.originals["terminate"]()
@@ -91,13 +88,16 @@ def mesa_servers(session):
             super().window_hint(hint, value)
             self.originals["window_hint"](hint, value)
 
+        initialized = False
+
+        def init(self):
+            self.initialized = bool(self.originals["init"]())
+            return self.initialized
+
         def default_window_hints(self):
             super().default_window_hints()
-            if self.glfw is not None and "default_window_hints" in self.originals:
-                try:
-                    self.originals["default_window_hints"]()
-                except Exception:          # noqa: BLE001 - before glfw.init it is an error
-                    pass
+            if self.initialized:                 # before glfw.init it is a GLFW error
+                self.originals["default_window_hints"]()
 
         def new_context(self, width, height, title, hints):
             handle = self.originals["create_window"](width, height, title, None, None)

@@ -42,6 +42,15 @@ _TK_PUNCT = {" ": "space", ",": "comma", ".": "period", "-": "minus", "+": "plus
 MAP_TIMEOUT = 10.0                # seconds to wait for the first GL widget to be mapped
 
 
+def alive(root):
+    """Whether the Tk application of ``root`` still exists (not destroyed)."""
+    import tkinter
+    try:
+        return bool(root.winfo_exists())
+    except tkinter.TclError:
+        return False
+
+
 def tk_keysym(key):
     name, ch = key_name(key)
     if ch is None:
@@ -252,9 +261,15 @@ class TkServer:
                     if key is not None:
                         self.send_key(root, key)
                         self.raise_error()
+                if not alive(root):
+                    return                    # the program destroyed its window: loop over
                 self.fire_timers()
+                if not alive(root):
+                    return
                 root.update()
                 self.raise_error()
+                if not alive(root):
+                    return
                 if index == 0:
                     self.wait_for_first_frame(root)
                 self.session.swap(self.contexts[0].front)
@@ -273,11 +288,16 @@ class TkServer:
             self.raise_error()
 
     def send_key(self, root, key):
-        target = root.focus_get() or root.focus_lastfor() or root
+        target = root.focus_get()
+        if target is None:                    # Tk drops key events while it has no focus
+            target = root.focus_lastfor() or root
+            target.focus_force()
+            root.update()
         keysym = tk_keysym(key)
         x, y = target.winfo_width() // 2, target.winfo_height() // 2
         target.event_generate("<KeyPress>", keysym=keysym, x=x, y=y)
-        target.event_generate("<KeyRelease>", keysym=keysym, x=x, y=y)
+        if alive(root):
+            target.event_generate("<KeyRelease>", keysym=keysym, x=x, y=y)
 
     # --- OpenGL.Tk -----------------------------------------------------------------------------
     def build_tk_context_module(self, module):

@@ -27,7 +27,7 @@ from .geometry import (glColor4f, glColorPointer, glDrawArrays, glDrawElements, 
                        glVertex3f, glVertex4f, glVertexPointer)
 from ._entry import as_enum, as_float, as_int, entry, reject
 from .attrib import glPopClientAttrib, glPushClientAttrib
-from .compat import glTexCoordPointer
+from .texture import glTexCoordPointer
 from .query import register
 from .state import glDisableClientState, glEnableClientState
 
@@ -355,7 +355,7 @@ def _draw_arrays(values, draws):
                 glEnableClientState(enable)
             else:
                 glDisableClientState(enable)
-        if "texcoord" in values:                  # for texturing (not drawn by softgl yet)
+        if "texcoord" in values:
             tc = np.ascontiguousarray(values["texcoord"], np.float64)
             glTexCoordPointer(tc.shape[1], C.GL_DOUBLE, 0, tc)
             glEnableClientState(C.GL_TEXTURE_COORD_ARRAY)

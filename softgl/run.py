@@ -69,6 +69,91 @@ def _module(name, sources, extra=None):
     return m
 
 
+class _NullFunction:
+    """A GL function PyOpenGL has and softgl does not: false, as PyOpenGL's null functions are
+    (programs test ``if not glCreateShader:``), and a NullFunctionError when called."""
+
+    def __init__(self, name):
+        self.__name__ = name
+
+    def __bool__(self):
+        return False
+
+    def __call__(self, *args, **kw):
+        raise NullFunctionError(f"{self.__name__} is not provided by softgl run: softgl is the"
+                                " fixed-function pipeline of OpenGL 1.x")
+
+    def __repr__(self):
+        return f"<null function {self.__name__} (not provided by softgl)>"
+
+
+_STDLIB_MODULES = ("ctypes", "os", "sys", "logging", "traceback")
+_CTYPES_NAMES = {"int32_t": ctypes.c_int32, "int64_t": ctypes.c_int64, "size_t": ctypes.c_size_t,
+                 "c_char_p": ctypes.c_char_p, "c_int": ctypes.c_int, "c_ubyte": ctypes.c_ubyte,
+                 "c_void_p": ctypes.c_void_p, "sizeof": ctypes.sizeof,
+                 "ArgumentError": ctypes.ArgumentError}
+
+
+def _gl_ctype(name):
+    """A ctypes type for one of PyOpenGL's GL type names softgl has no entry for."""
+    low = name.lower()
+    for key, ctype in (("uint64", ctypes.c_uint64), ("int64", ctypes.c_int64),
+                       ("ptr", ctypes.c_ssize_t), ("half", ctypes.c_ushort),
+                       ("fixed", ctypes.c_int32), ("char", ctypes.c_char),
+                       ("ulong", ctypes.c_ulong)):
+        if key in low:
+            return ctype
+    return ctypes.c_void_p
+
+
+def _pyopengl_name(name, kind, served, error_class):
+    """softgl's value for a non-GL name that PyOpenGL's star import binds."""
+    import importlib
+    if kind.startswith("module:"):
+        real = kind[len("module:"):]
+        if real in _STDLIB_MODULES:
+            return importlib.import_module(real)
+        return served.get(real) or _module(real, [])
+    if name in _CTYPES_NAMES:
+        return _CTYPES_NAMES[name]
+    if name in _GL_TYPES:
+        return _GL_TYPES[name]
+    if name.endswith(("Error", "error")) and kind == "type":
+        return error_class
+    if kind in ("PyCSimpleType", "PyCPointerType", "PyCArrayType"):
+        return _gl_ctype(name)
+    simple = {"bytes": bytes, "long": int, "unicode": str, "integer_types": (int,),
+              "as_8_bit": _as_8_bit, "as_int": _as_int, "HAVE_FREEGLUT": True,
+              "INITIALIZED": False, "GLUT_GUARD_CALLBACKS": False, "GLvoid": None,
+              "buffer_offset": ctypes.c_void_p, "available": lambda *a: True,
+              "ARRAY_TYPE_TO_CONSTANT": [], "Constant": int}
+    if name in simple:
+        return simple[name]
+    return _NullFunction(name)
+
+
+def _add_pyopengl_names(module, served, error_class):
+    """Give a served module every public name PyOpenGL's star import binds (issue 16, item 7):
+    PyOpenGL's value for a GL constant softgl lacks, a null function for a GL function,
+    the module / ctypes type / helper for the others (``sys`` in OpenGL.GLUT, ``ctypes``, ...)."""
+    from softgl.toolkits.pyopengl_names import NAMES
+    table = NAMES[module.__name__]
+    added = []
+    for name, value in table["constants"].items():
+        if not hasattr(module, name):
+            setattr(module, name, value)
+            added.append(name)
+    for name in table["functions"]:
+        if not hasattr(module, name):
+            setattr(module, name, _NullFunction(name))
+            added.append(name)
+    for name, kind in table["other"].items():
+        if not hasattr(module, name):
+            setattr(module, name, _pyopengl_name(name, kind, served, error_class))
+            added.append(name)
+    module.__all__ = sorted(set(module.__all__) | set(added))
+
+
 def install_pyopengl():
     """Put softgl's OpenGL, OpenGL.GL, OpenGL.GLU, OpenGL.GLUT and OpenGL.error in sys.modules
     (replacing PyOpenGL's for this process)."""
@@ -104,6 +189,8 @@ def install_pyopengl():
                "OpenGL.GLUT.freeglut": GLUT, "OpenGL.GLUT.special": GLUT,
                "OpenGL.GLUT.fonts": GLUT, "OpenGL._scalar": _scalar, "OpenGL.raw": raw,
                "OpenGL.raw.GL": raw_gl, "OpenGL.raw.GL._types": raw_types}
+    for m in (GL, GLU, GLUT):
+        _add_pyopengl_names(m, modules, GLError)
     for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
         del sys.modules[name]                     # PyOpenGL's, if anything imported them
     sys.modules.update(modules)

@@ -299,3 +299,48 @@ def test_window_keys_and_mouse_reach_the_program(name, title, expect, xdisplay, 
     img = load(out)
     assert img.shape == (150, 200, 3)
     assert img[40, 50].max() == 255 and img[5, 190].max() == 0   # the square moved to (50, 40)
+
+
+# --- the served PyOpenGL modules bind PyOpenGL's names (issue 16, item 7) -------------------------
+_STAR_NAMES = (
+    "import json, sys\nout = {}\n"
+    "for m in ('OpenGL.GL', 'OpenGL.GLU', 'OpenGL.GLUT'):\n"
+    "    ns = {}\n    exec('from %s import *' % m, ns)\n"
+    "    out[m] = sorted(n for n in ns if n != '__builtins__')\n"
+    "print('NAMES', json.dumps(out))\n")
+
+
+def _names(stdout):
+    import json
+    line = next(line for line in stdout.splitlines() if line.startswith("NAMES "))
+    return json.loads(line[len("NAMES "):])
+
+
+def test_star_imports_bind_every_name_pyopengl_binds(tmp_path, mesa):
+    prog = tmp_path / "names.py"
+    prog.write_text(_STAR_NAMES)
+    real = subprocess.run([sys.executable, str(prog)], capture_output=True, text=True, cwd=ROOT,
+                          env=_env(PYOPENGL_PLATFORM="osmesa"), timeout=300)
+    assert real.returncode == 0, real.stderr
+    r = softgl(str(prog))
+    assert r.returncode == 0, r.stderr
+    theirs, ours = _names(real.stdout), _names(r.stdout)
+    for module in theirs:
+        missing = sorted(set(theirs[module]) - set(ours[module]))
+        assert not missing, f"{module} lacks {len(missing)} of PyOpenGL's names: {missing[:20]}"
+
+
+def test_star_imported_helpers_behave_as_pyopengl_s(tmp_path):
+    prog = tmp_path / "helpers.py"
+    prog.write_text(
+        "from sys import argv\nfrom OpenGL.GL import *\nfrom OpenGL.GLU import *\n"
+        "from OpenGL.GLUT import *\n"
+        "print('sys', sys.argv is argv, os.sep == '/', ctypes.sizeof(GLint))\n"
+        "print('null', bool(glCreateShader), GL_VERTEX_SHADER, GL_FRAGMENT_SHADER)\n"
+        "try:\n    glCreateShader(GL_VERTEX_SHADER)\n"
+        "except error.NullFunctionError as e:\n    print('raised', type(e).__name__)\n"
+        "print('glu', GLU_TESS_WINDING_ODD, bool(gluNewTess) in (True, False))\n")
+    r = softgl(str(prog))
+    assert r.returncode == 0, r.stderr
+    assert r.lines == ["sys True True 4", "null False 35633 35632", "raised NullFunctionError",
+                       "glu 100130 True"]

@@ -7,6 +7,8 @@ import pytest
 import softgl
 from softgl import pipeline
 from softgl.gl import *
+from softgl.state.derived import derive
+from softgl.vertex import stage
 
 
 def lit(setup, pos=(0, 0, 0), normal=(0, 0, 1), color=(1, 1, 1, 1), two_side_back=False):
@@ -17,8 +19,8 @@ def lit(setup, pos=(0, 0, 0), normal=(0, 0, 1), color=(1, 1, 1, 1), two_side_bac
     glColor4f(*color)              # the vertex's colour is the current one (colour material)
     batch = pipeline.Batch(GL_POINTS, np.array([[*pos, 1.0]]), np.array([color], float),
                            np.array([normal], float))
-    front, back = pipeline._light(ctx.state, batch)
-    return front[0], (None if back is None else back[0])
+    stage.light_reference(derive(ctx), batch)
+    return batch.front[0], (None if batch.back is None else batch.back[0])
 
 
 def black_material(face=GL_FRONT_AND_BACK):

@@ -5,10 +5,10 @@ import pytest
 
 import softgl
 from softgl import constants as C
-from softgl.fragment import _shading, shading
 from softgl.gl import *
+from softgl.lighting import _equation, reference
+from softgl.lighting import pack as lighting_pack
 from softgl.state.lighting import Lighting
-from softgl.vertex import lighting
 
 
 def random_lighting(rng, two_side, local, phong, cm_mode):
@@ -48,21 +48,22 @@ def test_fragment_equation_matches_the_vertex_equation(seed):
     normal = rng.normal(0, 1, (n, 3))
     normal /= np.linalg.norm(normal, axis=1, keepdims=True)
     color = rng.random((n, 4))
-    lights = lighting.PackedLights(lm, enabled)
+    lights = lighting_pack.PackedLights(lm, enabled)
     mats = []
     for m, bit in ((lm.front, C.GL_FRONT), (lm.back, C.GL_BACK)):
-        arr = lighting.material_arrays(m, [], n, bit)
+        arr = reference.material_arrays(m, [], n, bit)
         if cm is not None:
-            arr = lighting.apply_color_material(arr, color, lm, bit)
+            arr = reference.apply_color_material(arr, color, lm, bit)
         mats.append(arr)
-    front, back = lighting.light_vertices(pos, normal, mats[0], mats[1], lights)
+    front, back = reference.light_vertices(pos, normal, mats[0], mats[1], lights)
 
-    packed, count, material, model = shading.pack(lm, lights, (lm.front, lm.back))
-    model[7], model[8] = shading.color_material_bits(lm, cm is not None)
+    packed, count, material, model = lighting_pack.pack(lights, (lm.front, lm.back))
+    if cm is not None:
+        model = lighting_pack.with_color_material(model, lm)
     out = np.empty(4)
     for i in range(n):
         for is_back, expected in ((False, front[i]), (True, back[i])):
-            _shading.shade(*pos[i, :3], *normal[i], *color[i], is_back, packed, count, material,
+            _equation.shade(*pos[i, :3], *normal[i], *color[i], is_back, packed, count, material,
                            model, out, True)
             np.testing.assert_allclose(out, expected, atol=1e-9, err_msg=f"vertex {i} back={is_back}")
 
@@ -101,9 +102,10 @@ def test_visibility_pass_gives_the_single_pass_image():
 
 @pytest.mark.parametrize("seed", range(6))
 def test_vertex_kernel_matches_the_numpy_vertex_stage(seed):
-    """The vertex kernel (the fast path) against the NumPy stages it replaces (the oracle)."""
+    """The vertex kernel (the fast path) against the NumPy references it replaces."""
     from softgl import pipeline
-    from softgl.vertex import transform
+    from softgl.state.derived import derive
+    from softgl.vertex import outcodes, stage, viewport
     rng = np.random.default_rng(100 + seed)
     ctx = softgl.Context(8, 8)
     glMatrixMode(GL_PROJECTION)
@@ -122,15 +124,28 @@ def test_vertex_kernel_matches_the_numpy_vertex_stage(seed):
     n = 200
     batch = pipeline.Batch(GL_TRIANGLES, np.hstack([rng.normal(0, 1, (n, 3)), np.ones((n, 1))]),
                            rng.random((n, 4)), rng.normal(0, 1, (n, 3)))
-    front, back = pipeline._vertex_stage(ctx.state, batch, True, False)
-    ref_front, ref_back = pipeline._light(ctx.state, batch)
-    np.testing.assert_allclose(front, ref_front, atol=1e-6)
+    d = derive(ctx)
+    stage.run(d, batch, True, False)
+    front, back = batch.front, batch.back
+    stage.light_reference(d, batch)
+    np.testing.assert_allclose(front, batch.front, atol=1e-6)
     if lm.two_side:
-        np.testing.assert_allclose(back, ref_back, atol=1e-6)
-    clip = transform.to_clip_direct(ctx.state.clip_from_eye, ctx.state.eye_from_object, batch.pos_obj)
+        np.testing.assert_allclose(back, batch.back, atol=1e-6)
+    clip = clip_direct(ctx.state.clip_from_eye, ctx.state.eye_from_object, batch.pos_obj)
     np.testing.assert_array_equal(batch.pos_clip, clip)
-    from softgl.primitive import clip as clipping, viewport
-    np.testing.assert_array_equal(batch.codes, clipping.outcodes(clip))
+    np.testing.assert_array_equal(batch.codes, outcodes.outcodes(clip))
     inside = batch.codes == 0
     np.testing.assert_array_equal(batch.win[inside],
                                   viewport.to_window(clip, ctx.state.viewport, ctx.state.depth_range)[inside])
+
+
+def clip_direct(clip_from_eye, eye_from_object, pos_obj):
+    """Object -> clip through the combined matrix in float32, as Mesa does (its vertex stage
+    multiplies by one ModelViewProjection matrix in single precision), summed left to right."""
+    from softgl.vertex.transform import clip_from_object_f32
+    f32 = np.float32
+    mvp = clip_from_object_f32(clip_from_eye, eye_from_object)
+    v = pos_obj.astype(f32)
+    clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1]
+    clip = clip + v[:, 2:3] * mvp[:, 2]
+    return clip + v[:, 3:4] * mvp[:, 3]

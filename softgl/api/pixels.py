@@ -56,14 +56,13 @@ def _set_raster_pos(ctx, x, y, z, w):
     pos = np.array([[x, y, z, w]], np.float64)
     batch = pipeline.Batch(C.GL_POINTS, pos, np.array([st.color], np.float64),
                            np.array([st.normal], np.float64))
-    with np.errstate(all="ignore"):
-        colors, _ = pipeline._vertex_stage(st, batch, st.enabled[C.GL_LIGHTING], True)
-    inside = batch.codes[0] == 0 and pipeline.inside_clip_planes(st, pos)[0]
+    pipeline.vertex_only(ctx, batch)
+    inside = batch.codes[0] == 0                  # inside the view volume and the clip planes
     st.raster_valid = bool(inside)
     if inside:
         wx, wy, wz, oow = batch.win[0]
         st.raster_pos = (float(wx), float(wy), float(wz), float(batch.pos_clip[0, 3]))
-        st.raster_color = tuple(float(c) for c in np.clip(colors[0], 0, 1))
+        st.raster_color = tuple(float(c) for c in np.clip(batch.front[0], 0, 1))
         st.raster_distance = float(abs(batch.pos_eye[0, 2]))
 
 

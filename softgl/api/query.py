@@ -6,10 +6,10 @@ import numpy as np
 from .. import constants as C
 from ..pixels import transfer
 from ..geometry.matrices import to_gl
-from ..raster._snap import SUBPIXEL_BITS
 from ..state import CAPABILITIES, CLIENT_ARRAYS, MAX_VIEWPORT_DIM, PIXEL_STORE
 from ..state.limits import (MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES, MAX_LIGHTS,
                             MAX_LIST_NESTING)
+from ..vertex.viewport import SUBPIXEL_BITS
 from ._entry import as_enum, as_int, entry, reject
 
 # Each query: name -> (function of the context returning a sequence, kind).

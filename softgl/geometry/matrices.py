@@ -108,3 +108,28 @@ def inverse(m):
         [-m[1, 0] * c3 + m[1, 1] * c1 - m[1, 2] * c0, m[0, 0] * c3 - m[0, 1] * c1 + m[0, 2] * c0,
          -m[3, 0] * s3 + m[3, 1] * s1 - m[3, 2] * s0, m[2, 0] * s3 - m[2, 1] * s1 + m[2, 2] * s0]])
     return inv / det
+
+
+def apply(m, v):
+    """Rows of ``v`` (N, k) times the (r, k) matrix ``m``: (N, r) = v @ m.T.
+
+    Written as k broadcast multiply-adds rather than a BLAS matmul: for k <= 4 it is as fast,
+    and it leaves BLAS's worker threads asleep, which would otherwise spin on the same cores as
+    the rasterizer's threads right after."""
+    out = v[:, 0:1] * m[:, 0]
+    for j in range(1, m.shape[1]):
+        out += v[:, j:j + 1] * m[:, j]
+    return out
+
+
+def normal_matrix(eye_from_object, normalize, rescale):
+    """The normal matrix (2.11.3: the inverse transpose of the modelview's upper 3x3) and the
+    GL_RESCALE_NORMAL factor, 1/|third row of the inverse| (0: none; GL_NORMALIZE wins)."""
+    object_from_eye = inverse(eye_from_object)
+    if object_from_eye is None:
+        object_from_eye = np.eye(4)                          # Mesa keeps identity for a singular one
+    scale = 0.0
+    if rescale and not normalize:
+        row = np.linalg.norm(object_from_eye[2, :3])
+        scale = 1.0 / row if row > 0 else 0.0
+    return np.ascontiguousarray(object_from_eye[:3, :3].T), scale

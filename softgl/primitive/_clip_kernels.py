@@ -2,21 +2,11 @@
 import numpy as np
 
 from .._jit import kernel
-
-W_MIN = 1e-30          # an extra plane w >= W_MIN keeps the perspective divide finite
-GUARD_BAND = 64.0      # |x|, |y| <= GUARD_BAND * w: the rasterizer's clip rectangle is enough
-
-# Outcode bits: 0-5 the six planes (-x, +x, -y, +y, -z, +z), 6 the w plane, 7 a non-finite
-# coordinate, 8 outside the guard band, 9-14 outside user clip plane 0-5 (of those enabled, in
-# order).  Triangles whose vertices only leave the x/y planes inside the guard band need no
-# geometric clipping (as in llvmpipe): the rasterizer bounds them by the viewport.
-USER_SHIFT = 9
-USER_BITS = 0x3F << USER_SHIFT
-NEEDS_CLIPPING = (1 << 4) | (1 << 5) | (1 << 6) | (1 << 7) | (1 << 8) | USER_BITS
-OUTSIDE_BITS = 0x7F | USER_BITS          # all three vertices outside one of these: rejected
+from ..state.limits import MAX_CLIP_PLANES
+from ..vertex.outcodes import W_MIN
 
 # Up to 6 frustum planes, the w plane and 6 user planes each add at most one vertex.
-MAX_POLY = 3 + 7 + 6
+MAX_POLY = 3 + 7 + MAX_CLIP_PLANES
 
 
 @kernel
@@ -65,7 +55,7 @@ def clip_triangles(clip, attrs, tris, nuser, out_clip, out_attrs, out_tris, out_
                 poly[j, 4 + c] = attrs[v, c]
         if bad:
             continue
-        nu = min(max(nuser, 0), min(k, 6))
+        nu = min(max(nuser, 0), min(k, MAX_CLIP_PLANES))
         for p in range(7 + nu):
             m = 0
             for j in range(n):

@@ -7,6 +7,8 @@ split diagonal matches; each triangle keeps the provoking vertex of the primitiv
 import numpy as np
 
 from .. import constants as C
+from . import polygon_mode
+from .primitives import LINES, POINTS, TRIANGLES, Primitives
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -102,3 +104,32 @@ def edge_flags(mode, n, any_clipped=False):
         flags[:, 1] = tris[:, 1] == n - 1                # v_{i+1} -> v0 closes the polygon
         flags[:, 2] = i == 1                             # v0 -> v1 opens it
     return flags
+
+
+# --- assembly of a draw ---------------------------------------------------------------------
+
+def assemble(d, batch, verts):
+    """The primitives of ``batch`` over ``verts``: its mode's triangles, lines or points, with
+    glDrawElements' indices resolved here, once; a polygon mode other than GL_FILL turns
+    triangles into edges or points (softgl.primitive.polygon_mode).  Returns a list."""
+    mode, el = batch.mode, batch.elements
+    n = len(verts.pos_clip) if el is None else len(el)
+    if mode in POINT_MODES:
+        return [Primitives(POINTS, np.arange(n) if el is None else el, None, verts)]
+    if mode in LINE_MODES:
+        segs, provoking = lines(mode, n)
+        resets = np.ones(len(segs), bool) if mode == C.GL_LINES else np.arange(len(segs)) == 0
+        if el is not None:
+            segs, provoking = el[segs], el[provoking]
+        return [Primitives(LINES, segs, provoking, verts, resets)]
+    any_clipped = bool(verts.codes.any())
+    if mode == C.GL_TRIANGLES and el is not None:            # the common indexed case
+        tris = el[:n // 3 * 3].reshape(-1, 3)
+        provoking = tris[:, 2]
+    else:
+        tris, provoking = triangles(mode, n, any_clipped)
+        if el is not None:
+            tris, provoking = el[tris], el[provoking]
+    if d.polygon_mode != (C.GL_FILL, C.GL_FILL):
+        return polygon_mode.split(d, tris, provoking, edge_flags(mode, n, any_clipped), verts)
+    return [Primitives(TRIANGLES, tris, provoking, verts)]

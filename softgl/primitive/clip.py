@@ -1,46 +1,29 @@
 """Homogeneous clipping (2.14.8) of points, lines and triangles; every attribute follows.
 
-The vertex kernel computes the outcodes of a draw (``outcodes`` is the same in NumPy, for
-points, lines and the tests); only triangles that cross the near or far plane, w = 0 or the
-guard band go to the Numba clipping kernel, the rest being bounded by the rasterizer.
+The vertex kernel computes the outcodes of a draw (softgl.vertex.outcodes); only triangles
+that cross the near or far plane, w = 0 or the guard band go to the Numba clipping kernel, the
+rest being bounded by the rasterizer.
 Primitives with a non-finite coordinate are dropped.
 """
 import numpy as np
 
-from ._clip_kernels import (GUARD_BAND, MAX_POLY, NEEDS_CLIPPING, OUTSIDE_BITS, USER_SHIFT,  # noqa: F401
-                            W_MIN, clip_triangles)
+from ..state.layout import VARY
+from ..vertex.outcodes import NEEDS_CLIPPING, NON_FINITE, OUTSIDE_BITS, W_MIN
+from ..vertex.viewport import snap_array, to_window
+from ._clip_kernels import MAX_POLY, clip_triangles
+from ..vertex.stage import Vertices
+from .primitives import LINES, POINTS, TRIANGLES, Primitives
 
 
-def outcodes(clip):
-    """(N, 4) -> (N,) bit mask of the planes each vertex is outside of (bit 7: non-finite;
-    bit 8: outside the guard band).  The vertex kernel computes the same codes."""
-    x, y, z, w = clip.T
-    with np.errstate(invalid="ignore"):
-        planes = np.stack([w + x, w - x, w + y, w - y, w + z, w - z, w - W_MIN])
-        codes = ((planes < 0) << np.arange(7)[:, None]).sum(axis=0)
-        guard = (np.abs(x) > GUARD_BAND * w) | (np.abs(y) > GUARD_BAND * w)
-    codes = codes | (guard << 8)
-    codes[~np.isfinite(clip).all(axis=1)] = 1 << 7
-    return codes.astype(np.int64)
-
-
-def user_codes(distances):
-    """(N, P) signed distances to the enabled user clip planes -> their outcode bits (9-14)."""
-    bits = (distances < 0) | ~np.isfinite(distances)
-    return (bits.astype(np.int64) << (USER_SHIFT + np.arange(distances.shape[1]))).sum(axis=1)
-
-
-def triangles(clip, attrs, tris, codes=None, nuser=0):
-    """Clip triangles (``codes``: the vertices' outcodes, if already known, with the user-plane
-    bits when the last ``nuser`` columns of attrs are user clip distances).  Returns (clip,
+def triangles(clip, attrs, tris, codes, nuser=0):
+    """Clip triangles (``codes``: the vertices' outcodes, with the user-plane bits when the
+    last ``nuser`` columns of attrs are user clip distances).  Returns (clip,
     attrs, tris, parent): new vertex arrays with all survivors indexed by ``tris``; ``parent``
     gives, per output triangle, its row in the input ``tris``."""
-    if codes is None:
-        codes = outcodes(clip)
     c = codes[tris]                                    # (T, 3)
     any_code = c[:, 0] | c[:, 1] | c[:, 2]
     inside = (any_code & NEEDS_CLIPPING) == 0          # the rasterizer bounds the rest
-    outside = ((c[:, 0] & c[:, 1] & c[:, 2] & OUTSIDE_BITS) != 0) | ((any_code & (1 << 7)) != 0)
+    outside = ((c[:, 0] & c[:, 1] & c[:, 2] & OUTSIDE_BITS) != 0) | ((any_code & NON_FINITE) != 0)
     partial = ~inside & ~outside
     keep = np.nonzero(inside)[0]
     if not partial.any():
@@ -93,3 +76,73 @@ def lines(clip, attrs, segs, user=None):
     a, b, fa, fb = a[kept], b[kept], fa[kept], fb[kept]
     return (a + t0 * (b - a), a + t1 * (b - a), fa + t0 * (fb - fa), fa + t1 * (fb - fa),
             np.nonzero(kept)[0])
+
+
+# --- the clip stage of a draw ---------------------------------------------------------------
+
+def clip(d, prims):
+    """Homogeneous clipping of a draw's primitives: points outside are dropped, lines cut to
+    their visible part, triangles that cross near, far, w = 0, the guard band or a user plane
+    cut into fans (the rest are bounded by the rasterizer).  Returns Primitives (new vertices
+    where clipping made some) in primitive order, or None when nothing is left."""
+    verts = prims.verts
+    if prims.kind == POINTS:
+        index = prims.index[verts.codes[prims.index] == 0]
+        return Primitives(POINTS, index, None, verts, polygon=prims.polygon) if len(index) else None
+    if prims.kind == LINES:
+        return _lines(d, prims)
+    tris, provoking = prims.index, prims.provoking
+    if len(tris) == 0:
+        return None
+    if not (verts.codes & NEEDS_CLIPPING).any():    # nothing crosses near, far or the guard band
+        return Primitives(TRIANGLES, np.ascontiguousarray(tris), np.ascontiguousarray(provoking),
+                          verts, polygon=prims.polygon)
+    n = len(verts.pos_clip)
+    kf = verts.vary.shape[1]
+    parts = [np.broadcast_to(verts.vary, (n, kf))]
+    if verts.vary_back is not None:                 # the back colours ride along
+        parts.append(verts.vary_back)
+    nuser = 0 if verts.user is None else verts.user.shape[1]
+    if nuser:                                       # and the clip distances, as attributes
+        parts.append(verts.user)
+    attrs = parts[0] if len(parts) == 1 else np.hstack(parts)
+    pos, attrs, tris, parent = triangles(verts.pos_clip, attrs, tris, verts.codes, nuser)
+    if len(tris) == 0:
+        return None
+    win, fixed = verts.win, verts.fixed
+    if len(pos) != n:                               # some were clipped: restore the order
+        order = np.argsort(parent, kind="stable")
+        tris, parent = tris[order], parent[order]
+        new = to_window(pos[n:], d.viewport, d.depth_range)
+        win = np.vstack([win, new])
+        fixed = np.vstack([fixed, snap_array(new[:, :2])])
+    vary = attrs[:, :kf]
+    vary_back = attrs[:, kf:2 * kf] if verts.vary_back is not None else None
+    out = Vertices(pos, win, fixed, None, None, vary, vary_back, verts.vl)
+    return Primitives(TRIANGLES, np.ascontiguousarray(tris),
+                      np.ascontiguousarray(provoking[parent]), out, polygon=prims.polygon)
+
+
+def _lines(d, prims):
+    """Lines: each kept segment's visible part as a pair of new vertices; under flat shading
+    both carry the provoking vertex's colour (taken before clipping)."""
+    verts = prims.verts
+    segs = prims.index
+    if len(segs) == 0:
+        return None
+    attrs = np.broadcast_to(verts.vary, (len(verts.pos_clip), verts.vary.shape[1]))
+    a, b, ca, cb, kept = lines(verts.pos_clip, attrs, segs, verts.user)
+    if len(kept) == 0:
+        return None
+    if d.flat:
+        ca, cb = ca.copy(), cb.copy()
+        c = verts.vl[VARY.COLOR]
+        ca[:, c:c + 4] = cb[:, c:c + 4] = attrs[prims.provoking[kept], c:c + 4]
+    m = len(kept)
+    pos = np.empty((2 * m, 4))
+    pos[0::2], pos[1::2] = a, b
+    vary = np.empty((2 * m, attrs.shape[1]))
+    vary[0::2], vary[1::2] = ca, cb
+    out = Vertices(pos, None, None, None, None, vary, None, verts.vl)
+    index = np.arange(2 * m).reshape(-1, 2)
+    return Primitives(LINES, index, index[:, 1], out, prims.resets[kept], polygon=prims.polygon)

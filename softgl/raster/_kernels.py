@@ -1,18 +1,19 @@
-"""Numba rasterizers: triangles (lines are drawn as triangles) and points.
+"""The rasterizers in Numba: triangles (lines are drawn as triangles), points and the fragments
+of pixel rectangles - the second fusion of the pipeline, raster + fragment: each kernel walks
+its primitives in order, and every covered pixel goes through the fragment stage
+(softgl.fragment._kernels: fragment colour, then the fragment operations).
 
-Each kernel walks its primitives in order and hands every covered pixel to the fragment
-operations.  Every pixel range is clamped to the clip rectangle (framebuffer ∩ viewport ∩
-scissor) and then to the buffers' own shape, so no kernel can address a pixel outside the
-buffers whatever the input was.
+Every pixel range is clamped to the clip rectangle (framebuffer ∩ viewport ∩ scissor) and
+then to the buffers' own shape, so no kernel can address a pixel outside the buffers whatever
+the input was.
 """
 import numpy as np
-from .._jit import helper, kernel
-from ..fragment._ops import FS_DEPTH_FUNC, FS_FOG, FS_FOG_COLUMN, FS_MASK_R, FS_STIPPLE, \
-    FS_STIPPLE_ROWS, apply_fog, compare, early_depth, fragment, plain, unorm8, write_plain
-from ..fragment._shading import shade
-from ._snap import SUBPIXEL, SUBPIXEL_BITS
 
-DEPTH_MAX = (1 << 24) - 1
+from .._jit import helper, kernel
+from ..framebuffer import DEPTH_MAX
+from ..fragment._kernels import _lit, compare, fragment, fragment_color, unorm8, write_plain
+from ..state.layout import FS, VARY
+from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
 
 
 @helper
@@ -30,6 +31,7 @@ COLOR, PHONG, VISIBILITY = 0, 1, 2
 
 BAND_BITS = 4
 BAND_ROWS = 1 << BAND_BITS  # rows are dealt to threads in interleaved bands of this many
+NARROW_SPAN = 8             # spans this wide or less are found by stepping, not dividing
 
 
 @helper
@@ -62,42 +64,96 @@ def _owns(dx, dy):
     return dy < 0 or (dy == 0 and dx > 0)
 
 
+@helper
+def _layout_fits(vl, ncol, mode, fog):
+    """Do the varying columns ``vl`` (layout VARY) that this draw reads lie inside its
+    attribute arrays of ``ncol`` columns?  (Numba does not check bounds: a kernel given a
+    wrong layout draws nothing instead of reading outside its arrays.)"""
+    if vl.shape[0] < VARY.SIZE:
+        return False
+    if mode == VISIBILITY:
+        return True
+    ok = 0 <= vl[VARY.COLOR] and vl[VARY.COLOR] + 4 <= ncol
+    if mode == PHONG:
+        ok = ok and 0 <= vl[VARY.EYE] and vl[VARY.EYE] + 3 <= ncol
+        ok = ok and 0 <= vl[VARY.NORMAL] and vl[VARY.NORMAL] + 3 <= ncol
+    if fog != 0:
+        ok = ok and 0 <= vl[VARY.FOG] and vl[VARY.FOG] < ncol
+    return ok
+
+
+@helper
+def _setup_planes(pl, win, vary, i0, i1, i2, ax, ay, bx, by, cx, cy, offset_factor,
+                  offset_units):
+    """Triangle setup: the plane equations of 1/w (row 0), depth (row 1, with polygon offset)
+    and varying/w (rows 2 + c) from the snapped positions of the counter-clockwise vertices
+    i0, i1, i2."""
+    inv_sub = 1.0 / SUBPIXEL
+    fx0 = ax * inv_sub + 0.5
+    fy0 = ay * inv_sub + 0.5
+    dx1 = (bx - ax) * inv_sub
+    dy1 = (by - ay) * inv_sub
+    dx2 = (cx - ax) * inv_sub
+    dy2 = (cy - ay) * inv_sub
+    inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
+    w0 = win[i0, 3]
+    w1 = win[i1, 3]
+    w2 = win[i2, 3]
+    _plane(pl, 0, w0, w1, w2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
+    _plane(pl, 1, win[i0, 2], win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
+    for c in range(pl.shape[0] - 2):
+        _plane(pl, 2 + c, vary[i0, c] * w0, vary[i1, c] * w1, vary[i2, c] * w2,
+               dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
+    if offset_factor != 0.0 or offset_units != 0.0:
+        m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
+        pl[1, 0] += m * offset_factor + offset_units
+
+
 @kernel
-def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, flat_idx, rect, cull,
-                   front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf, mode,
-                   ids, out_planes, out_back, lights, nlights, material, model, band, nbands):
+def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
+                   cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
+                   mode, ids, out_planes, out_back, lights, nlights, material, model, band,
+                   nbands):
     """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
     the rows of ``band`` of ``nbands`` (rows r with (r // BAND_ROWS) % nbands == band): the
     bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
     sees the triangles in order.
 
-    win (N, 4): window x, y, z, 1/w; fixed (N, 2): x, y snapped (softgl.raster._snap); vary (N, V): what the vertices carry (colour first, then
-    for PHONG eye position and normal); vary_back (N, 4): back colours when ``two_side`` (COLOR
-    mode); tris (T, 3); flat_idx (T,): the provoking vertex (row of vary) of each triangle;
-    rect: clip rectangle x0, y0, x1, y1; cull: 0 none, 1 front, 2 back, 3 both; offset_*:
-    polygon offset (factor, units in depth units).  When out_planes has a row per triangle the
-    planes and facing are stored there (for shade_visible after a VISIBILITY pass), by band 0.
+    win (N, 4): window x, y, z, 1/w; fixed (N, 2): x, y snapped (softgl.vertex.viewport);
+    vary (N, V): the varyings the vertices carry, in the columns ``vl`` (layout VARY) names;
+    vary_back: the same with back colours when ``two_side`` (COLOR mode); tris (T, 3);
+    flat_idx (T,): the provoking vertex of each triangle; rect: clip rectangle x0, y0, x1, y1;
+    cull: 0 none, 1 front, 2 back, 3 both; offset_*: polygon offset (factor, units in depth
+    units).  When out_planes has a row per triangle the planes and facing are stored there
+    (for shade_visible after a VISIBILITY pass), by band 0.
 
-    What happens to a covered pixel, by ``mode``: COLOR, the interpolated (or flat) colour goes
-    through the fragment operations; PHONG, the lighting equation per fragment (lights,
-    material, model as packed by softgl.fragment.shading); VISIBILITY, the depth test and write
-    only, recording the triangle in ``ids``.
+    What happens to a covered pixel, by ``mode``: COLOR, its colour (interpolated or flat) goes
+    through the fragment stage; PHONG, the same with the lighting equation per fragment
+    (lights, material, model as softgl.lighting.pack packs them); VISIBILITY, the depth test
+    and write only, recording the triangle in ``ids``.
 
-    The whole walk is written out in this one function: called per triangle, a helper taking
-    this many arrays cost more than the pixels of a small triangle."""
+    The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
+    the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
+    fragment colour, fragment operations.  It is written out in this one function with inlined
+    helpers: called per triangle, a function taking this many arrays cost more than the pixels
+    of a small triangle."""
     height, width = depth.shape
     k = 2 + vary.shape[1]
+    if not _layout_fits(vl, vary.shape[1], mode, fs[FS.FOG]):
+        return
+    if two_side and mode == COLOR and vary_back.shape[1] < vary.shape[1]:
+        return
     pl = np.empty((k, 3))
     rgba = np.empty(4)
     flat = np.empty(4)
     store = out_planes.shape[0] == tris.shape[0] and band == 0
-    fog = fs[FS_FOG] if mode != VISIBILITY else 0
-    stipple = fs[FS_STIPPLE]
+    stipple = fs[FS.STIPPLE]
+    lit = mode == PHONG
     # the depth test may come first (it then decides without the colour), and may leave only
-    # the writes of the fragment operations to do
-    early_z = mode != VISIBILITY and early_depth(fs)
-    direct = early_z and plain(fs)
-    fog_plane = min(max(2 + fs[FS_FOG_COLUMN], 2), k - 1)   # stays inside pl whatever fs says
+    # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
+    early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
+    direct = early_z and fs[FS.PLAIN] != 0
+    colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
     # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
     # a small triangle's pixels)
     nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
@@ -151,7 +207,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
             bx, cx = cx, bx
             by, cy = cy, by
         back = two_side and not front
-        # --- rasterization: the covered pixels of this band's rows -------------------------
+        # --- coverage: the covered pixels of this band's rows ------------------------------
         # Edge e runs from vertex e to e+1; E = dx * (py - ya) - dy * (px - xa) >= bias, the
         # bias 0 where the edge owns the pixel centres on it (the tie rule), else 1.  Each
         # row's covered span comes exactly from these integer functions.
@@ -174,7 +230,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
         s1 = -e1dy * SUBPIXEL
         s2 = -e2dy * SUBPIXEL
         fx = np.int64(x0) * SUBPIXEL
-        narrow = x1 - x0 <= 8
+        narrow = x1 - x0 <= NARROW_SPAN
         ready = False
         # whose rows are these: the band of row y0, then the next one every BAND_ROWS rows (an
         # integer division per row would cost more than a small triangle's pixels)
@@ -209,37 +265,14 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
             if xs >= xe:
                 continue
             if not ready:
-                # plane equations of 1/w, z and varying/w, from the snapped positions: set up
-                # at the first covered row (most small triangles of a dense mesh cover none)
-                inv_sub = 1.0 / SUBPIXEL
-                fx0 = ax * inv_sub + 0.5
-                fy0 = ay * inv_sub + 0.5
-                dx1 = (bx - ax) * inv_sub
-                dy1 = (by - ay) * inv_sub
-                dx2 = (cx - ax) * inv_sub
-                dy2 = (cy - ay) * inv_sub
-                inv_area = 1.0 / (dx1 * dy2 - dx2 * dy1)
-                w0 = win[i0, 3]
-                w1 = win[i1, 3]
-                w2 = win[i2, 3]
-                _plane(pl, 0, w0, w1, w2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
-                _plane(pl, 1, win[i0, 2], win[i1, 2], win[i2, 2], dx1, dy1, dx2, dy2, inv_area,
-                       fx0, fy0)
-                if back and mode == COLOR:
-                    for c in range(k - 2):
-                        _plane(pl, 2 + c, vary_back[i0, c] * w0, vary_back[i1, c] * w1,
-                               vary_back[i2, c] * w2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
-                else:
-                    for c in range(k - 2):
-                        _plane(pl, 2 + c, vary[i0, c] * w0, vary[i1, c] * w1, vary[i2, c] * w2,
-                               dx1, dy1, dx2, dy2, inv_area, fx0, fy0)
-                if offset_factor != 0.0 or offset_units != 0.0:
-                    m = max(abs(pl[1, 1]), abs(pl[1, 2]))          # max depth slope (3.6.5)
-                    pl[1, 0] += m * offset_factor + offset_units
+                # --- setup, at the first covered row (most small triangles of a dense mesh
+                # cover none)
+                _setup_planes(pl, win, vary_back if back and mode == COLOR else vary, i0, i1,
+                              i2, ax, ay, bx, by, cx, cy, offset_factor, offset_units)
                 if use_flat:
                     f = flat_idx[t]
                     for c in range(4):
-                        flat[c] = vary_back[f, c] if back else vary[f, c]
+                        flat[c] = vary_back[f, colour - 2 + c] if back else vary[f, colour - 2 + c]
                 if store:                 # (element by element: a slice assignment compiles
                     for c in range(k):    # a shape check that formats strings, seconds of it)
                         for j in range(3):
@@ -248,34 +281,27 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, tris, fla
                 ready = True
             if not mine:
                 continue                  # (band 0 storing the planes of another band's triangle)
+            # --- the fragments of the span
             wy = py + 0.5
             for px in range(xs, xe):
                 if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
-                    if (fs[FS_STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+                    if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
                         continue
                 wx = px + 0.5
                 z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
                 if mode == VISIBILITY:
-                    if compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                    if compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
                         depth[py, px] = np.uint32(z24)
                         ids[py, px] = t
                     continue
-                if early_z and not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
                     continue                       # hidden: nothing to interpolate or light
                 inv = 0.0
-                if mode == PHONG or not use_flat or fog != 0:    # (flat colours need no 1/w)
+                if lit or not use_flat or fs[FS.FOG] != 0:    # (flat colours need no 1/w)
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
-                if mode == PHONG:
-                    _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-                elif use_flat:
-                    for c in range(4):
-                        rgba[c] = flat[c]
-                else:
-                    for c in range(4):
-                        rgba[c] = (pl[2 + c, 0] + pl[2 + c, 1] * wx + pl[2 + c, 2] * wy) * inv
-                if fog != 0:                               # fog (3.10), per fragment
-                    apply_fog(rgba, _at(pl, fog_plane, wx, wy) * inv, fs, fsf)
+                fragment_color(pl, vl, wx, wy, inv, flat, use_flat, lit, back, lights, nlights,
+                               material, model, fs, fsf, rgba)
                 if direct:                 # the depth test passed above: write, as fragment()
                     write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
                 else:
@@ -296,33 +322,14 @@ def _plane(pl, c, v0, v1, v2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0):
     pl[c, 2] = dqdy
 
 
-@helper
-def _at(pl, k, wx, wy):
-    return pl[k, 0] + pl[k, 1] * wx + pl[k, 2] * wy
-
-
-@helper
-def _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out):
-    """Interpolate eye position, normal and colour perspective-correctly; light them."""
-    shade(_at(pl, 6, wx, wy) * inv, _at(pl, 7, wx, wy) * inv, _at(pl, 8, wx, wy) * inv,
-          _at(pl, 9, wx, wy) * inv, _at(pl, 10, wx, wy) * inv, _at(pl, 11, wx, wy) * inv,
-          _at(pl, 2, wx, wy) * inv, _at(pl, 3, wx, wy) * inv, _at(pl, 4, wx, wy) * inv,
-          _at(pl, 5, wx, wy) * inv, back, lights, nlights, material, model, out, True)
-
-
 @kernel
-def _phong_call(pl, wx, wy, inv, back, lights, nlights, material, model, out):
-    """_phong as a call, for draw_triangles: inlined there, the lighting equation added a third
-    to the compile time of the biggest kernel, and lighting a fragment costs more than a call."""
-    _phong(pl, wx, wy, inv, back, lights, nlights, material, model, out)
-
-
-@kernel
-def shade_visible(color, ids, rect, planes, back, lights, nlights, material, model, fs,
+def shade_visible(color, ids, rect, planes, back, vl, lights, nlights, material, model, fs,
                   band, nbands):
     """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
     that won its depth test, and write it (no blending, stencil or alpha test on this path)."""
     h, w = ids.shape
+    if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
+        return
     rgba = np.empty(4)
     for py in range(max(rect[1], 0), min(rect[3], h)):
         if (py >> BAND_BITS) % nbands != band:
@@ -334,26 +341,32 @@ def shade_visible(color, ids, rect, planes, back, lights, nlights, material, mod
                 continue
             wx = px + 0.5
             pl = planes[t]
-            oow = _at(pl, 0, wx, wy)
+            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
             inv = 1.0 / oow if oow != 0.0 else 0.0
-            _phong(pl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+            _lit(pl, vl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
             for c in range(4):
-                if fs[FS_MASK_R + c] != 0:
+                if fs[FS.MASK + c] != 0:
                     color[py, px, c] = unorm8(rgba[c])
 
 
 @kernel
-def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
-    """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2]: an odd size is
-    centred on the pixel holding the point, an even one on the nearest pixel corner, i.e. the
-    pixels floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
-    (x0, y0, x1, y1)."""
+def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf):
+    """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2], carrying the
+    varyings vary[i] (columns as ``vl`` names them): an odd size is centred on the pixel
+    holding the point, an even one on the nearest pixel corner, i.e. the pixels
+    floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
+    (x0, y0, x1, y1).  A point's varyings are constant: its planes have no slope."""
     h, w = depth.shape
+    if not _layout_fits(vl, vary.shape[1], COLOR, fs[FS.FOG]) or vary.shape[0] < xyz.shape[0]:
+        return
     rx0 = max(clip_rect[0], 0)
     ry0 = max(clip_rect[1], 0)
     rx1 = min(clip_rect[2], w)
     ry1 = min(clip_rect[3], h)
     lead = (size - 1) * 0.5
+    pl = np.zeros((2 + vary.shape[1], 3))
+    rgba = np.empty(4)
+    flat = np.empty(4)
     for i in range(xyz.shape[0]):
         x = xyz[i, 0]
         y = xyz[i, 1]
@@ -366,9 +379,13 @@ def raster_points(color, depth, stencil, xyz, rgba, size, clip_rect, fs, fsf):
         py0 = max(sy, ry0)
         py1 = min(sy + size, ry1)
         z24 = _z24(xyz[i, 2])
+        for c in range(vary.shape[1]):
+            pl[2 + c, 0] = vary[i, c]
         for py in range(int(py0), int(py1)):
             for px in range(int(px0), int(px1)):
-                fragment(px, py, z24, rgba[i, 0], rgba[i, 1], rgba[i, 2], rgba[i, 3],
+                fragment_color(pl, vl, px + 0.5, py + 0.5, 1.0, flat, False, False, False,
+                               pl, 0, pl, pl[0], fs, fsf, rgba)
+                fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                          color, depth, stencil, fs, fsf)
 
 

@@ -1,12 +1,12 @@
 """Setup that happens before the triangle kernel, vectorised across the primitives of a draw:
 the clip rectangle, and lines turned into the parallelograms llvmpipe draws them as.  (The
-triangles' own setup - snapping to the 1/256-pixel grid, orientation, tie rule, bounding box,
-plane equations - happens per triangle inside softgl.raster._kernels.draw_triangles.)
+triangles' own setup - orientation, tie rule, bounding box, plane equations - happens per
+triangle inside softgl.raster._kernels.draw_triangles; snapping in the vertex stage.)
 """
 import numpy as np
 
-from ._kernels import DEPTH_MAX
-from ._snap import SUBPIXEL
+from ..framebuffer import DEPTH_MAX
+from ..vertex.viewport import SUBPIXEL
 
 MAX_WIDTH = 255.0                  # largest point size / line width (as Mesa's llvmpipe)
 # Smallest resolvable depth difference of the 24-bit buffer, as llvmpipe scales polygon offset

@@ -1,20 +1,22 @@
-"""Numba vertex kernel: transform, outcodes, window coordinates and lighting of every vertex of
-a draw in one pass (split across threads when the draw is big: softgl._parallel).
+"""The vertex stage's kernel, the first fusion of the pipeline: 2.11 transform, 2.14.8 outcodes,
+2.11.1 perspective divide, viewport transform and snapping, and 2.14.1 lighting of every vertex
+of a draw in one pass (split across threads when the draw is big: softgl._parallel).
 
-It computes exactly what the NumPy stages compute (softgl.vertex.transform, clip.outcodes,
-viewport.to_window, and softgl.vertex.lighting, which stays as the oracle the tests compare it
-with): the clip position through one single-precision ModelViewProjection matrix, as Mesa does;
-window coordinates in single precision; the lighting equation by the same function the
-per-fragment path uses (softgl.fragment._shading.shade).
+It computes exactly what the NumPy references compute (softgl.vertex.outcodes.outcodes,
+softgl.vertex.viewport.to_window / snap_array, softgl.lighting.reference): the clip position
+through one single-precision ModelViewProjection matrix, as Mesa does; window coordinates in
+single precision; the lighting equation by the same function the per-fragment path uses
+(softgl.lighting._equation.shade).
 """
 import math
 
 import numpy as np
 
 from .._jit import kernel
-from ..fragment._shading import shade
-from ..primitive._clip_kernels import GUARD_BAND, W_MIN
-from ..raster._snap import snap
+from ..lighting._equation import shade
+from .outcodes import (GUARD_BAND, NON_FINITE, OUT_BOTTOM, OUT_FAR, OUT_GUARD_BAND, OUT_LEFT,
+                       OUT_NEAR, OUT_RIGHT, OUT_TOP, OUT_W, W_MIN)
+from .viewport import snap
 
 
 @kernel
@@ -53,24 +55,24 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
                 finite = False
         cx, cy, cz, cw = out_clip[i, 0], out_clip[i, 1], out_clip[i, 2], out_clip[i, 3]
         if not finite:
-            code = 1 << 7
+            code = NON_FINITE
         else:
             if cw + cx < 0:
-                code |= 1
+                code |= OUT_LEFT
             if cw - cx < 0:
-                code |= 2
+                code |= OUT_RIGHT
             if cw + cy < 0:
-                code |= 4
+                code |= OUT_BOTTOM
             if cw - cy < 0:
-                code |= 8
+                code |= OUT_TOP
             if cw + cz < 0:
-                code |= 16
+                code |= OUT_NEAR
             if cw - cz < 0:
-                code |= 32
+                code |= OUT_FAR
             if cw - W_MIN < 0:
-                code |= 64
+                code |= OUT_W
             if abs(cx) > GUARD_BAND * cw or abs(cy) > GUARD_BAND * cw:
-                code |= 256
+                code |= OUT_GUARD_BAND
         out_codes[i] = code
         # window coordinates, float32 (ndc * scale + translate)
         fcw = f32(cw)

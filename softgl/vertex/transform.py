@@ -1,17 +1,7 @@
 """Vertex transform (2.11): object -> eye -> clip, NumPy over all vertices of a draw."""
 import numpy as np
 
-
-def apply(m, v):
-    """Rows of ``v`` (N, k) times the (r, k) matrix ``m``: (N, r) = v @ m.T.
-
-    Written as k broadcast multiply-adds rather than a BLAS matmul: for k <= 4 it is as fast,
-    and it leaves BLAS's worker threads asleep, which would otherwise spin on the same cores as
-    the rasterizer's threads right after."""
-    out = v[:, 0:1] * m[:, 0]
-    for j in range(1, m.shape[1]):
-        out += v[:, j:j + 1] * m[:, j]
-    return out
+from ..geometry.matrices import apply
 
 
 def to_eye(eye_from_object, pos_obj):
@@ -28,17 +18,3 @@ def clip_from_object_f32(clip_from_eye, eye_from_object):
     for k in range(4):
         mvp += p[:, k:k + 1] * mv[k:k + 1, :]
     return mvp
-
-
-def to_clip_direct(clip_from_eye, eye_from_object, pos_obj):
-    """Object -> clip through the combined matrix, in float32 as Mesa does (its vertex stage
-    multiplies by one ModelViewProjection matrix in single precision).  Matching its rounding
-    matters for geometry that lands exactly on pixel boundaries, e.g. 2D scenes under
-    gluOrtho2D(0, w, 0, h) with integer coordinates."""
-    f32 = np.float32
-    mvp = clip_from_object_f32(clip_from_eye, eye_from_object)
-    v = pos_obj.astype(f32)
-    clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1]
-    clip = clip + v[:, 2:3] * mvp[:, 2]
-    clip = clip + v[:, 3:4] * mvp[:, 3]
-    return clip

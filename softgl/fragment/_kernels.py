@@ -1,35 +1,20 @@
-"""The per-fragment operations (4.1) in spec order, as one Numba function every raster kernel
-inlines: alpha test -> stencil test -> depth test -> blending -> colour mask -> write.
+"""The fragment stage in Numba, as one set of functions every raster kernel inlines:
+
+1. the fragment's colour (3.8-3.10, then GL 1.2's colour sum): the primary colour
+   (interpolated, flat, or lit per fragment), then texturing, then fog;
+2. the fragment operations (4.1) in spec order: alpha test -> stencil test -> depth test ->
+   blending or logic op -> colour mask -> write.
 
 (The scissor test and the viewport bound are applied by the rasterizers, which never produce a
-fragment outside the clip rectangle.)  ``fs``/``fsf`` hold the state packed by
-``softgl.fragment.ops.pack``; their layout is given by the FS_* indices below.
+fragment outside the clip rectangle.)  ``fs`` / ``fsf`` hold the fragment state packed once per
+draw (softgl.fragment.ops.pack), in the layouts FS / FSF of softgl.state.layout; a triangle's
+varyings are plane equations ``pl`` whose rows the layout VARY names.
 """
 import numpy as np
 
 from .._jit import helper, kernel
-
-# fs (int64) layout
-FS_DEPTH_TEST, FS_DEPTH_FUNC, FS_DEPTH_MASK = 0, 1, 2
-FS_STENCIL_TEST, FS_STENCIL_FUNC, FS_STENCIL_REF, FS_STENCIL_MASK = 3, 4, 5, 6
-FS_STENCIL_SFAIL, FS_STENCIL_DPFAIL, FS_STENCIL_DPPASS, FS_STENCIL_WRITEMASK = 7, 8, 9, 10
-FS_BLEND, FS_BLEND_SRC, FS_BLEND_DST = 11, 12, 13
-FS_MASK_R = 14                    # 14..17: colour mask r, g, b, a
-FS_ALPHA_TEST, FS_ALPHA_FUNC = 18, 19
-FS_FOG = 20                       # 0 off, else FOG_LINEAR / FOG_EXP / FOG_EXP2
-FS_FOG_COLUMN = 21                # the varying (column of vary) that holds the fog coordinate
-FS_STIPPLE = 22                   # polygon stipple on (filled polygons only)
-FS_STIPPLE_ROWS = 23              # 23..54: the 32 rows of the pattern, bit 31 = x 0, from y 0
-FS_BLEND_EQUATION = 55            # 0 add, 1 subtract, 2 reverse subtract, 3 min, 4 max
-FS_LOGIC_OP = 56                  # -1 off, else 0..15 as GL_CLEAR + i (replaces blending)
-FS_SIZE = 57
-# fsf (float64) layout
-FSF_BLEND_COLOR = 0               # 0..3
-FSF_ALPHA_REF = 4
-FSF_FOG_COLOR = 5                 # 5..8
-FSF_FOG_DENSITY, FSF_FOG_END, FSF_FOG_SCALE = 9, 10, 11
-FSF_SIZE = 12
-FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
+from ..lighting._equation import shade
+from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
 
 # Compare functions are GL_NEVER + i; stencil ops and blend factors are indices into the tuples
 # of softgl.state.enums (STENCIL_OPS, BLEND_FACTORS).
@@ -97,7 +82,7 @@ def _factor4(f, sr, sg, sb, sa, dr, dg, db, da, fsf):
         return da, da, da, da
     if f == 9:
         return 1.0 - da, 1.0 - da, 1.0 - da, 1.0 - da
-    c = FSF_BLEND_COLOR
+    c = FSF.BLEND_COLOR
     if f == 10:
         return fsf[c], fsf[c + 1], fsf[c + 2], fsf[c + 3]
     if f == 11:
@@ -130,11 +115,11 @@ def unorm8(c):
 def fog_factor(mode, c, fsf):
     """The fog factor f (3.10) for fog coordinate c: how much of the fragment's colour stays."""
     if mode == FOG_LINEAR:
-        f = (fsf[FSF_FOG_END] - c) * fsf[FSF_FOG_SCALE]
+        f = (fsf[FSF.FOG_END] - c) * fsf[FSF.FOG_SCALE]
     elif mode == FOG_EXP:
-        f = np.exp(-fsf[FSF_FOG_DENSITY] * c)
+        f = np.exp(-fsf[FSF.FOG_DENSITY] * c)
     else:
-        d = fsf[FSF_FOG_DENSITY] * c
+        d = fsf[FSF.FOG_DENSITY] * c
         f = np.exp(-d * d)
     if not (f > 0.0):                 # also NaN
         return 0.0
@@ -144,9 +129,55 @@ def fog_factor(mode, c, fsf):
 @helper
 def apply_fog(rgba, c, fs, fsf):
     """Blend rgba's colour toward the fog colour by the factor for fog coordinate |c|."""
-    f = fog_factor(fs[FS_FOG], abs(c), fsf)
+    f = fog_factor(fs[FS.FOG], abs(c), fsf)
     for i in range(3):
-        rgba[i] = f * rgba[i] + (1.0 - f) * fsf[FSF_FOG_COLOR + i]
+        rgba[i] = f * rgba[i] + (1.0 - f) * fsf[FSF.FOG_COLOR + i]
+
+
+@helper
+def at(pl, row, wx, wy):
+    """The plane ``pl[row]`` at window position (wx, wy)."""
+    return pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy
+
+
+@helper
+def _lit(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
+    """Per-fragment lighting: eye position, normal and colour interpolated perspective-correctly
+    (1/w plane ``inv``), then the lighting equation."""
+    e = 2 + vl[VARY.EYE]
+    n = 2 + vl[VARY.NORMAL]
+    c = 2 + vl[VARY.COLOR]
+    shade(at(pl, e, wx, wy) * inv, at(pl, e + 1, wx, wy) * inv, at(pl, e + 2, wx, wy) * inv,
+          at(pl, n, wx, wy) * inv, at(pl, n + 1, wx, wy) * inv, at(pl, n + 2, wx, wy) * inv,
+          at(pl, c, wx, wy) * inv, at(pl, c + 1, wx, wy) * inv, at(pl, c + 2, wx, wy) * inv,
+          at(pl, c + 3, wx, wy) * inv, back, lights, nlights, material, model, out, True)
+
+
+@kernel
+def lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
+    """_lit as a call, for the rasterizers: inlined there, the lighting equation added a third
+    copy of itself to every kernel's compile time, for no measurable speed."""
+    _lit(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out)
+
+
+@helper
+def fragment_color(pl, vl, wx, wy, inv, flat, use_flat, lit, back, lights, nlights, material,
+                   model, fs, fsf, rgba):
+    """The colour of the fragment at (wx, wy) into rgba: the primary colour - lit per fragment
+    (``lit``), the provoking vertex's ``flat`` colour (``use_flat``), or interpolated
+    perspective-correctly from the planes ``pl`` (``inv``: 1/(1/w) at the fragment) - then
+    texturing (3.8.13, not yet), then fog (3.10), then the colour sum (3.9, not yet)."""
+    if lit:
+        lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+    elif use_flat:
+        for c in range(4):
+            rgba[c] = flat[c]
+    else:
+        k = 2 + vl[VARY.COLOR]
+        for c in range(4):
+            rgba[c] = (pl[k + c, 0] + pl[k + c, 1] * wx + pl[k + c, 2] * wy) * inv
+    if fs[FS.FOG] != 0:
+        apply_fog(rgba, at(pl, 2 + vl[VARY.FOG], wx, wy) * inv, fs, fsf)
 
 
 @helper
@@ -204,25 +235,9 @@ def _logic(op, s, d):
 
 
 @helper
-def early_depth(fs):
-    """Can the depth test run before a fragment's colour is known?  Yes when it is on and
-    nothing before it (alpha test, stencil test) could act on a fragment that fails it."""
-    return fs[FS_DEPTH_TEST] != 0 and fs[FS_ALPHA_TEST] == 0 and fs[FS_STENCIL_TEST] == 0
-
-
-@helper
-def plain(fs):
-    """Is the rest of the fragment operations, for a fragment that passed an early depth test,
-    only "write its depth and its colour"?  (No blending, logic op or colour mask.)"""
-    return early_depth(fs) and fs[FS_DEPTH_MASK] != 0 and fs[FS_BLEND] == 0 and \
-        fs[FS_LOGIC_OP] < 0 and fs[FS_MASK_R] != 0 and fs[FS_MASK_R + 1] != 0 and \
-        fs[FS_MASK_R + 2] != 0 and fs[FS_MASK_R + 3] != 0
-
-
-@helper
 def write_plain(x, y, z24, r, g, b, a, color, depth):
-    """What fragment() does when ``plain``, for a fragment that passed the depth test (colours
-    clamped to [0, 1]: unorm8 gives 0 below)."""
+    """What fragment() does when fs[FS.PLAIN], for a fragment that passed the early depth test
+    (colours clamped to [0, 1]: unorm8 gives 0 below)."""
     depth[y, x] = np.uint32(z24)
     color[y, x, 0] = unorm8(min(r, 1.0))
     color[y, x, 1] = unorm8(min(g, 1.0))
@@ -233,61 +248,61 @@ def write_plain(x, y, z24, r, g, b, a, color, depth):
 @helper
 def fragment(x, y, z24, r, g, b, a, color, depth, stencil, fs, fsf):
     """Run one fragment at pixel (x, y) (inside the buffers) through the fragment operations."""
-    if fs[FS_ALPHA_TEST] != 0:
-        if not compare(fs[FS_ALPHA_FUNC], a, fsf[FSF_ALPHA_REF]):
+    if fs[FS.ALPHA_TEST] != 0:
+        if not compare(fs[FS.ALPHA_FUNC], a, fsf[FSF.ALPHA_REF]):
             return
-    if fs[FS_STENCIL_TEST] != 0:
+    if fs[FS.STENCIL_TEST] != 0:
         s = np.int64(stencil[y, x])
-        ref = fs[FS_STENCIL_REF]
-        m = fs[FS_STENCIL_MASK]
-        wm = fs[FS_STENCIL_WRITEMASK]
-        if not compare(fs[FS_STENCIL_FUNC], ref & m, s & m):
-            ns = _stencil_op(fs[FS_STENCIL_SFAIL], s, ref)
+        ref = fs[FS.STENCIL_REF]
+        m = fs[FS.STENCIL_MASK]
+        wm = fs[FS.STENCIL_WRITEMASK]
+        if not compare(fs[FS.STENCIL_FUNC], ref & m, s & m):
+            ns = _stencil_op(fs[FS.STENCIL_SFAIL], s, ref)
             stencil[y, x] = np.uint8((s & ~wm) | (ns & wm))
             return
-        if fs[FS_DEPTH_TEST] != 0:
-            passed = compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[y, x]))
+        if fs[FS.DEPTH_TEST] != 0:
+            passed = compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[y, x]))
         else:
             passed = True
-        ns = _stencil_op(fs[FS_STENCIL_DPPASS] if passed else fs[FS_STENCIL_DPFAIL], s, ref)
+        ns = _stencil_op(fs[FS.STENCIL_DPPASS] if passed else fs[FS.STENCIL_DPFAIL], s, ref)
         stencil[y, x] = np.uint8((s & ~wm) | (ns & wm))
         if not passed:
             return
-        if fs[FS_DEPTH_TEST] != 0 and fs[FS_DEPTH_MASK] != 0:
+        if fs[FS.DEPTH_TEST] != 0 and fs[FS.DEPTH_MASK] != 0:
             depth[y, x] = np.uint32(z24)
-    elif fs[FS_DEPTH_TEST] != 0:
-        if not compare(fs[FS_DEPTH_FUNC], z24, np.int64(depth[y, x])):
+    elif fs[FS.DEPTH_TEST] != 0:
+        if not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[y, x])):
             return
-        if fs[FS_DEPTH_MASK] != 0:
+        if fs[FS.DEPTH_MASK] != 0:
             depth[y, x] = np.uint32(z24)
     r = min(max(r, 0.0), 1.0)
     g = min(max(g, 0.0), 1.0)
     b = min(max(b, 0.0), 1.0)
     a = min(max(a, 0.0), 1.0)
-    op = fs[FS_LOGIC_OP]
+    op = fs[FS.LOGIC_OP]
     if op >= 0:                                      # logic op (4.1.10): instead of blending
         rgba8 = (unorm8(r), unorm8(g), unorm8(b), unorm8(a))
         for c in range(4):
-            if fs[FS_MASK_R + c] != 0:
+            if fs[FS.MASK + c] != 0:
                 color[y, x, c] = _logic(op, np.int64(rgba8[c]), np.int64(color[y, x, c]))
         return
-    if fs[FS_BLEND] != 0:
+    if fs[FS.BLEND] != 0:
         dr = color[y, x, 0] / 255.0
         dg = color[y, x, 1] / 255.0
         db = color[y, x, 2] / 255.0
         da = color[y, x, 3] / 255.0
-        s0, s1, s2, s3 = _factor4(fs[FS_BLEND_SRC], r, g, b, a, dr, dg, db, da, fsf)
-        d0, d1, d2, d3 = _factor4(fs[FS_BLEND_DST], r, g, b, a, dr, dg, db, da, fsf)
-        eq = fs[FS_BLEND_EQUATION]
+        s0, s1, s2, s3 = _factor4(fs[FS.BLEND_SRC], r, g, b, a, dr, dg, db, da, fsf)
+        d0, d1, d2, d3 = _factor4(fs[FS.BLEND_DST], r, g, b, a, dr, dg, db, da, fsf)
+        eq = fs[FS.BLEND_EQUATION]
         r = _equation(eq, r, dr, s0, d0)
         g = _equation(eq, g, dg, s1, d1)
         b = _equation(eq, b, db, s2, d2)
         a = _equation(eq, a, da, s3, d3)
-    if fs[FS_MASK_R] != 0:
+    if fs[FS.MASK] != 0:
         color[y, x, 0] = unorm8(r)
-    if fs[FS_MASK_R + 1] != 0:
+    if fs[FS.MASK + 1] != 0:
         color[y, x, 1] = unorm8(g)
-    if fs[FS_MASK_R + 2] != 0:
+    if fs[FS.MASK + 2] != 0:
         color[y, x, 2] = unorm8(b)
-    if fs[FS_MASK_R + 3] != 0:
+    if fs[FS.MASK + 3] != 0:
         color[y, x, 3] = unorm8(a)

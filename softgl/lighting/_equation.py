@@ -1,27 +1,16 @@
-"""Per-fragment (Phong) lighting: the equation of 2.14.1 evaluated per fragment in Numba.
+"""The lighting equation of 2.14.1 for one point, in Numba: the one function both the vertex
+kernel (per vertex) and the per-fragment path (GL_PHONG_WIN) call.
 
-The same equation as softgl.vertex.lighting (the NumPy per-vertex version, which the tests use
-as the oracle for this one), on state packed once per draw by softgl.fragment.shading.pack.
-
-lights (8, LIGHT_COLS): per enabled light
-    0-2 position (positional) or unit direction L (directional), 3 positional flag,
-    4-6 unit spot direction, 7 cos(cutoff), 8 spot exponent, 9 spot flag,
-    10-12 attenuation k_c, k_l, k_q, 13-16 ambient, 17-20 diffuse, 21-24 specular
-material (2, MAT_COLS): front, back: 0-3 ambient, 4-7 diffuse, 8-11 specular, 12-15 emission,
-    16 shininess
-model (MODEL_COLS,): 0-3 global ambient, 4 local viewer, 5 Phong specular, 6 two-sided,
-    7 colour-material property bits (1 ambient, 2 diffuse, 4 specular, 8 emission),
-    8 colour-material face bits (1 front, 2 back)
+It reads the state packed once per draw by softgl.lighting.pack, in the layouts LIGHT,
+MATERIAL and MODEL of softgl.state.layout.  softgl.lighting.reference is the same equation in
+NumPy over all vertices x lights: the oracle the tests hold this one to.
 """
 import math
 
 import numpy as np
 
-from .._jit import helper, kernel
-
-LIGHT_COLS = 25
-MAT_COLS = 17
-MODEL_COLS = 9
+from .._jit import helper
+from ..state.layout import CM_AMBIENT, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR, LIGHT, MATERIAL, MODEL
 
 
 @helper
@@ -43,28 +32,31 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
         nx, ny, nz = -nx, -ny, -nz
     # the material of this face, colour material applied (written out: a helper call per
     # property, with the arrays it needs, costs more than the lighting itself)
-    cm = int(model[7]) if (int(model[8]) & (1 << face)) != 0 else 0
-    if cm & 1:
+    cm = int(model[MODEL.COLOR_MATERIAL]) \
+        if (int(model[MODEL.COLOR_MATERIAL_FACES]) & (1 << face)) != 0 else 0
+    m = material[face]
+    if cm & CM_AMBIENT:
         ar, ag, ab = cr, cg, cb
     else:
-        ar, ag, ab = material[face, 0], material[face, 1], material[face, 2]
-    if cm & 2:
+        ar, ag, ab = m[MATERIAL.AMBIENT], m[MATERIAL.AMBIENT + 1], m[MATERIAL.AMBIENT + 2]
+    if cm & CM_DIFFUSE:
         dr, dg, db, alpha = cr, cg, cb, ca                 # alpha: the diffuse alpha
     else:
-        dr, dg, db, alpha = material[face, 4], material[face, 5], material[face, 6], material[face, 7]
-    if cm & 4:
+        dr, dg, db = m[MATERIAL.DIFFUSE], m[MATERIAL.DIFFUSE + 1], m[MATERIAL.DIFFUSE + 2]
+        alpha = m[MATERIAL.DIFFUSE + 3]
+    if cm & CM_SPECULAR:
         sr, sg, sb = cr, cg, cb
     else:
-        sr, sg, sb = material[face, 8], material[face, 9], material[face, 10]
-    if cm & 8:
+        sr, sg, sb = m[MATERIAL.SPECULAR], m[MATERIAL.SPECULAR + 1], m[MATERIAL.SPECULAR + 2]
+    if cm & CM_EMISSION:
         er, eg, eb = cr, cg, cb
     else:
-        er, eg, eb = material[face, 12], material[face, 13], material[face, 14]
-    shininess = material[face, 16]
-    r = er + ar * model[0]
-    g = eg + ag * model[1]
-    b = eb + ab * model[2]
-    if model[4] != 0.0:                                   # local viewer: towards the eye
+        er, eg, eb = m[MATERIAL.EMISSION], m[MATERIAL.EMISSION + 1], m[MATERIAL.EMISSION + 2]
+    shininess = m[MATERIAL.SHININESS]
+    r = er + ar * model[MODEL.AMBIENT]
+    g = eg + ag * model[MODEL.AMBIENT + 1]
+    b = eb + ab * model[MODEL.AMBIENT + 2]
+    if model[MODEL.LOCAL_VIEWER] != 0.0:                  # local viewer: towards the eye
         vl = math.sqrt(ex * ex + ey * ey + ez * ez)
         if vl > 0.0:
             vx, vy, vz = -ex / vl, -ey / vl, -ez / vl
@@ -72,28 +64,31 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             vx, vy, vz = 0.0, 0.0, 0.0
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
-    phong = model[5] != 0.0
+    phong = model[MODEL.PHONG] != 0.0
     for i in range(nlights):
-        if lights[i, 3] != 0.0:
-            lx = lights[i, 0] - ex
-            ly = lights[i, 1] - ey
-            lz = lights[i, 2] - ez
+        lt = lights[i]
+        if lt[LIGHT.POSITIONAL] != 0.0:
+            lx = lt[LIGHT.POSITION] - ex
+            ly = lt[LIGHT.POSITION + 1] - ey
+            lz = lt[LIGHT.POSITION + 2] - ez
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx /= d
                 ly /= d
                 lz /= d
-            att = 1.0 / (lights[i, 10] + lights[i, 11] * d + lights[i, 12] * d * d)
-            if lights[i, 9] != 0.0:
-                cs = -(lx * lights[i, 4] + ly * lights[i, 5] + lz * lights[i, 6])
-                if cs > lights[i, 7]:
-                    e = lights[i, 8]
+            kc = LIGHT.ATTENUATION
+            att = 1.0 / (lt[kc] + lt[kc + 1] * d + lt[kc + 2] * d * d)
+            if lt[LIGHT.SPOT] != 0.0:
+                kd = LIGHT.SPOT_DIRECTION
+                cs = -(lx * lt[kd] + ly * lt[kd + 1] + lz * lt[kd + 2])
+                if cs > lt[LIGHT.COS_CUTOFF]:
+                    e = lt[LIGHT.SPOT_EXPONENT]
                     if e != 0.0:
                         att *= max(cs, 0.0) ** e
                 else:
                     att = 0.0
         else:
-            lx, ly, lz = lights[i, 0], lights[i, 1], lights[i, 2]
+            lx, ly, lz = lt[LIGHT.POSITION], lt[LIGHT.POSITION + 1], lt[LIGHT.POSITION + 2]
             att = 1.0
         if att == 0.0:
             continue
@@ -109,9 +104,10 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
                 s = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
             spec = 1.0 if shininess == 0.0 else max(s, 0.0) ** shininess      # x^0 = 1
         diff = max(ndl, 0.0)
-        r += att * (ar * lights[i, 13] + diff * dr * lights[i, 17] + spec * sr * lights[i, 21])
-        g += att * (ag * lights[i, 14] + diff * dg * lights[i, 18] + spec * sg * lights[i, 22])
-        b += att * (ab * lights[i, 15] + diff * db * lights[i, 19] + spec * sb * lights[i, 23])
+        ka, kd, ks = LIGHT.AMBIENT, LIGHT.DIFFUSE, LIGHT.SPECULAR
+        r += att * (ar * lt[ka] + diff * dr * lt[kd] + spec * sr * lt[ks])
+        g += att * (ag * lt[ka + 1] + diff * dg * lt[kd + 1] + spec * sg * lt[ks + 1])
+        b += att * (ab * lt[ka + 2] + diff * db * lt[kd + 2] + spec * sb * lt[ks + 2])
     out[0] = min(max(r, 0.0), 1.0)
     out[1] = min(max(g, 0.0), 1.0)
     out[2] = min(max(b, 0.0), 1.0)

@@ -1,8 +1,9 @@
-"""Per-vertex lighting (2.14.1), NumPy over all vertices x enabled lights of a draw.
+"""The lighting equation (2.14.1) in NumPy over all vertices x enabled lights of a draw: the
+reference the Numba equation (softgl.lighting._equation) is tested against, and the path for
+per-vertex materials (glMaterial between glBegin and glEnd).
 
-Everything that depends only on state (eye-space light vectors, spot cosines, half vectors of
-directional lights) is packed once per draw by ``pack_lights``; materials arrive per vertex as
-(N, 4) arrays, or (1, 4) when uniform, and broadcast.
+The enabled lights arrive as softgl.lighting.pack.PackedLights; materials per vertex as (N, 4)
+arrays, or (1, 4) when uniform, and broadcast.
 
 Where Mesa (ffvertex_prog.c) makes a choice the spec leaves open, this follows Mesa:
 - attenuation and the spot cone apply to positional lights only (w != 0);
@@ -12,64 +13,9 @@ Where Mesa (ffvertex_prog.c) makes a choice the spec leaves open, this follows M
 import numpy as np
 
 from .. import constants as C
-from ..geometry.matrices import inverse
-from .transform import apply
+from ..geometry.matrices import apply
 
 MATERIAL_KEYS = ("ambient", "diffuse", "specular", "emission", "shininess")
-
-
-class PackedLights:
-    """The enabled lights as arrays of shape (L, ...), derived once per draw."""
-
-    def __init__(self, lighting, enabled):
-        lights = [lt for i, lt in enumerate(lighting.lights) if enabled[C.GL_LIGHT0 + i]]
-        self.count = len(lights)
-
-        def f(attr, size):
-            return np.array([getattr(lt, attr) for lt in lights], np.float64).reshape(len(lights), size)
-        self.ambient, self.diffuse, self.specular = f("ambient", 4), f("diffuse", 4), f("specular", 4)
-        pos = f("position", 4)
-        self.positional = pos[:, 3] != 0
-        w = np.where(self.positional, pos[:, 3], 1.0)
-        self.position = pos[:, :3] / w[:, None]                 # positional: a point
-        norm = np.linalg.norm(pos[:, :3], axis=1)
-        self.direction = pos[:, :3] / np.where(norm > 0, norm, 1.0)[:, None]   # directional: L
-        d = f("spot_direction", 3)
-        dn = np.linalg.norm(d, axis=1)
-        self.spot_direction = d / np.where(dn > 0, dn, 1.0)[:, None]
-        cutoff = f("spot_cutoff", 1)[:, 0]
-        self.spot = self.positional & (cutoff != 180.0)
-        self.cos_cutoff = np.cos(np.radians(np.where(cutoff == 180.0, 0.0, cutoff)))
-        self.spot_exponent = f("spot_exponent", 1)[:, 0]
-        self.attenuation = f("attenuation", 3)
-        self.model_ambient = np.array(lighting.model_ambient, np.float64)
-        self.local_viewer = lighting.local_viewer
-        self.phong = lighting.specular_model == C.GL_PHONG_SOFTGL
-
-
-def normal_transform(eye_from_object, normalize, rescale):
-    """The normal matrix (2.11.3: the inverse transpose of the modelview's upper 3x3) and the
-    GL_RESCALE_NORMAL factor, 1/|third row of the inverse| (0: none; GL_NORMALIZE wins)."""
-    object_from_eye = inverse(eye_from_object)
-    if object_from_eye is None:
-        object_from_eye = np.eye(4)                          # Mesa keeps identity for a singular one
-    scale = 0.0
-    if rescale and not normalize:
-        row = np.linalg.norm(object_from_eye[2, :3])
-        scale = 1.0 / row if row > 0 else 0.0
-    return np.ascontiguousarray(object_from_eye[:3, :3].T), scale
-
-
-def eye_normals(normal_obj, eye_from_object, normalize, rescale):
-    """Normals to eye space, then GL_RESCALE_NORMAL or GL_NORMALIZE."""
-    normal_matrix, scale = normal_transform(eye_from_object, normalize, rescale)
-    n = apply(normal_matrix, normal_obj)
-    if normalize:
-        length = np.linalg.norm(n, axis=1, keepdims=True)
-        n = n / np.where(length > 0, length, 1.0)
-    elif scale:
-        n = n * scale
-    return n
 
 
 def _unit(v):

@@ -1,0 +1,53 @@
+"""glPolygonMode GL_LINE / GL_POINT (3.6.4) as an assembly step, as Mesa's draw module does it:
+each triangle of the primitive's split decides its facing and culling, then becomes, in the mode
+of its face, itself (GL_FILL), its edges that are edges of the primitive (not the split's
+diagonals) as lines, or the vertices that start them as points.  Two-sided lighting picks the
+colours by facing, flat shading the provoking vertex's."""
+import numpy as np
+
+from .. import constants as C
+from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, VARY
+from .primitives import LINES, POINTS, TRIANGLES, Primitives
+
+
+def split(d, tris, provoking, flags, verts):
+    """Triangles ``tris`` (T, 3) with their provoking vertices and edge flags (T, 3) -> the
+    primitives they become: a list of Primitives, front faces' first."""
+    if len(tris) == 0:
+        return []
+    x, y = verts.win[tris, 0], verts.win[tris, 1]                   # (T, 3)
+    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    front = (area > 0) == d.front_ccw
+    keep = area != 0
+    if d.cull:
+        keep &= ~((d.cull == CULL_BOTH) | ((d.cull == CULL_FRONT) & front) |
+                  ((d.cull == CULL_BACK) & ~front))
+    out = []
+    for face, face_mode in ((True, d.polygon_mode[0]), (False, d.polygon_mode[1])):
+        sel = keep & (front == face)
+        if not sel.any():
+            continue
+        if face_mode == C.GL_FILL:                 # this face filled, the other one not
+            out.append(Primitives(TRIANGLES, tris[sel], provoking[sel], verts))
+            continue
+        vary = verts.vary if face or verts.vary_back is None else verts.vary_back
+        t, f = tris[sel], flags[sel]
+        if face_mode == C.GL_POINT:
+            v = t[f]                                                # the flagged edges' starts
+            out.append(Primitives(POINTS, np.arange(len(v)), None, verts.take(v, vary[v]),
+                                  polygon=False))
+            continue
+        ends = np.stack([t, np.roll(t, -1, axis=1)], axis=2)[f]     # (E, 2) flagged edges
+        v = ends.reshape(-1)
+        edge_vary = vary[v].copy()
+        c = verts.vl[VARY.COLOR]
+        if d.flat:                                                  # the triangle's provoking
+            prov = np.repeat(provoking[sel], f.sum(axis=1))
+            edge_vary[:, c:c + 4] = np.repeat(vary[prov, c:c + 4], 2, axis=0)
+        segs = np.arange(len(v)).reshape(-1, 2)
+        resets = np.zeros(len(segs), bool)                          # the stipple counter
+        resets[np.cumsum(f.sum(axis=1))[:-1]] = True                # restarts with each
+        resets[0] = True                                            # triangle
+        out.append(Primitives(LINES, segs, segs[:, 1], verts.take(v, edge_vary), resets,
+                              polygon=False))
+    return out

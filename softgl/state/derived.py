@@ -1,0 +1,132 @@
+"""The per-draw contract: every value a draw derives from the GL state, computed once, in one
+object (``derive``).  The stages and their kernels read only this and the batch.
+
+    d = derive(ctx)
+    print(d)          # what this draw will do
+
+The arrays the kernels take are packed here in the named layouts of softgl.state.layout.
+"""
+import numpy as np
+
+from .. import constants as C
+from ..fragment import ops
+from ..geometry.matrices import normal_matrix
+from ..lighting import pack as lighting_pack
+from ..raster.setup import DEPTH_MRD, MAX_WIDTH, clip_rect
+from ..vertex.transform import clip_from_object_f32
+from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
+from .limits import MAX_LIGHTS
+
+_CULL = {C.GL_FRONT: CULL_FRONT, C.GL_BACK: CULL_BACK, C.GL_FRONT_AND_BACK: CULL_BOTH}
+NO_LIGHTS = (np.zeros((MAX_LIGHTS, LIGHT.SIZE)), 0, np.zeros((2, MATERIAL.SIZE)),
+             np.zeros(MODEL.SIZE))
+
+
+def _rounded_width(w):
+    """A point size or line width as Mesa rasterizes it: rounded half down to an integer
+    (1.5 -> 1, 1.6 -> 2), at least 1, at most MAX_WIDTH."""
+    return float(min(max(np.ceil(w - 0.5), 1.0), MAX_WIDTH))
+
+
+class Draw:
+    """What the GL state decides for a draw.
+
+    Window:    rect (x0, y0, x1, y1: framebuffer ∩ viewport ∩ scissor), viewport, depth_range,
+               vp_scale / vp_trans (float32 viewport transform)
+    Vertex:    eye_from_object, clip_from_object (float32 MVP), normal_matrix, rescale,
+               normalize; lit, two_side, phong (GL_PHONG_WIN with filled polygons);
+               lights, nlights, material, model (the packed lighting state: LIGHT, MATERIAL,
+               MODEL), packed_lights (the same for the NumPy path); clip_planes (P, 4) eye-space
+               user clip planes or None; fog (the fog coordinate is carried)
+    Primitive: cull (CULL_*), front_ccw, polygon_mode (front, back), flat, offset
+               (factor, units in depth units, when GL_POLYGON_OFFSET_FILL), point_size,
+               line_width (rounded), line_stipple (factor, pattern) or None
+    Fragment:  fs, fsf (FS / FSF), early_z, plain, two_pass (a visibility pass before the
+               per-fragment shading: depth LESS/LEQUAL writing, no blend, stencil, alpha test,
+               fog or logic op)
+    """
+
+    def __init__(self, ctx):
+        st, fb = ctx.state, ctx.framebuffer
+        en = st.enabled
+        self.rect = clip_rect(st.viewport, st.scissor, en[C.GL_SCISSOR_TEST], fb.width, fb.height)
+        self.viewport, self.depth_range = st.viewport, st.depth_range
+        vx, vy, vw, vh = st.viewport
+        near, far = st.depth_range
+        f32 = np.float32
+        self.vp_scale = np.array([vw * 0.5, vh * 0.5, (far - near) * 0.5], f32)
+        self.vp_trans = np.array([vx + vw * 0.5, vy + vh * 0.5, (near + far) * 0.5], f32)
+        # --- vertex
+        mv = st.eye_from_object
+        self.eye_from_object = np.ascontiguousarray(mv)
+        self.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
+        self.normalize = en[C.GL_NORMALIZE]
+        self.normal_matrix, self.rescale = normal_matrix(mv, self.normalize,
+                                                         en[C.GL_RESCALE_NORMAL])
+        lm = st.lighting
+        self.lighting = lm
+        self.lit = en[C.GL_LIGHTING]
+        self.two_side = self.lit and lm.two_side
+        self.polygon_mode = st.polygon_mode
+        self.phong = self.lit and st.shade_model == C.GL_PHONG_WIN and \
+            st.polygon_mode == (C.GL_FILL, C.GL_FILL)
+        self.color_material = en[C.GL_COLOR_MATERIAL]
+        if self.lit:
+            self.packed_lights = lighting_pack.PackedLights(lm, en)
+            self.lights, self.nlights, self.material, self.model = \
+                lighting_pack.pack(self.packed_lights, (lm.front, lm.back))
+        else:
+            self.packed_lights = None
+            self.lights, self.nlights, self.material, self.model = NO_LIGHTS
+        planes = [p for i, p in enumerate(st.clip_planes) if en[C.GL_CLIP_PLANE0 + i]]
+        self.clip_planes = np.array(planes, np.float64) if planes else None
+        self.fog = en[C.GL_FOG]
+        # --- primitive
+        self.cull = _CULL[st.cull_face] if en[C.GL_CULL_FACE] else CULL_NONE
+        self.front_ccw = st.front_face == C.GL_CCW
+        self.flat = st.shade_model == C.GL_FLAT
+        factor, units = st.polygon_offset if en[C.GL_POLYGON_OFFSET_FILL] else (0.0, 0.0)
+        self.offset = (factor, units * DEPTH_MRD)
+        self.point_size = _rounded_width(st.point_size)
+        self.line_width = _rounded_width(st.line_width)
+        self.line_stipple = st.line_stipple if en[C.GL_LINE_STIPPLE] else None
+        # --- fragment
+        self.fs, self.fsf = ops.pack(st)
+        self.early_z = bool(self.fs[FS.EARLY_Z])
+        self.plain = bool(self.fs[FS.PLAIN])
+        self.two_pass = self.phong and en[C.GL_DEPTH_TEST] and st.depth_mask and \
+            st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
+                en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST] or en[C.GL_FOG]
+                or en[C.GL_COLOR_LOGIC_OP])
+        self._model_cm = None
+
+    @property
+    def empty(self):
+        """Nothing can be drawn: the clip rectangle holds no pixel."""
+        return self.rect[2] <= self.rect[0] or self.rect[3] <= self.rect[1]
+
+    def lighting_state(self, varying_colors, materials=None):
+        """(lights, nlights, material, model) for the kernels.  ``varying_colors``: the draw's
+        colours vary per vertex, so GL_COLOR_MATERIAL applies them per vertex (a constant colour
+        was already written into the material when it became current, and the material may
+        have changed since, as in Mesa); ``materials``: the (front, back) in force instead of
+        the current ones (glMaterial between glBegin and glEnd)."""
+        material = self.material
+        if materials is not None:
+            _, _, material, _ = lighting_pack.pack(self.packed_lights, materials)
+        model = self.model
+        if varying_colors and self.color_material:
+            if self._model_cm is None:
+                self._model_cm = lighting_pack.with_color_material(self.model, self.lighting)
+            model = self._model_cm
+        return self.lights, self.nlights, material, model
+
+    def __repr__(self):
+        fields = ", ".join(f"{k}={v!r}" for k, v in vars(self).items()
+                           if not k.startswith("_") and k not in ("lighting", "packed_lights"))
+        return f"Draw({fields})"
+
+
+def derive(ctx):
+    """The per-draw contract for the current state of ``ctx``."""
+    return Draw(ctx)

@@ -1,0 +1,138 @@
+"""The vertex stage's driver: runs the vertex kernel (softgl.vertex._kernels) over every vertex
+of a batch with the draw's derived state, and adds what the later stages need to the batch:
+clip, window and snapped positions, outcodes (with the user clip planes' bits), user clip
+distances, fog coordinates and the lit (or clamped) colours - front, and back for two-sided
+lighting."""
+import numpy as np
+
+from .. import constants as C
+from .._parallel import launch, parts_for
+from ..geometry.matrices import apply
+from ..lighting import reference
+from ..state.layout import VARY
+from . import _kernels
+from .outcodes import user_codes
+
+# Rough serial costs (ns) per vertex that decide whether the kernel is worth splitting across
+# threads (softgl._parallel.parts_for); benchmarks/ measures them.
+VERTEX_NS, VERTEX_LIT_NS = 15, 40
+_NO_ROWS = np.zeros((0, 4))
+
+
+class Vertices:
+    """Per-vertex arrays after the vertex stage, as the primitives index them: clip, window
+    and snapped positions, outcodes, user clip distances (or None), and the varyings ``vary``
+    (N, K) (``vary_back``: with the back colours, for two-sided lighting) in the columns that
+    ``vl`` (layout VARY of softgl.state.layout) names."""
+
+    def __init__(self, pos_clip, win, fixed, codes, user, vary, vary_back, vl):
+        self.pos_clip, self.win, self.fixed, self.codes, self.user = pos_clip, win, fixed, codes, user
+        self.vary, self.vary_back, self.vl = vary, vary_back, vl
+
+    def take(self, rows, vary=None):
+        """The vertices ``rows`` (with other varyings ``vary`` for them, when given)."""
+        return Vertices(self.pos_clip[rows], self.win[rows], self.fixed[rows], self.codes[rows],
+                        None if self.user is None else self.user[rows],
+                        self.vary[rows] if vary is None else vary, None, self.vl)
+
+
+def run(d, batch, lit, want_eye):
+    """Transform (and light, when ``lit``) every vertex of the batch in the vertex kernel.
+    Sets batch.pos_clip, .win, .fixed, .codes, .front, .back (None unless two-sided lighting),
+    .pos_eye / .normal_eye when ``want_eye``, .user and .fog."""
+    n = len(batch.pos_obj)
+    two_side = lit and d.two_side
+    lights, nlights, material, model = d.lighting_state(len(batch.color) > 1) if lit else \
+        (d.lights, d.nlights, d.material, d.model)
+    clip_out = np.empty((n, 4))
+    win = np.empty((n, 4))
+    fixed = np.empty((n, 2), np.int64)
+    codes = np.empty(n, np.int64)
+    front = np.empty((n, 4))
+    back = np.empty((n, 4)) if two_side else _NO_ROWS
+    eye = np.empty((n, 3)) if want_eye else _NO_ROWS
+    normal_eye = np.empty((n, 3)) if want_eye else _NO_ROWS
+    launch(_kernels.vertex_stage, (
+        np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
+        np.ascontiguousarray(batch.color, np.float64), d.clip_from_object, d.eye_from_object,
+        d.normal_matrix, d.rescale, d.normalize, d.vp_scale, d.vp_trans, lit, two_side,
+        lights, nlights, material, model,
+        clip_out, win, fixed, codes, front, back, eye, normal_eye),
+        parts_for(n * (VERTEX_LIT_NS if lit else VERTEX_NS)))
+    batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes
+    batch.front, batch.back = front, (back if two_side else None)
+    if want_eye:
+        batch.pos_eye, batch.normal_eye = eye, normal_eye
+    # User clip planes: each vertex's signed distances, and outcode bits for those outside.
+    batch.user = clip_plane_distances(d, batch.pos_obj)
+    if batch.user is not None:
+        batch.codes = batch.codes | user_codes(batch.user)
+    # Fog: the fog coordinate of each vertex, |z| in eye space (Mesa's default, eye plane
+    # absolute), interpolated per fragment as one more varying.
+    batch.fog = np.abs(batch.pos_obj @ d.eye_from_object[2]) if d.fog else None
+
+
+def clip_plane_distances(d, pos_obj):
+    """(N, P) signed distances of the vertices to the P enabled user clip planes (2.12):
+    p_eye . (eye_from_object @ pos_obj); None when no plane is enabled."""
+    if d.clip_planes is None:
+        return None
+    pos_eye = np.asarray(pos_obj, np.float64) @ d.eye_from_object.T
+    return pos_eye @ d.clip_planes.T
+
+
+def light_reference(d, batch):
+    """Light the batch with the NumPy equation (softgl.lighting.reference), replacing
+    batch.front / .back: the path for per-vertex materials (glMaterial between glBegin and
+    glEnd, batch.materials), and the reference the tests hold the vertex kernel to."""
+    lm = d.lighting
+    n = len(batch.pos_obj)
+    pos_eye = apply(d.eye_from_object, batch.pos_obj)
+    normal = apply(d.normal_matrix, np.broadcast_to(batch.normal, (n, 3)))
+    if d.normalize:
+        length = np.linalg.norm(normal, axis=1, keepdims=True)
+        normal = normal / np.where(length > 0, length, 1.0)
+    elif d.rescale:
+        normal = normal * d.rescale
+    start, changes = batch.materials if batch.materials else ((lm.front, lm.back), [])
+    faces = [(start[0], C.GL_FRONT)] + ([(start[1], C.GL_BACK)] if lm.two_side else [])
+    mats = []
+    for material, bit in faces:
+        m = reference.material_arrays(material, changes, n, bit)
+        if len(batch.color) > 1 and d.color_material:
+            m = reference.apply_color_material(m, np.broadcast_to(batch.color, (n, 4)), lm, bit)
+        mats.append(m)
+    front, back = reference.light_vertices(pos_eye, normal, mats[0],
+                                           mats[1] if lm.two_side else None, d.packed_lights)
+    single = lambda c: None if c is None else c.astype(np.float32).astype(np.float64)  # noqa: E731
+    batch.front, batch.back = single(front), single(back)
+
+
+def vertices(d, batch, per_fragment):
+    """The vertex stage's output for assembly: positions, outcodes and the varyings of every
+    vertex (softgl.primitive.primitives.Vertices), in the layout VARY:
+
+    - colour (the lit or clamped front colour; back colours apart, for two-sided lighting),
+      then the fog coordinate when fog is on;
+    - per-fragment lighting (``per_fragment``): the clamped vertex colour, the eye position and
+      the eye normal; the fog coordinate is then |z| of the eye position."""
+    n = len(batch.pos_clip)
+    fog = batch.fog
+    vl = np.full(VARY.SIZE, -1, np.int64)
+    vl[VARY.COLOR] = 0
+    if per_fragment:
+        color = np.clip(batch.color.astype(np.float32), 0, 1).astype(np.float64)
+        vary = np.hstack([np.broadcast_to(color, (n, 4)), batch.pos_eye, batch.normal_eye])
+        vl[VARY.EYE], vl[VARY.NORMAL] = 4, 7
+        if fog is not None:
+            vl[VARY.FOG] = vl[VARY.EYE] + 2
+        return Vertices(batch.pos_clip, batch.win, batch.fixed, batch.codes, batch.user, vary,
+                        None, vl)
+    if fog is not None:
+        vl[VARY.FOG] = 4
+    vary, vary_back = batch.front, batch.back
+    if fog is not None:
+        vary = np.hstack([vary, fog[:, None]])
+        vary_back = None if vary_back is None else np.hstack([vary_back, fog[:, None]])
+    return Vertices(batch.pos_clip, batch.win, batch.fixed, batch.codes, batch.user, vary,
+                    vary_back, vl)

@@ -12,30 +12,10 @@ import numpy as np
 
 from .. import constants as C
 from .. import gl
+from ._draw import draw_arrays as _draw
+from .teapot import draw_teapot
 
 f32 = np.float32
-
-
-def _draw(vertices, normals, mode, parts=None, count=None):
-    """Draw ``vertices``/``normals`` (float32 (N, 3)) from client arrays, as freeglut does:
-    glDrawArrays over everything (parts None), or glDrawElements of each row of ``parts``."""
-    gl.glEnableClientState(C.GL_VERTEX_ARRAY)
-    gl.glEnableClientState(C.GL_NORMAL_ARRAY)
-    gl.glVertexPointer(3, C.GL_FLOAT, 0, np.ascontiguousarray(vertices, f32))
-    gl.glNormalPointer(C.GL_FLOAT, 0, np.ascontiguousarray(normals, f32))
-    try:
-        if parts is None:
-            if count is None:
-                gl.glDrawArrays(mode, 0, len(vertices))
-            else:
-                for first in range(0, len(vertices), count):
-                    gl.glDrawArrays(mode, first, count)
-        else:
-            for row in np.atleast_2d(parts):
-                gl.glDrawElements(mode, len(row), C.GL_UNSIGNED_SHORT, row.astype(np.uint16))
-    finally:
-        gl.glDisableClientState(C.GL_VERTEX_ARRAY)
-        gl.glDisableClientState(C.GL_NORMAL_ARRAY)
 
 
 # --- polyhedra ------------------------------------------------------------------------------
@@ -350,10 +330,8 @@ def glutWireTorus(innerRadius, outerRadius, nsides, rings):
 
 
 def glutSolidTeapot(size):
-    from .teapot import draw_teapot
     draw_teapot(float(size), False)
 
 
 def glutWireTeapot(size):
-    from .teapot import draw_teapot
     draw_teapot(float(size), True)

@@ -9,7 +9,7 @@ from the cross product of the two tangents, in single precision.
 import numpy as np
 
 from .. import constants as C
-from .shapes import _draw
+from ._draw import draw_arrays as _draw
 
 f32 = np.float32
 

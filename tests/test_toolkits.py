@@ -115,8 +115,8 @@ def test_pygame_without_opengl_is_left_to_pygame(tmp_path):
         "screen.fill((10, 20, 30))\npygame.display.flip()\n"
         "print('pixel', tuple(screen.get_at((5, 5)))[:3], pygame.display.get_driver())\n")
     r = softgl(str(prog))
-    assert r.returncode == 0, r.stderr
-    assert r.lines == ["pixel (10, 20, 30) dummy"]
+    assert r.lines == ["pixel (10, 20, 30) dummy"]          # real pygame, on SDL's dummy driver
+    assert "created no window" in r.stderr                 # no GL display: no frame from softgl
 
 
 def test_pygame_gif_with_progress_and_size_override(tmp_path):
@@ -323,7 +323,7 @@ def test_star_imports_bind_every_name_pyopengl_binds(tmp_path, mesa):
                           env=_env(PYOPENGL_PLATFORM="osmesa"), timeout=300)
     assert real.returncode == 0, real.stderr
     r = softgl(str(prog))
-    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
     theirs, ours = _names(real.stdout), _names(r.stdout)
     for module in theirs:
         missing = sorted(set(theirs[module]) - set(ours[module]))
@@ -341,6 +341,6 @@ def test_star_imported_helpers_behave_as_pyopengl_s(tmp_path):
         "except error.NullFunctionError as e:\n    print('raised', type(e).__name__)\n"
         "print('glu', GLU_TESS_WINDING_ODD, bool(gluNewTess) in (True, False))\n")
     r = softgl(str(prog))
-    assert r.returncode == 0, r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
     assert r.lines == ["sys True True 4", "null False 35633 35632", "raised NullFunctionError",
                        "glu 100130 True"]

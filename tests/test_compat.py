@@ -23,16 +23,6 @@ def test_rgb_light_colours_get_alpha_one(ctx):
     np.testing.assert_allclose(glGetLightfv(GL_LIGHT0, GL_DIFFUSE), [0.8, 0.8, 0.3, 1], rtol=1e-6)
 
 
-def test_texture_calls_are_accepted_and_warn_once(ctx, capsys):
-    from softgl.api import compat
-    compat._warned["textures"] = False
-    tex = glGenTextures(1)
-    glBindTexture(GL_TEXTURE_2D, tex)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 1, 1, 0, GL_RGB, GL_UNSIGNED_BYTE, b"\0\0\0")
-    assert capsys.readouterr().err.count("textures are not supported yet") == 1
-
-
 def test_missing_features_name_themselves(ctx):
     with pytest.raises(NotImplementedError, match="glMap2f: softgl has no evaluators"):
         glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, [0.0] * 48)

@@ -78,7 +78,8 @@ def glPushAttrib(ctx, mask):
     st = ctx.state
     if len(st.attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         reject(C.GL_STACK_OVERFLOW)
-    st.attrib_stack.append(_save(st, as_int(mask, "mask") & 0xFFFFFFFF, GROUPS))
+    mask = as_int(mask, "mask") & 0xFFFFFFFF
+    st.attrib_stack.append(_save(st, mask, GROUPS) + (st.texture.save(st, mask),))
 
 
 @entry
@@ -88,7 +89,8 @@ def glPopAttrib(ctx):
         reject(C.GL_STACK_UNDERFLOW)
     color_before = st.color
     saved = st.attrib_stack.pop()
-    _restore(st, saved)
+    _restore(st, saved[:2])
+    st.texture.restore(st, saved[2])       # every unit's texture state (after the enables)
     if "lighting" in saved[0] and st.enabled[C.GL_COLOR_MATERIAL]:
         # As Mesa: with colour material on, the restored material takes the colour that was
         # current *before* the pop (Mesa re-applies colour material before it restores the

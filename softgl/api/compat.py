@@ -2,17 +2,13 @@
 features softgl does not have yet, so that classic programs run.
 
 PyOpenGL adds type-generic wrappers to the GL namespace: ``glColor(*args)`` picks glColor3/4
-from the argument count, ``glRotate`` is glRotated, and so on.  Texture calls are accepted and
-draw nothing textured (softgl has no textures yet): a program that textures its quads still
-runs, with one warning.  Features still missing raise NotImplementedError naming the call.
+from the argument count, ``glRotate`` is glRotated, and so on.  Features still missing raise
+NotImplementedError naming the call.
 """
-import sys
-
 import numpy as np
 
 from .. import constants as C
 from . import geometry, lighting, matrix, pixels, state
-from ._entry import entry
 
 
 def _by_count(name, table):
@@ -48,55 +44,6 @@ glFog = state.glFogfv
 def glColorPointerd(pointer):
     a = np.asarray(pointer, dtype=np.float64)
     geometry.glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_DOUBLE, 0, a)
-
-
-# --- textures: accepted, not applied (yet) ------------------------------------------------
-
-_warned = {"textures": False}
-_texture_names = {"next": 1}
-
-
-def _warn_textures():
-    if not _warned["textures"]:
-        _warned["textures"] = True
-        print("softgl: textures are not supported yet; drawing untextured", file=sys.stderr)
-
-
-def _texture_call(name):
-    @entry
-    def call(ctx, *args, **kwargs):
-        _warn_textures()
-    call.__wrapped__.__name__ = name
-    call.__name__ = call.__qualname__ = name
-    return call
-
-
-for _name in ("glBindTexture", "glTexImage1D", "glTexImage2D", "glTexSubImage2D",
-              "glTexParameteri", "glTexParameterf", "glTexParameteriv", "glTexParameterfv",
-              "glTexEnvi", "glTexEnvf", "glTexEnviv", "glTexEnvfv", "glTexGeni", "glTexGenf",
-              "glTexGenfv", "glTexGeniv", "glCopyTexImage2D", "glCopyTexSubImage2D",
-              "glTexCoordPointer", "glActiveTexture", "glClientActiveTexture"):
-    globals()[_name] = _texture_call(_name)
-
-
-def glTexCoordPointerf(pointer):
-    _warn_textures()
-
-
-def glGenTextures(n):
-    """Texture names (as PyOpenGL returns them: one int for n == 1, else an array)."""
-    n = int(n)
-    first = _texture_names["next"]
-    _texture_names["next"] += n
-    return first if n == 1 else np.arange(first, first + n, dtype=np.uint32)
-
-
-def glDeleteTextures(textures):
-    pass
-
-
-def glIsTexture(texture):
-    return C.GL_FALSE
 
 
 def _not_yet(name, what):

@@ -41,12 +41,44 @@ def client_rows(data, row_bytes, height, align, what, stride=None):
     return np.lib.stride_tricks.as_strided(raw, (height, row_bytes), (stride, 1))
 
 
-def unpack(data, width, height, fmt, gltype, store, what):
-    """Client memory -> (height, width, n) float64 components in [0, 1] (n from the format),
-    row 0 the first row in memory (the bottom row of a rectangle).  ``store``: the context's
-    pixel-store dict.  Nested sequences are taken as elements of ``gltype``."""
-    n = FORMATS[fmt]
-    dtype = np.dtype(TYPES[gltype])
+# packed pixel types (GL 1.2): type -> (client dtype, component sizes in bits, first component in
+# the high bits (False: the _REV types, first component in the low bits))
+PACKED_TYPES = {
+    C.GL_UNSIGNED_BYTE_3_3_2: (np.uint8, (3, 3, 2), True),
+    C.GL_UNSIGNED_BYTE_2_3_3_REV: (np.uint8, (3, 3, 2), False),
+    C.GL_UNSIGNED_SHORT_5_6_5: (np.uint16, (5, 6, 5), True),
+    C.GL_UNSIGNED_SHORT_5_6_5_REV: (np.uint16, (5, 6, 5), False),
+    C.GL_UNSIGNED_SHORT_4_4_4_4: (np.uint16, (4, 4, 4, 4), True),
+    C.GL_UNSIGNED_SHORT_4_4_4_4_REV: (np.uint16, (4, 4, 4, 4), False),
+    C.GL_UNSIGNED_SHORT_5_5_5_1: (np.uint16, (5, 5, 5, 1), True),
+    C.GL_UNSIGNED_SHORT_1_5_5_5_REV: (np.uint16, (5, 5, 5, 1), False),
+    C.GL_UNSIGNED_INT_8_8_8_8: (np.uint32, (8, 8, 8, 8), True),
+    C.GL_UNSIGNED_INT_8_8_8_8_REV: (np.uint32, (8, 8, 8, 8), False),
+    C.GL_UNSIGNED_INT_10_10_10_2: (np.uint32, (10, 10, 10, 2), True),
+    C.GL_UNSIGNED_INT_2_10_10_10_REV: (np.uint32, (10, 10, 10, 2), False),
+}
+
+
+def check(fmt, gltype, formats=None):
+    """The GL error for a (format, type) pair of a pixel call (GL_INVALID_ENUM for an unknown
+    one, GL_INVALID_OPERATION for a packed type whose component count does not match the
+    format, 3.6.4), or None.  ``formats``: the formats the call accepts (default FORMATS)."""
+    if fmt not in (formats or FORMATS) or (gltype not in TYPES and gltype not in PACKED_TYPES):
+        return C.GL_INVALID_ENUM
+    if gltype in PACKED_TYPES and len(PACKED_TYPES[gltype][1]) != FORMATS[fmt]:
+        return C.GL_INVALID_OPERATION
+    return None
+
+
+def unpack_raw(data, width, height, fmt, gltype, store, what):
+    """Client memory -> (height, width, n) components as the client type holds them (integers
+    of TYPES[gltype], or the fields of a packed type as unsigned integers), row 0 the first row
+    in memory.  Honours GL_UNPACK_ALIGNMENT, ROW_LENGTH, SKIP_ROWS, SKIP_PIXELS, SWAP_BYTES.
+    Nested sequences are taken as elements of the type.  Too little data: ValueError naming
+    ``what``, before anything is read."""
+    packed = PACKED_TYPES.get(gltype)
+    n = 1 if packed else FORMATS[fmt]
+    dtype = np.dtype(packed[0] if packed else TYPES[gltype])
     if not isinstance(data, (bytes, bytearray, memoryview, str, np.ndarray)):
         data = np.asarray(data, dtype)
     row_len = store[C.GL_UNPACK_ROW_LENGTH] or width
@@ -56,11 +88,38 @@ def unpack(data, width, height, fmt, gltype, store, what):
     skip = store[C.GL_UNPACK_SKIP_ROWS] * stride + store[C.GL_UNPACK_SKIP_PIXELS] * group
     raw = client_rows(data, skip + width * group, height, align, what, stride)
     comps = np.ascontiguousarray(raw[:, skip:]).view(dtype).reshape(height, width, n)
+    if store.get(C.GL_UNPACK_SWAP_BYTES) and dtype.itemsize > 1:
+        comps = comps.byteswap()
+    if packed:
+        bits = packed[1]
+        word = comps[..., 0].astype(np.uint32)
+        fields, shift = [], 0
+        for b in (bits[::-1] if packed[2] else bits):    # from the low bits up
+            fields.append((word >> shift) & ((1 << b) - 1))
+            shift += b
+        comps = np.stack(fields[::-1] if packed[2] else fields, axis=-1)
+    return comps
+
+
+def normalize(comps, gltype):
+    """Components from unpack_raw -> float64 in [0, 1] (unsigned: c / max; signed: clamped at
+    0; packed fields: c / (2^bits - 1))."""
+    if gltype in PACKED_TYPES:
+        maxima = np.array([(1 << b) - 1 for b in PACKED_TYPES[gltype][1]], np.float64)
+        return comps.astype(np.float64) / maxima
+    dtype = np.dtype(TYPES[gltype])
     if dtype.kind == "f":
         return np.clip(comps.astype(np.float64), 0.0, 1.0)
     if dtype.kind == "u":
         return comps.astype(np.float64) / float(np.iinfo(dtype).max)
     return np.clip(comps.astype(np.float64) / float(np.iinfo(dtype).max), 0.0, 1.0)
+
+
+def unpack(data, width, height, fmt, gltype, store, what):
+    """Client memory -> (height, width, n) float64 components in [0, 1] (n from the format),
+    row 0 the first row in memory (the bottom row of a rectangle).  ``store``: the context's
+    pixel-store dict.  Nested sequences are taken as elements of ``gltype``."""
+    return normalize(unpack_raw(data, width, height, fmt, gltype, store, what), gltype)
 
 
 def unpack_bitmap(data, width, height, store, what):
@@ -128,11 +187,18 @@ def read(fb, x, y, w, h, fmt, typ, output_bytes):
         block = src[y0:y1, x0:x1].astype(np.float64)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = block.reshape(y1 - y0, x1 - x0, comps)
     if fmt == C.GL_STENCIL_INDEX:
-        data = out                                  # stencil indices are not normalised
-    else:
-        data = out * scale                          # -> [0, 1]
-        if typ != C.GL_FLOAT:
-            data = np.round(data * float(np.iinfo(READ_TYPES[typ]).max))
+        return pack(out, typ, output_bytes, normalized=False)   # indices are not normalised
+    return pack(out * scale, typ, output_bytes)
+
+
+def pack(values, typ, output_bytes, normalized=True):
+    """(h, w, n) values (in [0, 1] when ``normalized``) -> what PyOpenGL's glReadPixels and
+    glGetTexImage return: bytes for GL_UNSIGNED_BYTE when ``output_bytes`` (rows first row
+    first, tightly packed), else an array shaped (w, h[, n]) over the same memory order."""
+    h, w, comps = values.shape
+    data = values
+    if normalized and typ != C.GL_FLOAT:
+        data = np.round(values * float(np.iinfo(READ_TYPES[typ]).max))
     data = data.astype(READ_TYPES[typ])
     if typ == C.GL_UNSIGNED_BYTE and output_bytes:
         return data.tobytes()

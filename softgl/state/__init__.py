@@ -9,6 +9,7 @@ import numpy as np
 from .. import constants as C
 
 from .lighting import Lighting
+from .texture import TextureState
 from .limits import MAX_ATTRIB_STACK_DEPTH, MAX_CLIP_PLANES, MAX_LIGHTS, MAX_VIEWPORT_DIM  # noqa: F401
 STACK_DEPTHS = {C.GL_MODELVIEW: 32, C.GL_PROJECTION: 32, C.GL_TEXTURE: 10}
 
@@ -91,6 +92,7 @@ class State:
         self.depth_range = (0.0, 1.0)
         self.matrix_mode = C.GL_MODELVIEW
         self.stacks = {mode: MatrixStack(d) for mode, d in STACK_DEPTHS.items()}
+        self.texture = TextureState(self, MatrixStack, ClientArray)   # GL_TEXTURE_BIT, units
 
         # GL_SCISSOR_BIT, GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT
         self.scissor = (0, 0, width, height)

@@ -30,11 +30,15 @@ class Context:
 
     ``depth`` (0 or 24), ``stencil`` (0 or 8), ``accum`` (0 or 16: signed 16-bit RGBA, as
     Mesa's) and ``alpha`` (False: RGB, alpha reads as 1) choose the buffers, as a GLUT display
-    mode or an OSMesa context does.  Creating it makes it current in the calling thread.
+    mode or an OSMesa context does.  ``srgb=True`` makes the colour buffer sRGB-encoded as Mesa's
+    GLX visuals are (GLUT windows ask for it): only glAccum notices, as in Mesa, whose
+    accumulation code decodes and encodes the buffer's format even with GL_FRAMEBUFFER_SRGB off;
+    drawing, blending and pixel transfers are unchanged.  Creating it makes it current in the
+    calling thread.
     Several contexts may exist; each thread has its own current one (``make_current``).
     """
 
-    def __init__(self, width, height, *, depth=24, stencil=8, accum=0, alpha=True):
+    def __init__(self, width, height, *, depth=24, stencil=8, accum=0, alpha=True, srgb=False):
         for name, v in (("width", width), ("height", height)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
                 raise TypeError(f"Context {name} must be an int, got {type(v).__name__}")
@@ -53,11 +57,13 @@ class Context:
                 raise ValueError(f"Context {name}={v}: softgl has {what} or none, so {name} must"
                                  f" be {' or '.join(map(str, choices))}")
             bits[name] = int(v)
-        if not isinstance(alpha, (bool, np.bool_)):
-            raise TypeError(f"Context alpha must be True or False, got {type(alpha).__name__}"
-                            f" {alpha!r}")
+        for name, v in (("alpha", alpha), ("srgb", srgb)):
+            if not isinstance(v, (bool, np.bool_)):
+                raise TypeError(f"Context {name} must be True or False, got {type(v).__name__}"
+                                f" {v!r}")
         self._buffers = dict(depth_bits=bits["depth"], stencil_bits=bits["stencil"],
-                             accum_bits=bits["accum"], alpha_bits=8 if alpha else 0)
+                             accum_bits=bits["accum"], alpha_bits=8 if alpha else 0,
+                             srgb=bool(srgb))
         self.width = int(width)
         self.height = int(height)
         self.state = State(self.width, self.height)

@@ -36,7 +36,8 @@ def mesa():
 def render_mesa(scene, width, height):
     GL, GLU, osmesa = mesa()
     from OpenGL import arrays
-    ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+    accum = getattr(scene, "accum_bits", 0)                  # scenes of tests/scenes/accum.py
+    ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, accum, None)
     buf = arrays.GLubyteArray.zeros((height, width, 4))
     _mesa_specular_phong["on"] = False
     try:
@@ -53,7 +54,7 @@ def render_mesa(scene, width, height):
 def render_softgl(scene, width, height):
     import softgl
     from softgl import gl, glu
-    softgl.Context(width, height)
+    softgl.Context(width, height, accum=getattr(scene, "accum_bits", 0))
     scene(gl, glu, width, height)
     gl.glFinish()
     data = gl.glReadPixels(0, 0, width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)

@@ -277,3 +277,17 @@ def test_random_accum_sequences_match_mesa_byte_for_byte(seed, mesa):
     for i, (a, b) in enumerate(zip(theirs, ours)):
         bad = int((a != b).any(axis=-1).sum())
         assert bad == 0, f"read {i}: {bad} of {W * H} pixels differ from Mesa"
+
+
+def test_srgb_buffer_converts_through_linear_as_mesas_glx_visuals():
+    # Bytes read from Mesa 22 (llvmpipe, a freeglut GLX window with GLUT_ACCUM, whose colour
+    # buffer is GL_SRGB-encoded): LOAD 0.5 of (255, 204, 77) returns (188, 149, 53); then
+    # ADD 0.25 -> (225, 196, 146); MULT 0.5 -> (165, 143, 106)
+    ctx = softgl.Context(2, 2, accum=16, alpha=False, srgb=True)
+    _fill((1.0, 0.8, 0.3, 1.0))
+    got = []
+    for op, value in ((GL_LOAD, 0.5), (GL_ADD, 0.25), (GL_MULT, 0.5)):
+        glAccum(op, value)
+        glAccum(GL_RETURN, 1.0)
+        got.append(_pixel(ctx)[:3])
+    assert got == [[188, 149, 53], [225, 196, 146], [165, 143, 106]]

@@ -11,6 +11,9 @@ As Mesa keeps it (main/accum.c over an RGBA_SNORM16 renderbuffer), the buffer ho
                                                                write mask applies)
 
 ``colour`` is the colour buffer read as unorm8 * (1 / 255) (alpha 1 without an alpha buffer).
+In an sRGB-encoded buffer (a GLUT window: Mesa's GLX visuals are sRGB-capable) Mesa unpacks
+and packs with the sRGB format, so red, green and blue are decoded to linear on the way in and
+encoded on the way out (IEC 61966-2-1; Mesa's encoder is a table within 1/255 of the formula).
 Each operation covers the window, or the scissor box when the scissor test is on; NumPy does a
 whole region at once.  Without an accumulation buffer glAccum is GL_INVALID_OPERATION.
 """
@@ -45,9 +48,26 @@ def _region(ctx):
     return y0, max(y1, y0), x0, max(x1, x0)
 
 
+def _srgb_decode_table():
+    c = np.arange(256) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(_F32)
+
+
+_SRGB_TO_LINEAR = _srgb_decode_table()       # Mesa's util_format_srgb_8unorm_to_linear_float
+
+
+def _srgb_encode(x):
+    x = np.clip(x.astype(np.float64), 0.0, 1.0)
+    s = np.where(x <= 0.0031308, x * 12.92, 1.055 * x ** (1 / 2.4) - 0.055)
+    return np.rint(s * 255.0).astype(np.uint8)
+
+
 def _colour(fb, y0, y1, x0, x1):
     """The colour buffer's region as float32 RGBA in [0, 1], as Mesa unpacks it."""
-    rgba = fb.color[y0:y1, x0:x1].astype(_F32) * _UNORM8_TO_FLOAT
+    stored = fb.color[y0:y1, x0:x1]
+    rgba = stored.astype(_F32) * _UNORM8_TO_FLOAT
+    if fb.srgb:
+        rgba[..., :3] = _SRGB_TO_LINEAR[stored[..., :3]]
     if not fb.alpha_bits:
         rgba[..., 3] = 1.0
     return rgba
@@ -80,6 +100,8 @@ def glAccum(ctx, op, value):
     else:                                       # GL_RETURN
         rgba = acc.astype(_F32) * (value / _SNORM_MAX)
         out = np.rint(np.clip(rgba, 0, 1) * _F32(255.0)).astype(np.uint8)   # rint: half even
+        if fb.srgb:
+            out[..., :3] = _srgb_encode(rgba[..., :3])
         mask = list(ctx.state.color_mask)
         if not fb.alpha_bits:
             mask[3] = False                     # no alpha buffer: alpha stays 1

@@ -36,13 +36,15 @@ def float_to_snorm16(v):
 
 
 class Framebuffer:
-    def __init__(self, width, height, depth_bits=24, stencil_bits=8, accum_bits=0, alpha_bits=8):
+    def __init__(self, width, height, depth_bits=24, stencil_bits=8, accum_bits=0, alpha_bits=8,
+                 srgb=False):
         self.width = width
         self.height = height
         self.depth_bits = depth_bits
         self.stencil_bits = stencil_bits
         self.accum_bits = accum_bits
         self.alpha_bits = alpha_bits
+        self.srgb = srgb                # sRGB-encoded colour, for glAccum only (see Context)
         self.color = np.zeros((height, width, 4), dtype=np.uint8)
         if not alpha_bits:
             self.color[..., 3] = 255               # no alpha buffer: alpha reads as 1

@@ -32,8 +32,30 @@ def glutInitDisplayMode(mode):
     state.display_mode = int(mode)
 
 
+# freeglut's display-string words, in its order: a word matches the first that it begins
+# (so "acc" is "acca", "rgb" is "rgba"); comparisons ("depth>=16") are ignored, as freeglut
+# 3.4 ignores them
+_DISPLAY_WORDS = (
+    ("alpha", G.GLUT_ALPHA), ("acca", G.GLUT_ACCUM), ("acc", G.GLUT_ACCUM), ("blue", 0),
+    ("buffer", 0), ("conformant", 0), ("depth", G.GLUT_DEPTH), ("double", G.GLUT_DOUBLE),
+    ("green", 0), ("index", G.GLUT_INDEX), ("num", 0), ("red", 0), ("rgba", G.GLUT_RGBA),
+    ("rgb", G.GLUT_RGB), ("luminance", G.GLUT_LUMINANCE), ("stencil", G.GLUT_STENCIL),
+    ("single", G.GLUT_SINGLE), ("stereo", G.GLUT_STEREO), ("samples", G.GLUT_MULTISAMPLE))
+
+
 def glutInitDisplayString(string):
-    pass                                   # every mode softgl has is RGBA8 + depth + stencil
+    """The display mode from words such as ``"rgba double depth>=16 stencil"``, as freeglut
+    reads them (fg_init.c): each word sets its GLUT_* bit; the buffers follow the mode."""
+    mode = 0
+    for word in _text(string).split():
+        name = word
+        for stop in "=<>~!":
+            name = name.split(stop, 1)[0]
+        for known, bit in _DISPLAY_WORDS:
+            if known.startswith(name):
+                mode |= bit
+                break
+    state.display_mode = mode
 
 
 def glutInitWindowSize(width, height):
@@ -150,8 +172,8 @@ def glutPostWindowRedisplay(win):
 
 
 def glutSwapBuffers():
-    from ..gl import glFlush
-    glFlush()                               # one buffer: the frame is captured after display
+    """Each swap (glFlush in a single-buffered window) is a frame of ``softgl run``."""
+    state.swap_buffers()
 
 
 def glutIgnoreKeyRepeat(ignore):
@@ -222,16 +244,10 @@ def glutLeaveMainLoop():
 
 
 def glutMainLoopEvent():
-    """One round of the headless loop (freeglut's, for programs that run their own loop):
-    advance the clock one frame and display.  Under ``softgl run`` the program's loop ends,
-    as if by glutLeaveMainLoop, once the frames asked for are rendered."""
-    from .window import config
-    if state.event_frames > 0:
-        state.advance(1000.0 / config.fps)
-    state.render_frame(state.event_frames)
-    state.event_frames += 1
-    if config.managed and state.event_frames >= config.frames:
-        raise LeaveMainLoop()
+    """One pass of the headless loop without the idle callback (freeglut's, for programs that
+    run their own loop), one frame later on the clock.  Under ``softgl run`` the program's loop
+    ends, as if by glutLeaveMainLoop, once the frames asked for are rendered."""
+    state.main_loop_event()
 
 
 def glutExit():
@@ -243,6 +259,7 @@ def glutExit():
 def glutGet(what):
     what = int(what)
     w = state.windows.get(state.current)
+    bits = state.buffer_bits(w) if w is not None else {}
     if what == G.GLUT_ELAPSED_TIME:
         return int(state.elapsed_ms())
     if what == G.GLUT_INIT_STATE:
@@ -252,10 +269,18 @@ def glutGet(what):
         G.GLUT_WINDOW_Y: lambda w: max(w.position[1], 0),
         G.GLUT_WINDOW_WIDTH: lambda w: w.width, G.GLUT_WINDOW_HEIGHT: lambda w: w.height,
         G.GLUT_WINDOW_DOUBLEBUFFER: lambda w: int(bool(w.mode & G.GLUT_DOUBLE)),
-        G.GLUT_WINDOW_RGBA: lambda w: 1, G.GLUT_WINDOW_DEPTH_SIZE: lambda w: 24,
-        G.GLUT_WINDOW_STENCIL_SIZE: lambda w: 8, G.GLUT_WINDOW_RED_SIZE: lambda w: 8,
-        G.GLUT_WINDOW_GREEN_SIZE: lambda w: 8, G.GLUT_WINDOW_BLUE_SIZE: lambda w: 8,
-        G.GLUT_WINDOW_ALPHA_SIZE: lambda w: 8, G.GLUT_WINDOW_BUFFER_SIZE: lambda w: 32,
+        G.GLUT_WINDOW_RGBA: lambda w: 1,
+        G.GLUT_WINDOW_DEPTH_SIZE: lambda w: bits["depth"],
+        G.GLUT_WINDOW_STENCIL_SIZE: lambda w: bits["stencil"],
+        G.GLUT_WINDOW_RED_SIZE: lambda w: bits["red"],
+        G.GLUT_WINDOW_GREEN_SIZE: lambda w: bits["green"],
+        G.GLUT_WINDOW_BLUE_SIZE: lambda w: bits["blue"],
+        G.GLUT_WINDOW_ALPHA_SIZE: lambda w: bits["alpha"],
+        G.GLUT_WINDOW_BUFFER_SIZE: lambda w: bits["red"] + bits["green"] + bits["blue"] +
+        bits["alpha"],
+        **{q: (lambda w: bits["accum"]) for q in (
+            G.GLUT_WINDOW_ACCUM_RED_SIZE, G.GLUT_WINDOW_ACCUM_GREEN_SIZE,
+            G.GLUT_WINDOW_ACCUM_BLUE_SIZE, G.GLUT_WINDOW_ACCUM_ALPHA_SIZE)},
         G.GLUT_WINDOW_NUM_SAMPLES: lambda w: 0, G.GLUT_WINDOW_NUM_CHILDREN: lambda w: 0,
         G.GLUT_WINDOW_PARENT: lambda w: 0, G.GLUT_WINDOW_STEREO: lambda w: 0,
         G.GLUT_WINDOW_BORDER_WIDTH: lambda w: 0, G.GLUT_WINDOW_HEADER_HEIGHT: lambda w: 0,

@@ -8,6 +8,7 @@ import heapq
 import time
 
 from ..context import Context
+from ..gl import glFlush, glViewport
 from . import constants as G
 
 DEFAULT_SIZE = (300, 300)          # GLUT's initial window size
@@ -34,6 +35,19 @@ class Config:
 config = Config()
 
 
+def buffers_for(mode):
+    """The softgl.Context buffers a GLUT display mode asks for, as Mesa's GLX (llvmpipe under
+    Xvfb) grants them: GLUT_DEPTH a depth buffer, GLUT_STENCIL a stencil buffer *with* a 24-bit
+    depth buffer (Mesa has no stencil-only configuration), GLUT_ALPHA an alpha buffer,
+    GLUT_ACCUM a 16-bit accumulation buffer (alpha included).  Mesa gives GLUT_DEPTH alone 32
+    bits; softgl's depth buffer is 24-bit either way.  Mesa's GLX colour buffers are sRGB-encoded,
+    which only glAccum notices (see softgl.Context)."""
+    return dict(depth=24 if mode & (G.GLUT_DEPTH | G.GLUT_STENCIL) else 0,
+                stencil=8 if mode & G.GLUT_STENCIL else 0,
+                accum=16 if mode & G.GLUT_ACCUM else 0,
+                alpha=bool(mode & G.GLUT_ALPHA), srgb=True)
+
+
 class Window:
     def __init__(self, wid, title, size, position, mode):
         self.id = wid
@@ -41,7 +55,7 @@ class Window:
         self.width, self.height = size
         self.position = position
         self.mode = mode
-        self.context = Context(*size)
+        self.context = Context(*size, **buffers_for(mode))
         self.callbacks = {}
         self.redisplay = True
         self.needs_reshape = True
@@ -54,9 +68,33 @@ class Window:
             self.context.resize(width, height)
         self.needs_reshape = True
 
+    def buffer_bits(self):
+        """What glutGet(GLUT_WINDOW_*_SIZE) reports: bits per buffer."""
+        fb = self.context.framebuffer
+        return {"red": 8, "green": 8, "blue": 8, "alpha": fb.alpha_bits, "depth": fb.depth_bits,
+                "stencil": fb.stencil_bits, "accum": fb.accum_bits}
+
 
 class GlutState:
-    """Everything GLUT keeps between calls: init values, windows, timers and the clock."""
+    """Everything GLUT keeps between calls: init values, windows, timers and the clock.
+
+    The headless main loop runs freeglut 3.4's passes (fg_main.c: glutMainLoop calls
+    glutMainLoopEvent, then the idle callback), one pass per frame on a virtual clock:
+
+      1. events: the next --keys key; the window system's notices (the first reshape, then
+         visibility / window status, when a window is first shown or resized);
+      2. the timers due at the pass's time, in order of due time (timers armed while they fire
+         wait for the next pass; see fire_timers);
+      3. the windows' work: reshape, then display for those that asked (glutPostRedisplay);
+      4. the idle callback.
+
+    A frame is the first window's picture each time it is presented: glutSwapBuffers in a
+    double-buffered window, glFlush (or glutSwapBuffers) in a single-buffered one; a pass in
+    which the program presents nothing still yields one frame (what its window shows).  When the
+    pass leaves nothing to do but a timer, the clock moves on to that timer (freeglut sleeps
+    until it).  Once the frames asked for are made the loop ends; a display callback that never
+    returns (it loops, swapping) is ended by its next swap, as glutLeaveMainLoop would.
+    """
 
     def __init__(self):
         self.reset()
@@ -80,13 +118,32 @@ class GlutState:
         self.modifiers = 0
         self.options = {}
         self.in_main_loop = False
-        self.event_frames = 0      # frames rendered by glutMainLoopEvent
+        self.frame_count = 0       # frames handed to config.on_frame
+        self.frame_limit = None    # frames the headless loop makes (None: no limit)
+        self.pass_frames = 0       # frames presented in the current pass
+        self.passes = 0            # passes run (glutMainLoop or glutMainLoopEvent)
+        self.keys_sent = 0
+        self.last_frame_ms = 0.0   # the clock at the last frame
+        self.in_display = False
+        self.after_present = False  # a display callback goes on after presenting a frame
 
     # --- the clock ---------------------------------------------------------------------
     def elapsed_ms(self):
         if self.real_start is not None:
             return (time.perf_counter() - self.real_start) * 1000.0
+        self.catch_up()
         return self.clock_ms
+
+    def catch_up(self):
+        """A display callback that goes on after presenting a frame draws the next one: one
+        frame later on the clock."""
+        if self.after_present:
+            self.after_present = False
+            self.clock_ms += self.step_ms()
+
+    @staticmethod
+    def step_ms():
+        return 1000.0 / config.fps
 
     # --- windows -----------------------------------------------------------------------
     def window(self, what="this GLUT call"):
@@ -98,6 +155,8 @@ class GlutState:
     def create_window(self, title):
         size = config.size or self.init_size
         w = Window(self.next_id, title, size, self.init_position, self.display_mode)
+        if not w.mode & G.GLUT_DOUBLE:
+            w.context.on_flush = lambda: self.present(w)   # single-buffered: glFlush shows
         self.windows[w.id] = w
         self.next_id += 1
         self.make_current(w.id)
@@ -121,6 +180,9 @@ class GlutState:
         if not self.windows and self.in_main_loop:
             raise LeaveMainLoop()
 
+    def buffer_bits(self, w):
+        return w.buffer_bits()
+
     # --- callbacks ---------------------------------------------------------------------
     def call(self, w, name, *args):
         """Run window ``w``'s callback ``name`` with ``w`` current; False when there is none."""
@@ -137,8 +199,8 @@ class GlutState:
         w.shown = True
         if not self.call(w, "reshape", w.width, w.height):
             self.make_current(w.id)
-            from ..gl import glViewport
             glViewport(0, 0, w.width, w.height)        # GLUT's default reshape
+        w.redisplay = True                             # freeglut: a reshape asks for display
         if first:                                      # the window has just been mapped
             self.call(w, "visibility", G.GLUT_VISIBLE)
             self.call(w, "window_status", G.GLUT_FULLY_RETAINED)
@@ -148,14 +210,25 @@ class GlutState:
         if "display" not in w.callbacks:
             raise RuntimeError(f"no display callback registered for GLUT window {w.id}"
                                " (glutDisplayFunc)")
-        self.call(w, "display")
+        self.in_display = True
+        try:
+            self.call(w, "display")
+        finally:
+            self.in_display = self.after_present = False
 
     def fire_timers(self, until_ms):
-        """Call every timer due by ``until_ms`` in order of due time; the number fired."""
+        """Call the timers due by ``until_ms`` that were armed before this call, in order of due
+        time (ties in the order they were armed); the number fired.
+
+        freeglut (fghCheckTimers) also fires a timer armed by a callback of this same check if
+        it is due at the check's millisecond: a self-re-arming 0 ms timer runs again until the
+        real clock ticks over.  The virtual clock does not move during callbacks, so that would
+        never end: here such a timer waits for the next pass, as on freeglut once the clock has
+        moved on."""
+        armed_before = self.timer_seq
         fired = 0
-        while self.timers and self.timers[0][0] <= until_ms:
-            due, _, func, value = heapq.heappop(self.timers)
-            self.clock_ms = max(self.clock_ms, due) if self.real_start is None else self.clock_ms
+        while self.timers and self.timers[0][0] <= until_ms and self.timers[0][1] <= armed_before:
+            _, _, func, value = heapq.heappop(self.timers)
             func(value)
             fired += 1
         return fired
@@ -172,6 +245,52 @@ class GlutState:
             return True
         return False
 
+    # --- frames ------------------------------------------------------------------------
+    def frames_done(self):
+        return self.frame_limit is not None and self.frame_count >= self.frame_limit
+
+    def gl_flush(self):
+        glFlush()
+
+    def swap_buffers(self):
+        """glutSwapBuffers: glFlush (which presents a single-buffered window), then present a
+        double-buffered one, as freeglut's fg_display.c does."""
+        w = self.window("glutSwapBuffers")
+        self.gl_flush()
+        if w.mode & G.GLUT_DOUBLE:
+            self.present(w)
+
+    def present(self, w):
+        """Window ``w`` shows a finished picture: a frame, if ``w`` is the first window."""
+        if not self.windows or w.id != min(self.windows):
+            return
+        if self.frames_done():
+            raise LeaveMainLoop()          # drawing on past the frames asked for: the end
+        if self.real_start is None:
+            self.catch_up()
+        self.emit(w)
+        self.after_present = self.in_display
+
+    def emit(self, w):
+        if config.on_frame is not None:
+            config.on_frame(self.frame_count, w.context.image())
+        self.frame_count += 1
+        self.pass_frames += 1
+        self.last_frame_ms = self.clock_ms
+
+    def render_frame(self, index=None):
+        """The windows' work (freeglut's fgProcessWork): reshape and display those that need
+        it.  If nothing presented a frame since the last call, the first window's picture is
+        the frame (a display callback that neither swaps nor flushes, or no display at all)."""
+        for w in list(self.windows.values()):
+            if w.needs_reshape:
+                self.reshape(w)
+            if w.redisplay:
+                self.display(w)
+        if self.pass_frames == 0 and self.windows and not self.frames_done():
+            self.emit(self.windows[min(self.windows)])
+        self.pass_frames = 0
+
     # --- the headless main loop ---------------------------------------------------------
     def main_loop(self):
         if not self.windows:
@@ -187,43 +306,54 @@ class GlutState:
         finally:
             self.in_main_loop = False
 
+    def wanted_frames(self):
+        return max(config.frames, len(config.keys) + 1)
+
     def _headless(self):
-        keys = list(config.keys)
-        frames = max(config.frames, len(keys) + 1)
-        step_ms = 1000.0 / config.fps
-        for index in range(frames):
-            if index > 0:
-                if index - 1 < len(keys):
-                    self.deliver_key(keys[index - 1])
-                self.advance(step_ms)
-            self.render_frame(index)
+        self.frame_limit = self.frame_count + self.wanted_frames()
+        while not self.frames_done():
+            if self.passes:
+                self.next_pass_time(sleep=True)
+            self.run_pass(idle=True)
 
-    def advance(self, step_ms):
-        """One step of the virtual clock: idle once, then the timers that fell due."""
-        target = self.clock_ms + step_ms
-        idled = self.run_idle()
-        fired = self.fire_timers(target)
-        self.clock_ms = target
-        if not (idled or fired or self.timers == [] or self.any_redisplay()):
-            # Nothing happened in this step but a timer waits: jump to it, so that a
-            # program animated by a slow timer still changes from frame to frame.
-            self.fire_timers(self.timers[0][0])
-            self.clock_ms = max(self.clock_ms, target)
+    def main_loop_event(self):
+        """glutMainLoopEvent: one pass without the idle callback (freeglut's).  Under ``softgl
+        run`` the program's loop ends, as if by glutLeaveMainLoop, once its frames are made."""
+        if config.managed and self.frame_limit is None:
+            self.frame_limit = self.wanted_frames()
+        if self.passes:
+            self.next_pass_time(sleep=False)
+        self.run_pass(idle=False)
+        if config.managed and self.frames_done():
+            raise LeaveMainLoop()
 
-    def any_redisplay(self):
-        return any(w.redisplay or w.needs_reshape for w in self.windows.values())
+    def next_pass_time(self, sleep):
+        """Move the virtual clock one frame on; with ``sleep`` (glutMainLoop), when there is no
+        idle callback and no window to display, on to the next timer if that is later."""
+        if self.real_start is not None:
+            return
+        t = max(self.clock_ms, self.last_frame_ms + self.step_ms())
+        if sleep and self.idle is None and not self.any_redisplay() and self.timers:
+            t = max(t, self.timers[0][0])
+        self.clock_ms = t
 
-    def render_frame(self, index):
-        """Reshape and display the windows that need it; hand the first window's image on."""
+    def run_pass(self, idle):
+        """One pass of freeglut's loop (see the class docstring)."""
+        self.passes += 1
+        self.pass_frames = 0
+        if self.frame_count > 0 and self.keys_sent < len(config.keys):
+            self.keys_sent += 1
+            self.deliver_key(config.keys[self.keys_sent - 1])
         for w in list(self.windows.values()):
             if w.needs_reshape:
                 self.reshape(w)
-                w.redisplay = True
-            if w.redisplay:
-                self.display(w)
-        if config.on_frame is not None and self.windows:
-            first = self.windows[min(self.windows)]
-            config.on_frame(index, first.context.image())
+        self.fire_timers(self.elapsed_ms())
+        self.render_frame()
+        if idle and not self.frames_done():
+            self.run_idle()
+
+    def any_redisplay(self):
+        return any(w.redisplay or w.needs_reshape for w in self.windows.values())
 
     def deliver_key(self, key):
         """Send one key event (bytes for an ASCII key, int for a GLUT_KEY_* special key)."""

@@ -59,6 +59,7 @@ def _timed(workers, frames, size):
 
 def speedup(frames=FRAMES, size=SIZE, report=print):
     cores = batch._cores()
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     one, one_start, ref = _timed(1, frames, size)
     every, every_start, images = _timed(cores, frames, size)
     same = all(np.array_equal(a, b) for a, b in zip(ref, images))
@@ -66,10 +67,11 @@ def speedup(frames=FRAMES, size=SIZE, report=print):
            " 20k-triangle torus, Phong, planar shadow) through softgl.batch",
            "frames": frames, "cores": cores, "one_core_s": one, "all_cores_s": every,
            "speedup": one / every, "pool_start_s_one": one_start,
-           "pool_start_s_all": every_start, "same_images": same}
+           "pool_start_s_all": every_start, "same_images": same, "load_average_before": load}
     report(f"{'batch':14s} {frames} frames: 1 worker {one:.2f} s ({1000 * one / frames:.0f}"
            f" ms/frame), {cores} workers {every:.2f} s: speed-up {one / every:.2f}x"
-           f" (pool start {one_start:.1f} / {every_start:.1f} s; same images: {same})")
+           f" (pool start {one_start:.1f} / {every_start:.1f} s; same images: {same}; load"
+           f" average {load:.1f} before)")
     return row
 
 

@@ -197,3 +197,15 @@ def test_zero_byte_file_is_one_line_too(tmp_path):
     assert r.returncode == 2 and "nothing.stl" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     assert os.listdir(tmp_path) == ["nothing.stl"]
+
+
+def test_a_million_triangle_mesh_renders_in_seconds(tmp_path):
+    import trimesh
+    big = trimesh.creation.torus(0.7, 0.25, major_sections=1000, minor_sections=500)
+    assert len(big.faces) == 1_000_000
+    big.export(str(tmp_path / "million.ply"))
+    r = view(str(tmp_path / "million.ply"), "--output", str(tmp_path / "m.png"), "--shadow")
+    assert r.returncode == 0, r.stderr
+    assert "1,000,000 triangles" in r.stdout
+    rendered = float(r.stdout.split("rendered in ")[1].split()[0])
+    assert rendered < 10.0, r.stdout                  # about 0.4-0.9 s on a shared 2-core VM

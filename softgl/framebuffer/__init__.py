@@ -71,7 +71,10 @@ class Framebuffer:
         if color is not None and any(color_mask):
             rgba = np.round(np.clip(np.asarray(color, dtype=np.float64), 0, 1) * 255)
             if all(color_mask):
-                self.color[y0:y1, x0:x1] = rgba.astype(np.uint8)
+                # one 32-bit fill of the RGBA8 pixels runs at memory speed; assigning the four
+                # channels by broadcasting is an order of magnitude slower
+                pixel = rgba.astype(np.uint8).view(np.uint32)[0]
+                self.color.view(np.uint32)[y0:y1, x0:x1] = pixel
             else:
                 channels = [i for i in range(4) if color_mask[i]]
                 self.color[y0:y1, x0:x1, channels] = rgba.astype(np.uint8)[channels]
@@ -80,7 +83,10 @@ class Framebuffer:
         if stencil is not None and self.stencil_bits and stencil_writemask & 0xFF:
             m = np.uint8(stencil_writemask & 0xFF)
             region = self.stencil[y0:y1, x0:x1]
-            region[...] = (region & ~m) | (np.uint8(stencil & 0xFF) & m)
+            if m == 0xFF:
+                region[...] = np.uint8(stencil & 0xFF)
+            else:
+                region[...] = (region & ~m) | (np.uint8(stencil & 0xFF) & m)
         if accum is not None and self.accum is not None:
             self.accum[y0:y1, x0:x1] = float_to_snorm16(accum)  # every channel; no mask (4.2.3)
 

@@ -12,6 +12,7 @@ from ..geometry.matrices import from_gl, to_gl
 GLU_FALSE, GLU_TRUE = 0, 1
 
 from . import quadrics as _q
+from .mipmap import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: F401
 from . import tess as _tess
 from .tess import *  # noqa: F401,F403  (gluNewTess & co., GLU_TESS_*)
 from .quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
@@ -25,7 +26,8 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "GLU_FALSE", "GLU_TRUE", "GLU_SMOOTH", "GLU_FLAT", "GLU_NONE", "GLU_POINT", "GLU_LINE",
            "GLU_FILL", "GLU_SILHOUETTE", "GLU_OUTSIDE", "GLU_INSIDE", "GLU_ERROR",
            "GLU_INVALID_ENUM", "GLU_INVALID_VALUE", "GLU_VERSION", "GLU_EXTENSIONS",
-           "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps",
+           "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps", "gluBuild1DMipmaps",
+           "gluScaleImage",
            "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_OUT_OF_MEMORY",
            "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION"] + _tess.__all__
 
@@ -222,9 +224,3 @@ def _not_yet(name, what):
 
 
 gluNewNurbsRenderer = _not_yet("gluNewNurbsRenderer", "NURBS")
-
-
-def gluBuild2DMipmaps(*args):
-    from .api.compat import _warn_textures
-    _warn_textures()
-    return 0

@@ -245,13 +245,8 @@ def test_buffers_gl_and_glut_report_match_mesa_and_freeglut(words, xdisplay, tmp
     assert ours.stdout == theirs_out
 
 
-_WIRING = pytest.mark.xfail(strict=True, reason="waiting for the fragment-stage wiring")
-
-
-@pytest.mark.parametrize("words", [
-    pytest.param(w, id=w.replace(" ", "+") or "none",
-                 marks=() if w == "depth stencil alpha accum" else _WIRING)
-    for w in BUFFER_MODES])
+@pytest.mark.parametrize("words", [pytest.param(w, id=w.replace(" ", "+") or "none")
+                                   for w in BUFFER_MODES])
 def test_missing_buffers_pass_their_tests_as_in_mesa(words, xdisplay, tmp_path):
     # without a depth buffer the depth test passes and writes nothing, without a stencil
     # buffer the stencil test passes, without an alpha buffer destination alpha is 1

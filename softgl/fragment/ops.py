@@ -9,15 +9,18 @@ from ..state.layout import FOG_EXP, FOG_EXP2, FOG_LINEAR, FS, FSF
 _FOG_MODES = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}
 
 
-def pack(st):
-    """-> (fs int64 (FS.SIZE,), fsf float64 (FSF.SIZE,)) for the state ``st``."""
+def pack(st, fb):
+    """-> (fs int64 (FS.SIZE,), fsf float64 (FSF.SIZE,)) for the state ``st`` drawing into the
+    framebuffer ``fb``.  A buffer the framebuffer lacks takes no part (4.1.5, 4.1.6): without a
+    depth buffer the depth test passes and writes nothing, without a stencil buffer the stencil
+    test passes, without an alpha buffer alpha is not written (it reads as 1)."""
     fs = np.zeros(FS.SIZE, np.int64)
     fsf = np.zeros(FSF.SIZE, np.float64)
     en = st.enabled
-    fs[FS.DEPTH_TEST] = en[C.GL_DEPTH_TEST]
+    fs[FS.DEPTH_TEST] = en[C.GL_DEPTH_TEST] and fb.depth_bits > 0
     fs[FS.DEPTH_FUNC] = st.depth_func - C.GL_NEVER
     fs[FS.DEPTH_MASK] = st.depth_mask
-    fs[FS.STENCIL_TEST] = en[C.GL_STENCIL_TEST]
+    fs[FS.STENCIL_TEST] = en[C.GL_STENCIL_TEST] and fb.stencil_bits > 0
     func, ref, mask = st.stencil_func
     fs[FS.STENCIL_FUNC] = func - C.GL_NEVER
     fs[FS.STENCIL_REF] = min(max(ref, 0), 255)          # ref is clamped to [0, 2^s - 1]
@@ -29,6 +32,8 @@ def pack(st):
     fs[FS.BLEND_SRC] = BLEND_FACTORS.index(st.blend_func[0])
     fs[FS.BLEND_DST] = BLEND_FACTORS.index(st.blend_func[1])
     fs[FS.MASK:FS.MASK + 4] = st.color_mask
+    if not fb.alpha_bits:
+        fs[FS.MASK + 3] = 0
     fs[FS.BLEND_EQUATION] = BLEND_EQUATIONS.index(st.blend_equation)
     fs[FS.LOGIC_OP] = st.logic_op - C.GL_CLEAR if en[C.GL_COLOR_LOGIC_OP] else -1
     fs[FS.ALPHA_TEST] = en[C.GL_ALPHA_TEST]
@@ -52,5 +57,5 @@ def pack(st):
     # "write depth and colour".
     fs[FS.EARLY_Z] = fs[FS.DEPTH_TEST] and not fs[FS.ALPHA_TEST] and not fs[FS.STENCIL_TEST]
     fs[FS.PLAIN] = fs[FS.EARLY_Z] and fs[FS.DEPTH_MASK] and not fs[FS.BLEND] and \
-        fs[FS.LOGIC_OP] < 0 and all(st.color_mask)
+        fs[FS.LOGIC_OP] < 0 and all(fs[FS.MASK:FS.MASK + 4])
     return fs, fsf

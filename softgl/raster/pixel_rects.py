@@ -54,7 +54,7 @@ def fragments(ctx, xs, ys, rgba, z):
     rect = _rect(st, fb)
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
-    fs, fsf = ops.pack(st)
+    fs, fsf = ops.pack(st, fb)
     _kernels.pixel_fragments(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(xs, np.int64),
                              np.ascontiguousarray(ys, np.int64),
                              np.ascontiguousarray(np.atleast_1d(z), np.float64),

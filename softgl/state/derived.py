@@ -91,13 +91,14 @@ class Draw:
         self.line_width = _rounded_width(st.line_width)
         self.line_stipple = st.line_stipple if en[C.GL_LINE_STIPPLE] else None
         # --- fragment
-        self.fs, self.fsf = ops.pack(st)
+        self.fs, self.fsf = ops.pack(st, fb)
         self.early_z = bool(self.fs[FS.EARLY_Z])
         self.plain = bool(self.fs[FS.PLAIN])
-        self.two_pass = self.phong and en[C.GL_DEPTH_TEST] and st.depth_mask and \
+        fs = self.fs
+        self.two_pass = self.phong and bool(fs[FS.DEPTH_TEST]) and st.depth_mask and \
             st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
-                en[C.GL_BLEND] or en[C.GL_STENCIL_TEST] or en[C.GL_ALPHA_TEST] or en[C.GL_FOG]
-                or en[C.GL_COLOR_LOGIC_OP])
+                fs[FS.BLEND] or fs[FS.STENCIL_TEST] or fs[FS.ALPHA_TEST] or fs[FS.FOG]
+                or fs[FS.LOGIC_OP] >= 0)
         self._model_cm = None
 
     @property

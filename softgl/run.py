@@ -159,6 +159,7 @@ def install_pyopengl():
     (replacing PyOpenGL's for this process)."""
     import softgl
     from softgl import gl, glu, glut
+    from softgl.api.texture import ARB_MULTITEXTURE
     from softgl.errors import GLError
     error = _module("OpenGL.error", [], {"GLError": GLError, "Error": GLError,
                                          "NullFunctionError": NullFunctionError,
@@ -189,6 +190,13 @@ def install_pyopengl():
                "OpenGL.GLUT.freeglut": GLUT, "OpenGL.GLUT.special": GLUT,
                "OpenGL.GLUT.fonts": GLUT, "OpenGL._scalar": _scalar, "OpenGL.raw": raw,
                "OpenGL.raw.GL": raw_gl, "OpenGL.raw.GL._types": raw_types}
+    # GL_ARB_multitexture's names (glActiveTextureARB, GL_TEXTURE0_ARB, ...) for programs that
+    # import OpenGL.GL.ARB.multitexture
+    modules["OpenGL.GL.ARB.multitexture"] = _module("OpenGL.GL.ARB.multitexture", [],
+                                                    ARB_MULTITEXTURE)
+    modules["OpenGL.GL.ARB"] = _module("OpenGL.GL.ARB", [], {
+        "multitexture": modules["OpenGL.GL.ARB.multitexture"]})
+    modules["OpenGL.GL.ARB"].__path__ = []
     for m in (GL, GLU, GLUT):
         _add_pyopengl_names(m, modules, GLError)
     for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:

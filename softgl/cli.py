@@ -180,7 +180,11 @@ def _view_frames(mesh, args, frames):
     from softgl.mesh import view_scene
     from softgl.run import FrameSink
     w, h = args.size
-    ctx = softgl.Context(w, h)
+    try:
+        ctx = softgl.Context(w, h)
+    except MemoryError as e:
+        raise UsageError(str(e)) from None
+    before = _stamp(args.output)
     sink = FrameSink(args.output, frames, args.fps, progress=frames > 1)
     try:
         for i in range(frames):
@@ -191,8 +195,7 @@ def _view_frames(mesh, args, frames):
         sink.close()
     except BaseException:
         sink.discard()
-        if os.path.splitext(args.output)[1].lower() == ".png" and sink.count and \
-                os.path.exists(args.output):
+        if _stamp(args.output) not in (None, before):
             os.remove(args.output)      # a PNG cut short while it was being written
         raise
 

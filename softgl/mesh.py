@@ -54,14 +54,16 @@ class Mesh:
         return centre, max(radius, 1e-6)
 
     def flat(self):
-        """(positions, normals, indices) with every triangle on its own three vertices, all
-        carrying the face's normal: what flat shading by normals draws."""
+        """(positions, normals, indices, texcoords or None) with every triangle on its own three
+        vertices, all carrying the face's normal: what flat shading by normals draws."""
         if self._flat is None:
             tri = self.positions[self.indices]                              # (M, 3, 3)
             n = face_normals(tri)
+            uv = None if self.texcoords is None else \
+                np.ascontiguousarray(self.texcoords[self.indices.reshape(-1)])
             self._flat = (np.ascontiguousarray(tri.reshape(-1, 3)),
                           np.ascontiguousarray(np.repeat(n, 3, axis=0)),
-                          np.arange(3 * len(tri), dtype=np.uint32).reshape(-1, 3))
+                          np.arange(3 * len(tri), dtype=np.uint32).reshape(-1, 3), uv)
         return self._flat
 
 
@@ -181,17 +183,21 @@ def load(path):
 def draw(mesh, smooth=True, gl=_softgl_gl):
     """Draw ``mesh`` with client arrays and glDrawElements in the current context.  smooth:
     the vertex normals; otherwise each face's own normal on unshared vertices (flat).  The
-    client array state is left as it was."""
+    texture coordinates go with them when the mesh has some.  The client array state is left
+    as it was."""
     if smooth:
-        p, n, idx = mesh.positions, mesh.normals, mesh.indices
+        p, n, idx, uv = mesh.positions, mesh.normals, mesh.indices, mesh.texcoords
     else:
-        p, n, idx = mesh.flat()
+        p, n, idx, uv = mesh.flat()
     gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
     try:
         gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
         gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
         gl.glVertexPointer(3, gl.GL_FLOAT, 0, p)
         gl.glNormalPointer(gl.GL_FLOAT, 0, n)
+        if uv is not None:
+            gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+            gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, uv)
         gl.glDrawElements(gl.GL_TRIANGLES, idx.size, gl.GL_UNSIGNED_INT, idx)
     finally:
         gl.glPopClientAttrib()

@@ -68,8 +68,10 @@ def test_vertex_normals_are_area_weighted_and_flat_is_per_face():
     np.testing.assert_allclose(n[0], shared, rtol=1e-6)
     np.testing.assert_allclose(n[1], [0, 0, 1])
     np.testing.assert_allclose(n[3], [0, 1, 0])
-    fp, fn, fi = mesh.Mesh(p, n, idx).flat()
+    uv = np.float32([[0, 0], [1, 0], [0, 1], [0.5, 0.5], [1, 1]])
+    fp, fn, fi, fuv = mesh.Mesh(p, n, idx, uv).flat()
     np.testing.assert_array_equal(fp, p[[0, 1, 2, 0, 3, 4]])
+    np.testing.assert_array_equal(fuv, uv[[0, 1, 2, 0, 3, 4]])
     np.testing.assert_array_equal(fn, [[0, 0, 1]] * 3 + [[0, 1, 0]] * 3)
     np.testing.assert_array_equal(fi, [[0, 1, 2], [3, 4, 5]])
 
@@ -95,6 +97,7 @@ def test_draw_restores_the_client_arrays_and_draws_every_triangle():
         img = softgl.current_context().image()
         assert (img[..., :3] == (255, 128, 0)).all()  # the square covers the whole 4x4 window
         assert not gl.glIsEnabled(gl.GL_VERTEX_ARRAY) and not gl.glIsEnabled(gl.GL_NORMAL_ARRAY)
+        assert not gl.glIsEnabled(gl.GL_TEXTURE_COORD_ARRAY)     # (quad_uv has texcoords)
     assert gl.glGetError() == gl.GL_NO_ERROR
 
 

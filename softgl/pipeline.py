@@ -19,7 +19,7 @@ the triangle kernel (raster/_kernels.py) does setup + rasterization + the fragme
 """
 import numpy as np
 
-from .primitive import assembly, clip
+from .primitive import assembly, clip, feedback
 from .primitive.primitives import LINES, POINTS
 from .raster import lines, points, triangles
 from .state.derived import derive
@@ -60,7 +60,8 @@ def draw(ctx, batch):
         if len(batch.pos_obj) == 0:
             return
         d = derive(ctx)
-        if d.empty:
+        record = feedback.recorder(ctx)     # GL_SELECT / GL_FEEDBACK: recorded, not drawn
+        if d.empty and record is None:
             return
         # glMaterial between glBegin and glEnd gives per-vertex materials: the NumPy equation
         # lights those; everything else is lit in the vertex kernel, or per fragment.
@@ -72,7 +73,10 @@ def draw(ctx, batch):
         verts = vertex.vertices(d, batch, per_fragment)
         lighting = d.lighting_state(len(batch.color) > 1, batch.materials[0] if
                                     batch.materials else None) if per_fragment else None
-        for prims in assembly.assemble(d, batch, verts):
+        for prims in assembly.assemble(d, batch, verts, record is not None):
+            if record is not None:          # clipped there as Mesa's draw module clips
+                feedback.record(ctx, d, prims)
+                continue
             prims = clip.clip(d, prims)
             if prims is None:
                 continue

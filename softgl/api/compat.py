@@ -52,7 +52,3 @@ def _not_yet(name, what):
     call.__name__ = call.__qualname__ = name
     return call
 
-
-for _name in ("glRenderMode", "glSelectBuffer", "glFeedbackBuffer", "glInitNames",
-              "glPushName", "glPopName", "glLoadName"):
-    globals()[_name] = _not_yet(_name, "selection or feedback mode")

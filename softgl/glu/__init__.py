@@ -13,6 +13,7 @@ GLU_FALSE, GLU_TRUE = 0, 1
 
 from . import quadrics as _q
 from .mipmap import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: F401
+from .pick import gluPickMatrix  # noqa: F401
 from . import tess as _tess
 from .tess import *  # noqa: F401,F403  (gluNewTess & co., GLU_TESS_*)
 from .quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
@@ -29,7 +30,7 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps", "gluBuild1DMipmaps",
            "gluScaleImage",
            "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_OUT_OF_MEMORY",
-           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION"] + _tess.__all__
+           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION", "gluPickMatrix"] + _tess.__all__
 
 GLU_VERSION, GLU_EXTENSIONS = 100800, 100801
 GLU_VERSION_1_1 = GLU_VERSION_1_2 = GLU_VERSION_1_3 = 1       # glu.h's feature macros

@@ -108,10 +108,14 @@ def edge_flags(mode, n, any_clipped=False):
 
 # --- assembly of a draw ---------------------------------------------------------------------
 
-def assemble(d, batch, verts):
+def assemble(d, batch, verts, recording=False):
     """The primitives of ``batch`` over ``verts``: its mode's triangles, lines or points, with
     glDrawElements' indices resolved here, once; a polygon mode other than GL_FILL turns
-    triangles into edges or points (softgl.primitive.polygon_mode).  Returns a list."""
+    triangles into edges or points (softgl.primitive.polygon_mode).  Returns a list.
+
+    Quads are split as Mesa's draw pipeline splits them when the draw goes through it: when
+    a vertex needs clipping, when a polygon mode is not GL_FILL (its unfilled stage) and when
+    ``recording`` (GL_SELECT / GL_FEEDBACK)."""
     mode, el = batch.mode, batch.elements
     n = len(verts.pos_clip) if el is None else len(el)
     if mode in POINT_MODES:
@@ -122,7 +126,8 @@ def assemble(d, batch, verts):
         if el is not None:
             segs, provoking = el[segs], el[provoking]
         return [Primitives(LINES, segs, provoking, verts, resets)]
-    any_clipped = bool(verts.codes.any())
+    any_clipped = recording or bool(verts.codes.any()) or \
+        d.polygon_mode != (C.GL_FILL, C.GL_FILL)
     if mode == C.GL_TRIANGLES and el is not None:            # the common indexed case
         tris = el[:n // 3 * 3].reshape(-1, 3)
         provoking = tris[:, 2]

@@ -10,6 +10,7 @@ import numpy as np
 from .. import constants as C
 from .. import pipeline
 from ..context import current
+from ..state import buffers
 from ._entry import as_enum, as_int, entry, reject
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
 
@@ -253,8 +254,9 @@ def glEnd(ctx):
 def _as_pointer(pointer, gltype, what):
     """What a glXPointer call was given -> an array whose bytes are the GL array's memory."""
     dtype = _GL_DTYPES[gltype]
-    if pointer is None or isinstance(pointer, (int, np.integer)):
-        raise TypeError(f"{what}: buffer objects are not supported; pass the data itself"
+    if buffers.as_offset(pointer) is not None:
+        raise TypeError(f"{what}: an offset ({pointer!r}) needs a buffer object bound to"
+                        " GL_ARRAY_BUFFER; bind one (glBindBuffer) or pass the data itself"
                         " (a NumPy array, a sequence or bytes)")
     if isinstance(pointer, (bytes, bytearray, memoryview)):
         return np.frombuffer(pointer, dtype=np.uint8)
@@ -275,9 +277,13 @@ def _pointer(ctx, array, size, gltype, stride, pointer, sizes, types, what):
         reject(C.GL_INVALID_ENUM)
     if size not in sizes or stride < 0:
         reject(C.GL_INVALID_VALUE)
-    data = _as_pointer(pointer, gltype, what)
+    # a buffer bound to GL_ARRAY_BUFFER: the pointer is an offset into it (GL 1.5, 2.9.1)
+    buf = buffers.bound(ctx.state, C.GL_ARRAY_BUFFER)
+    offset = None if buf is None else buffers.as_offset(pointer)
+    data = _as_pointer(pointer, gltype, what) if offset is None else buf.view(offset)
     a = ctx.state.arrays[array]
     a.size, a.type, a.stride, a.data, a.source = size, gltype, stride, data, pointer
+    a.buffer, a.offset = (None, 0) if offset is None else (buf, offset)
 
 
 @entry
@@ -335,7 +341,7 @@ def _fetch(a, indices, which, out=None):
     ``a`` -> float64 (M, size), normalised as the spec says for colours and normals of integer
     type; into the first columns of ``out`` (M, >= size) when given."""
     dtype = np.dtype(_GL_DTYPES[a.type])
-    raw = a.data.reshape(-1).view(np.uint8)
+    raw = buffers.array_bytes(a).reshape(-1).view(np.uint8)
     stride = a.stride or a.size * dtype.itemsize
     count = _array_length(a)
     last = (indices.stop - 1 if indices.stop > indices.start else -1) if isinstance(indices, slice) \
@@ -362,7 +368,7 @@ def _array_length(a):
     itemsize = np.dtype(_GL_DTYPES[a.type]).itemsize
     elem = a.size * itemsize
     stride = a.stride or elem
-    n = a.data.nbytes
+    n = buffers.array_bytes(a).nbytes
     return 0 if n < elem else (n - elem) // stride + 1
 
 
@@ -447,13 +453,18 @@ def glDrawArrays(ctx, mode, first, count):
 
 def _as_indices(indices, gltype, count):
     dtype = _GL_DTYPES[gltype]
+    buf = buffers.bound(current().state, C.GL_ELEMENT_ARRAY_BUFFER)
+    offset = None if buf is None else buffers.as_offset(indices)
+    if offset is not None:                   # an offset into the bound element array buffer
+        raw = buf.view(offset)
+        indices = raw[:raw.size // dtype().itemsize * dtype().itemsize].view(dtype)
     if isinstance(indices, (bytes, bytearray, memoryview)):
         idx = np.frombuffer(indices, dtype=dtype)
     elif isinstance(indices, np.ndarray) and indices.dtype == dtype:
         idx = indices.reshape(-1)
-    elif indices is None or isinstance(indices, (int, np.integer)):
-        raise TypeError("glDrawElements: element buffer objects are not supported; pass the"
-                        " indices themselves")
+    elif buffers.as_offset(indices) is not None:
+        raise TypeError(f"glDrawElements: an offset ({indices!r}) needs a buffer object bound"
+                        " to GL_ELEMENT_ARRAY_BUFFER; bind one or pass the indices themselves")
     else:
         try:
             idx = np.asarray(indices).reshape(-1).astype(dtype)

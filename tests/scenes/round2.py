@@ -29,3 +29,77 @@ def mixed_polygon_modes(gl, glu, w, h):
             gl.glColor3f(*c)
             gl.glVertex2f(x, y)
     gl.glEnd()
+
+
+def _torus(rings=18, sides=12, r0=0.62, r1=0.27):
+    u = np.linspace(0, 2 * np.pi, rings, endpoint=False)
+    v = np.linspace(0, 2 * np.pi, sides, endpoint=False)
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    normal = np.stack([np.cos(vv) * np.cos(uu), np.cos(vv) * np.sin(uu), np.sin(vv)], -1)
+    centre = np.stack([r0 * np.cos(uu), r0 * np.sin(uu), np.zeros_like(uu)], -1)
+    pos = centre + r1 * normal
+    i, j = np.meshgrid(np.arange(rings), np.arange(sides), indexing="ij")
+    a = i * sides + j
+    b = ((i + 1) % rings) * sides + j
+    c = ((i + 1) % rings) * sides + (j + 1) % sides
+    d = i * sides + (j + 1) % sides
+    tris = np.stack([a, b, c, a, c, d], -1).reshape(-1, 3)
+    color = np.stack([0.5 + 0.5 * np.cos(uu), 0.5 + 0.5 * np.sin(vv), 0.6 + 0 * uu, 1 + 0 * uu],
+                     -1)
+    return (pos.reshape(-1, 3).astype(np.float32), normal.reshape(-1, 3).astype(np.float32),
+            (color.reshape(-1, 4) * 255).astype(np.uint8), tris.astype(np.uint16))
+
+
+@scene("vbo_mesh", 200, 150)
+def vbo_mesh(gl, glu, w, h):
+    """A lit torus from buffer objects: positions and normals interleaved in one array buffer
+    (stride 24), colours after 16 bytes of padding in another, indices at an offset of an
+    element array buffer; part of the colours rewritten by glBufferSubData after
+    glColorPointer, part of the positions through glMapBuffer."""
+    import ctypes
+    pos, normal, color, tris = _torus()
+    inter = np.hstack([pos, normal]).astype(np.float32)
+    gl.glClearColor(0.05, 0.05, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 1.5, 2.0, 0.0))
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(40, w / h, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0, -2.2, 2.0, 0, 0, 0, 0, 0, 1)
+    names = gl.glGenBuffers(3)
+    vbo, cbo, ebo = (int(n) for n in names)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, vbo)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, inter.nbytes, inter, gl.GL_STATIC_DRAW)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 24, None)
+    gl.glNormalPointer(gl.GL_FLOAT, 24, ctypes.c_void_p(12))
+    # the first vertices moved up through a mapped buffer
+    ptr = gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_WRITE_ONLY)
+    lifted = inter[:30].copy()
+    lifted[:, 2] += 0.25
+    ctypes.memmove(ptr, lifted.ctypes.data, lifted.nbytes)
+    gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, cbo)
+    padded = np.concatenate([np.zeros(16, np.uint8), color.reshape(-1)])
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, padded.nbytes, padded, gl.GL_DYNAMIC_DRAW)
+    gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, ctypes.c_void_p(16))
+    red = np.tile(np.array([255, 40, 40, 255], np.uint8), 40)
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 16 + 4 * 50, red.nbytes, red)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ebo)
+    idx = np.concatenate([np.zeros(6, np.uint16), tris.reshape(-1)])
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, gl.GL_STATIC_DRAW)
+    gl.glDrawElements(gl.GL_TRIANGLES, tris.size - 60, gl.GL_UNSIGNED_SHORT, ctypes.c_void_p(12))
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDeleteBuffers(3, names)

@@ -10,6 +10,7 @@
 from .context import Context, current_or_none as current_context
 from .errors import GLError, NoContextError
 from .geometry.shadow import plane_from_point_normal, shadow_matrix
+from . import explain as _explain  # noqa: E402,F401  (Context(record=True): softgl.explain)
 
 ERROR_CHECKING = True
 """As PyOpenGL's OpenGL.ERROR_CHECKING: when true a GL error raises GLError at the call;

@@ -36,9 +36,18 @@ class Context:
     drawing, blending and pixel transfers are unchanged.  Creating it makes it current in the
     calling thread.
     Several contexts may exist; each thread has its own current one (``make_current``).
+    ``record=True`` keeps a log of the frame's draws for ``explain(x, y)`` and ``terms()``
+    (softgl.explain); without it nothing is kept and drawing pays nothing.
     """
 
-    def __init__(self, width, height, *, depth=24, stencil=8, accum=0, alpha=True, srgb=False):
+    recorder_factory = None
+    """Builds ``ctx.recorder`` for ``record=True``: softgl.explain.Recorder (set when
+    softgl.explain is imported, as ``import softgl`` does)."""
+    record_default = False
+    """What ``record`` is when not given (``softgl explain PROGRAM.py`` sets it for the run)."""
+
+    def __init__(self, width, height, *, depth=24, stencil=8, accum=0, alpha=True, srgb=False,
+                 record=None):
         for name, v in (("width", width), ("height", height)):
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
                 raise TypeError(f"Context {name} must be an int, got {type(v).__name__}")
@@ -57,7 +66,8 @@ class Context:
                 raise ValueError(f"Context {name}={v}: softgl has {what} or none, so {name} must"
                                  f" be {' or '.join(map(str, choices))}")
             bits[name] = int(v)
-        for name, v in (("alpha", alpha), ("srgb", srgb)):
+        record = Context.record_default if record is None else record
+        for name, v in (("alpha", alpha), ("srgb", srgb), ("record", record)):
             if not isinstance(v, (bool, np.bool_)):
                 raise TypeError(f"Context {name} must be True or False, got {type(v).__name__}"
                                 f" {v!r}")
@@ -69,7 +79,10 @@ class Context:
         self.state = State(self.width, self.height)
         self.lists = {}                 # display lists: name -> recorded entries
         self.on_flush = None            # f(): called by glFlush (a GLUT window counts frames)
+        self.recorder = None            # record=True: the draw log softgl explain reads
         self.framebuffer = self._new_framebuffer()
+        if record:
+            self.recorder = Context.recorder_factory(self)
         self.make_current()
 
     def _new_framebuffer(self):
@@ -95,6 +108,32 @@ class Context:
         """Make this context current in the calling thread."""
         _tls.context = self
         return self
+
+    def explain(self, x, y):
+        """Why window pixel (x, y) (origin bottom-left, as glReadPixels) has its colour: a
+        story (``print(story)``, ``story.to_dict()``) of every fragment that reached it this
+        frame and the lighting terms of each.  Needs ``Context(w, h, record=True)``."""
+        return self._recorded("explain").explain(x, y)
+
+    def terms(self, path=None):
+        """One float image (H, W, 3, top row first) per lighting term of the frame so far:
+        emission, global ambient, and each enabled light's ambient, diffuse and specular, as a
+        dict; ``path``: also write them as one labelled sheet.  Needs ``record=True``."""
+        images = self._recorded("terms").terms()
+        if path is not None:
+            self.recorder.save_sheet(images, path)
+        return images
+
+    def save_terms(self, path):
+        """Write the term images of ctx.terms() as one labelled PNG sheet."""
+        self.terms(path)
+        return path
+
+    def _recorded(self, what):
+        if self.recorder is None:
+            raise RuntimeError(f"ctx.{what}() needs a record of the draws: create the context "
+                               f"with softgl.Context({self.width}, {self.height}, record=True)")
+        return self.recorder
 
     def image(self):
         """The colour buffer as an (H, W, 4) uint8 array, top row first."""

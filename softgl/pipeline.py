@@ -60,6 +60,8 @@ def draw(ctx, batch):
         if len(batch.pos_obj) == 0:
             return
         d = derive(ctx)
+        if ctx.recorder is not None:        # softgl explain: Context(record=True)
+            ctx.recorder.draw(d, batch)
         record = feedback.recorder(ctx)     # GL_SELECT / GL_FEEDBACK: recorded, not drawn
         if d.empty and record is None:
             return

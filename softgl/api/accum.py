@@ -111,6 +111,8 @@ def glAccum(ctx, op, value):
         else:
             channels = [i for i in range(4) if mask[i]]
             dst[..., channels] = out[..., channels]
+        if ctx.recorder is not None:            # softgl explain: Context(record=True)
+            ctx.recorder.overwrite((x0, y0, x1, y1), "glAccum(GL_RETURN)")
 
 
 @entry

@@ -122,6 +122,8 @@ def glClear(ctx, mask):
              stencil=st.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None,
              stencil_writemask=st.stencil_writemask,
              accum=st.clear_accum if mask & C.GL_ACCUM_BUFFER_BIT else None)
+    if ctx.recorder is not None:                      # softgl explain: Context(record=True)
+        ctx.recorder.clear(box, mask)
 
 
 # --- rasterization state -------------------------------------------------------------

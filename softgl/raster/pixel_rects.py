@@ -55,6 +55,8 @@ def fragments(ctx, xs, ys, rgba, z):
     if rect[2] <= rect[0] or rect[3] <= rect[1]:
         return
     fs, fsf = ops.pack(st, fb)
+    if ctx.recorder is not None:                      # softgl explain: Context(record=True)
+        ctx.recorder.pixels(xs, ys, rgba, z, rect, fs, fsf)
     _kernels.pixel_fragments(fb.color, fb.depth, fb.stencil, np.ascontiguousarray(xs, np.int64),
                              np.ascontiguousarray(ys, np.int64),
                              np.ascontiguousarray(np.atleast_1d(z), np.float64),
@@ -70,4 +72,6 @@ def stencil_values(ctx, xs, ys, values):
     keep = (xs >= rect[0]) & (xs < rect[2]) & (ys >= rect[1]) & (ys < rect[3])
     xs, ys = xs[keep], ys[keep]
     m = np.uint8(st.stencil_writemask & 0xFF)
+    if ctx.recorder is not None:
+        ctx.recorder.stencil(xs, ys, np.asarray(values)[keep], rect, st.stencil_writemask)
     fb.stencil[ys, xs] = (fb.stencil[ys, xs] & ~m) | (np.asarray(values)[keep].astype(np.uint8) & m)

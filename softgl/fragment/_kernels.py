@@ -1,7 +1,7 @@
 """The fragment stage in Numba, as one set of functions every raster kernel inlines:
 
-1. the fragment's colour (3.8-3.10, then GL 1.2's colour sum): the primary colour
-   (interpolated, flat, or lit per fragment), then texturing, then fog;
+1. the fragment's colour (3.8-3.10, then GL 1.2's colour sum): from the primary colour
+   (interpolated, flat, or lit per fragment: lit_call), texturing, then fog;
 2. the fragment operations (4.1) in spec order: alpha test -> stencil test -> depth test ->
    blending or logic op -> colour mask -> write.
 
@@ -127,9 +127,10 @@ def fog_factor(mode, c, fsf):
 
 
 @helper
-def apply_fog(rgba, c, fs, fsf):
-    """Blend rgba's colour toward the fog colour by the factor for fog coordinate |c|."""
-    f = fog_factor(fs[FS.FOG], abs(c), fsf)
+def apply_fog(rgba, c, mode, fsf):
+    """Blend rgba's colour toward the fog colour by the factor of fog ``mode`` for fog
+    coordinate |c|."""
+    f = fog_factor(mode, abs(c), fsf)
     for i in range(3):
         rgba[i] = f * rgba[i] + (1.0 - f) * fsf[FSF.FOG_COLOR + i]
 
@@ -161,23 +162,15 @@ def lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
 
 
 @helper
-def fragment_color(pl, vl, wx, wy, inv, flat, use_flat, lit, back, lights, nlights, material,
-                   model, fs, fsf, rgba):
-    """The colour of the fragment at (wx, wy) into rgba: the primary colour - lit per fragment
-    (``lit``), the provoking vertex's ``flat`` colour (``use_flat``), or interpolated
-    perspective-correctly from the planes ``pl`` (``inv``: 1/(1/w) at the fragment) - then
-    texturing (3.8.13, not yet), then fog (3.10), then the colour sum (3.9, not yet)."""
-    if lit:
-        lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-    elif use_flat:
-        for c in range(4):
-            rgba[c] = flat[c]
-    else:
-        k = 2 + vl[VARY.COLOR]
-        for c in range(4):
-            rgba[c] = (pl[k + c, 0] + pl[k + c, 1] * wx + pl[k + c, 2] * wy) * inv
-    if fs[FS.FOG] != 0:
-        apply_fog(rgba, at(pl, 2 + vl[VARY.FOG], wx, wy) * inv, fs, fsf)
+def fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba):
+    """The fragment's colour from its primary colour in rgba (interpolated, flat, or lit per
+    fragment): texturing (3.8.13, not yet), then fog (3.10: ``fog`` the mode, the coordinate
+    from the plane ``fog_row``, ``inv`` = 1/(1/w) at the fragment), then the colour sum (3.9,
+    not yet).  The rows and modes come from the draw's layout, read once per kernel call by the
+    caller: per fragment they would be loads the compiler cannot hoist past the framebuffer
+    writes."""
+    if fog != 0:
+        apply_fog(rgba, at(pl, fog_row, wx, wy) * inv, fog, fsf)
 
 
 @helper

@@ -34,25 +34,32 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     # property, with the arrays it needs, costs more than the lighting itself)
     cm = int(model[MODEL.COLOR_MATERIAL]) \
         if (int(model[MODEL.COLOR_MATERIAL_FACES]) & (1 << face)) != 0 else 0
-    m = material[face]
     if cm & CM_AMBIENT:
         ar, ag, ab = cr, cg, cb
     else:
-        ar, ag, ab = m[MATERIAL.AMBIENT], m[MATERIAL.AMBIENT + 1], m[MATERIAL.AMBIENT + 2]
+        ar = material[face, MATERIAL.AMBIENT]
+        ag = material[face, MATERIAL.AMBIENT + 1]
+        ab = material[face, MATERIAL.AMBIENT + 2]
     if cm & CM_DIFFUSE:
         dr, dg, db, alpha = cr, cg, cb, ca                 # alpha: the diffuse alpha
     else:
-        dr, dg, db = m[MATERIAL.DIFFUSE], m[MATERIAL.DIFFUSE + 1], m[MATERIAL.DIFFUSE + 2]
-        alpha = m[MATERIAL.DIFFUSE + 3]
+        dr = material[face, MATERIAL.DIFFUSE]
+        dg = material[face, MATERIAL.DIFFUSE + 1]
+        db = material[face, MATERIAL.DIFFUSE + 2]
+        alpha = material[face, MATERIAL.DIFFUSE + 3]
     if cm & CM_SPECULAR:
         sr, sg, sb = cr, cg, cb
     else:
-        sr, sg, sb = m[MATERIAL.SPECULAR], m[MATERIAL.SPECULAR + 1], m[MATERIAL.SPECULAR + 2]
+        sr = material[face, MATERIAL.SPECULAR]
+        sg = material[face, MATERIAL.SPECULAR + 1]
+        sb = material[face, MATERIAL.SPECULAR + 2]
     if cm & CM_EMISSION:
         er, eg, eb = cr, cg, cb
     else:
-        er, eg, eb = m[MATERIAL.EMISSION], m[MATERIAL.EMISSION + 1], m[MATERIAL.EMISSION + 2]
-    shininess = m[MATERIAL.SHININESS]
+        er = material[face, MATERIAL.EMISSION]
+        eg = material[face, MATERIAL.EMISSION + 1]
+        eb = material[face, MATERIAL.EMISSION + 2]
+    shininess = material[face, MATERIAL.SHININESS]
     r = er + ar * model[MODEL.AMBIENT]
     g = eg + ag * model[MODEL.AMBIENT + 1]
     b = eb + ab * model[MODEL.AMBIENT + 2]
@@ -66,29 +73,29 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
         vx, vy, vz = 0.0, 0.0, 1.0
     phong = model[MODEL.PHONG] != 0.0
     for i in range(nlights):
-        lt = lights[i]
-        if lt[LIGHT.POSITIONAL] != 0.0:
-            lx = lt[LIGHT.POSITION] - ex
-            ly = lt[LIGHT.POSITION + 1] - ey
-            lz = lt[LIGHT.POSITION + 2] - ez
+        if lights[i, LIGHT.POSITIONAL] != 0.0:
+            lx = lights[i, LIGHT.POSITION] - ex
+            ly = lights[i, LIGHT.POSITION + 1] - ey
+            lz = lights[i, LIGHT.POSITION + 2] - ez
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx /= d
                 ly /= d
                 lz /= d
             kc = LIGHT.ATTENUATION
-            att = 1.0 / (lt[kc] + lt[kc + 1] * d + lt[kc + 2] * d * d)
-            if lt[LIGHT.SPOT] != 0.0:
+            att = 1.0 / (lights[i, kc] + lights[i, kc + 1] * d + lights[i, kc + 2] * d * d)
+            if lights[i, LIGHT.SPOT] != 0.0:
                 kd = LIGHT.SPOT_DIRECTION
-                cs = -(lx * lt[kd] + ly * lt[kd + 1] + lz * lt[kd + 2])
-                if cs > lt[LIGHT.COS_CUTOFF]:
-                    e = lt[LIGHT.SPOT_EXPONENT]
+                cs = -(lx * lights[i, kd] + ly * lights[i, kd + 1] + lz * lights[i, kd + 2])
+                if cs > lights[i, LIGHT.COS_CUTOFF]:
+                    e = lights[i, LIGHT.SPOT_EXPONENT]
                     if e != 0.0:
                         att *= max(cs, 0.0) ** e
                 else:
                     att = 0.0
         else:
-            lx, ly, lz = lt[LIGHT.POSITION], lt[LIGHT.POSITION + 1], lt[LIGHT.POSITION + 2]
+            kp = LIGHT.POSITION
+            lx, ly, lz = lights[i, kp], lights[i, kp + 1], lights[i, kp + 2]
             att = 1.0
         if att == 0.0:
             continue
@@ -105,9 +112,11 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             spec = 1.0 if shininess == 0.0 else max(s, 0.0) ** shininess      # x^0 = 1
         diff = max(ndl, 0.0)
         ka, kd, ks = LIGHT.AMBIENT, LIGHT.DIFFUSE, LIGHT.SPECULAR
-        r += att * (ar * lt[ka] + diff * dr * lt[kd] + spec * sr * lt[ks])
-        g += att * (ag * lt[ka + 1] + diff * dg * lt[kd + 1] + spec * sg * lt[ks + 1])
-        b += att * (ab * lt[ka + 2] + diff * db * lt[kd + 2] + spec * sb * lt[ks + 2])
+        r += att * (ar * lights[i, ka] + diff * dr * lights[i, kd] + spec * sr * lights[i, ks])
+        g += att * (ag * lights[i, ka + 1] + diff * dg * lights[i, kd + 1] +
+                    spec * sg * lights[i, ks + 1])
+        b += att * (ab * lights[i, ka + 2] + diff * db * lights[i, kd + 2] +
+                    spec * sb * lights[i, ks + 2])
     out[0] = min(max(r, 0.0), 1.0)
     out[1] = min(max(g, 0.0), 1.0)
     out[2] = min(max(b, 0.0), 1.0)

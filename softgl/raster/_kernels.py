@@ -11,7 +11,8 @@ import numpy as np
 
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
-from ..fragment._kernels import _lit, compare, fragment, fragment_color, unorm8, write_plain
+from ..fragment._kernels import (_lit, compare, fragment, fragment_color, lit_call, unorm8,
+                                 write_plain)
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
 
@@ -153,7 +154,10 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
     # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
     early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
     direct = early_z and fs[FS.PLAIN] != 0
+    # the rows of the planes the fragment colour reads, and the fog mode (once per call)
     colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
+    fog = fs[FS.FOG] if mode != VISIBILITY else 0
+    fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
     # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
     # a small triangle's pixels)
     nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
@@ -297,11 +301,21 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
                 if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
                     continue                       # hidden: nothing to interpolate or light
                 inv = 0.0
-                if lit or not use_flat or fs[FS.FOG] != 0:    # (flat colours need no 1/w)
+                if lit or not use_flat or fog != 0:    # (flat colours need no 1/w)
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
-                fragment_color(pl, vl, wx, wy, inv, flat, use_flat, lit, back, lights, nlights,
-                               material, model, fs, fsf, rgba)
+                # the primary colour: lit per fragment, flat, or interpolated ...
+                if lit:
+                    lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                elif use_flat:
+                    for c in range(4):
+                        rgba[c] = flat[c]
+                else:
+                    for c in range(4):
+                        row = colour + c
+                        rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
+                # ... then the fragment colour
+                fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                 if direct:                 # the depth test passed above: write, as fragment()
                     write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
                 else:
@@ -366,7 +380,9 @@ def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf
     lead = (size - 1) * 0.5
     pl = np.zeros((2 + vary.shape[1], 3))
     rgba = np.empty(4)
-    flat = np.empty(4)
+    fog = fs[FS.FOG]
+    colour = 2 + vl[VARY.COLOR]
+    fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
     for i in range(xyz.shape[0]):
         x = xyz[i, 0]
         y = xyz[i, 1]
@@ -383,8 +399,9 @@ def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf
             pl[2 + c, 0] = vary[i, c]
         for py in range(int(py0), int(py1)):
             for px in range(int(px0), int(px1)):
-                fragment_color(pl, vl, px + 0.5, py + 0.5, 1.0, flat, False, False, False,
-                               pl, 0, pl, pl[0], fs, fsf, rgba)
+                for c in range(4):
+                    rgba[c] = vary[i, colour - 2 + c]
+                fragment_color(pl, fog_row, fog, px + 0.5, py + 0.5, 1.0, fsf, rgba)
                 fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                          color, depth, stencil, fs, fsf)
 

@@ -22,7 +22,3 @@ def test_rgb_light_colours_get_alpha_one(ctx):
     glLightfv(GL_LIGHT0, GL_DIFFUSE, (0.8, 0.8, 0.3))
     np.testing.assert_allclose(glGetLightfv(GL_LIGHT0, GL_DIFFUSE), [0.8, 0.8, 0.3, 1], rtol=1e-6)
 
-
-def test_missing_features_name_themselves(ctx):
-    with pytest.raises(NotImplementedError, match="glMap2f: softgl has no evaluators"):
-        glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, [0.0] * 48)

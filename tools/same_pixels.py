@@ -40,7 +40,7 @@ def render(out_dir, root):
         np.save(os.path.join(out_dir, name + ".npy"), pixels)
 
     def draw(fn, w, h):
-        softgl.Context(w, h)
+        softgl.Context(w, h, **({"accum": fn.accum_bits} if getattr(fn, "accum_bits", 0) else {}))
         fn(gl, glu, w, h)
         gl.glFinish()
         return np.frombuffer(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),

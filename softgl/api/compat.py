@@ -1,9 +1,8 @@
-"""PyOpenGL's convenience names (glColor, glVertex, glRotate, glLight, ...) and the calls of
-features softgl does not have yet, so that classic programs run.
+"""PyOpenGL's convenience names (glColor, glVertex, glRotate, glLight, ...), so that classic
+programs run.
 
 PyOpenGL adds type-generic wrappers to the GL namespace: ``glColor(*args)`` picks glColor3/4
-from the argument count, ``glRotate`` is glRotated, and so on.  Features still missing raise
-NotImplementedError naming the call.
+from the argument count, ``glRotate`` is glRotated, and so on.
 """
 import numpy as np
 
@@ -44,11 +43,3 @@ glFog = state.glFogfv
 def glColorPointerd(pointer):
     a = np.asarray(pointer, dtype=np.float64)
     geometry.glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_DOUBLE, 0, a)
-
-
-def _not_yet(name, what):
-    def call(*args, **kwargs):
-        raise NotImplementedError(f"{name}: softgl has no {what} yet")
-    call.__name__ = call.__qualname__ = name
-    return call
-

@@ -6,6 +6,8 @@ import numpy as np
 
 from ..api._entry import as_float, as_vector
 from ..api.matrix import glMultMatrixf, glOrtho
+from ..api.query import glGetDoublev, glGetIntegerv
+from ..constants import GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT
 from ..geometry import matrices as M
 from ..geometry.matrices import from_gl, to_gl
 
@@ -65,8 +67,6 @@ def gluOrtho2D(left, right, bottom, top):
 def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
     """Object coordinates -> window (x, y, z), with the current matrices and viewport by
     default (PyOpenGL's convention); None where w is 0."""
-    from .api.query import glGetDoublev, glGetIntegerv
-    from .constants import GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT
     model = glGetDoublev(GL_MODELVIEW_MATRIX) if model is None else model
     proj = glGetDoublev(GL_PROJECTION_MATRIX) if proj is None else proj
     view = glGetIntegerv(GL_VIEWPORT) if view is None else view
@@ -81,8 +81,6 @@ def gluProject(objX, objY, objZ, model=None, proj=None, view=None):
 
 def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     """Window (x, y, z) -> object coordinates; None when the matrices are singular."""
-    from .api.query import glGetDoublev, glGetIntegerv
-    from .constants import GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_VIEWPORT
     model = glGetDoublev(GL_MODELVIEW_MATRIX) if model is None else model
     proj = glGetDoublev(GL_PROJECTION_MATRIX) if proj is None else proj
     view = glGetIntegerv(GL_VIEWPORT) if view is None else view

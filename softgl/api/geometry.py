@@ -33,8 +33,11 @@ def _num(v):
 
 def _set_color(r, g, b, a=1.0):
     st = current().state
-    st.color = (_num(r), _num(g), _num(b), _num(a))
-    if st.enabled[C.GL_COLOR_MATERIAL] and st.begin_mode is None:
+    old, st.color = st.color, (_num(r), _num(g), _num(b), _num(a))
+    # Mesa's vbo module updates colour material only when the current colour changes
+    if st.begin_mode is not None:
+        st.imm_color_called = True
+    elif st.enabled[C.GL_COLOR_MATERIAL] and st.color != old:
         st.track_color_material()
 
 
@@ -180,11 +183,14 @@ def glColor3f(r, g, b):
     if ctx is None:
         return _no_context()
     st = ctx.state
+    old = st.color
     try:
         st.color = (r + 0.0, g + 0.0, b + 0.0, 1.0)
     except TypeError:
         raise TypeError(f"glColor3f expects numbers, got {(r, g, b)!r}") from None
-    if st.begin_mode is None and st.enabled[C.GL_COLOR_MATERIAL]:
+    if st.begin_mode is not None:
+        st.imm_color_called = True
+    elif st.enabled[C.GL_COLOR_MATERIAL] and st.color != old:
         st.track_color_material()
 
 
@@ -215,6 +221,8 @@ def glBegin(ctx, mode):
     st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
     st.imm_materials = []                     # glMaterial calls until glEnd
     st.imm_color_start = st.color
+    st.imm_color_called = False               # a glColor inside: the colour is per vertex
+    st.material_pending = set()               # Mesa commits pending glMaterial calls here
     lm = st.lighting
     st.imm_material_start = (lm.front.copy(), lm.back.copy())
 
@@ -236,13 +244,15 @@ def glEnd(ctx):
                                    np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
             st.compiling.record_batch(st, batch, True, changes)
         return
-    st.track_color_material()                 # the material follows the last colour
+    if st.color != st.imm_color_start:        # the material follows a changed colour
+        st.track_color_material()
     if not pos:
         return
     colors = np.frombuffer(col, np.float64).reshape(-1, 4)
-    if (colors == st.imm_color_start).all():
-        # No glColor changed the colour inside glBegin/glEnd: one constant colour, as Mesa's
-        # vbo module sends it (and colour material then leaves the material as it tracked it).
+    if not st.imm_color_called:
+        # No glColor inside glBegin/glEnd: one constant colour, as Mesa's vbo module sends it
+        # (and colour material then leaves the material as it tracked it).  After a glColor,
+        # even of the current value, Mesa sends the colour per vertex.
         colors = colors[:1]
     batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
                            np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
@@ -429,6 +439,7 @@ def _draw_indices(ctx, mode, indices, elements=False):
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal = _gather(ctx, indices)
+    st.material_pending = set()
     submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
 
 
@@ -534,6 +545,7 @@ def glArrayElement(ctx, i):
     if st.client_enabled[C.GL_COLOR_ARRAY] and st.arrays[C.GL_COLOR_ARRAY].data is not None:
         c = _fetch(st.arrays[C.GL_COLOR_ARRAY], idx, C.GL_COLOR_ARRAY)[0]
         st.color = (*c.tolist(), 1.0)[:4] if c.size == 3 else tuple(c.tolist())
+        st.imm_color_called = st.begin_mode is not None
     if st.client_enabled[C.GL_NORMAL_ARRAY] and st.arrays[C.GL_NORMAL_ARRAY].data is not None:
         st.normal = tuple(_fetch(st.arrays[C.GL_NORMAL_ARRAY], idx, C.GL_NORMAL_ARRAY)[0].tolist())
     if st.client_enabled[C.GL_VERTEX_ARRAY] and st.arrays[C.GL_VERTEX_ARRAY].data is not None:

@@ -229,9 +229,19 @@ def _material_update(ctx, face, pname, values, integer):
 def _material(ctx, face, pname, values, integer):
     face, update = _material_update(ctx, face, pname, values, integer)
     st = ctx.state
-    for m in st.lighting.materials(face):
+    lm = st.lighting
+    tracked = ()
+    if st.enabled[C.GL_COLOR_MATERIAL] and st.begin_mode is None:
+        # Mesa: glMaterial leaves the properties colour material tracks alone
+        tracked = [(id(m), p) for m in lm.materials(lm.color_material_face)
+                   for p in lm.color_material_properties()]
+    pending = st.__dict__.setdefault("material_pending", set())  # until the next draw
+    for m in lm.materials(face):
         for k, val in update.items():
-            setattr(m, k, val)
+            if (id(m), k) not in tracked:
+                setattr(m, k, val)
+                if st.begin_mode is None:
+                    pending.add((id(m), k))
     if st.begin_mode is not None and update:
         # Between glBegin and glEnd: the change applies from the next vertex on.
         st.imm_materials.append((len(st.imm_pos) // 4, face, update))
@@ -263,6 +273,7 @@ def _get_material(ctx, face, pname):
     face, pname = as_enum(face, "face"), as_enum(pname, "pname")
     if face not in (C.GL_FRONT, C.GL_BACK) or pname not in MATERIAL_PROPERTIES:
         reject(C.GL_INVALID_ENUM)
+    ctx.state.material_pending = set()          # a glGet commits Mesa's pending glMaterial
     m = ctx.state.lighting.materials(face)[0]
     return pname, np.atleast_1d(np.asarray(getattr(m, MATERIAL_PROPERTIES[pname]), np.float64))
 

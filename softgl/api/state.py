@@ -19,7 +19,16 @@ def _set_capability(ctx, cap, value):
         reject(C.GL_INVALID_ENUM)
     ctx.state.enabled[cap] = value
     if value and cap == C.GL_COLOR_MATERIAL:
-        ctx.state.track_color_material()
+        # The current colour goes into the tracked properties now; but Mesa commits the
+        # glMaterial calls made since the last draw after it, so those values stay.
+        st = ctx.state
+        pending = getattr(st, "material_pending", None) or ()
+        lm = st.lighting
+        kept = [(m, p, getattr(m, p)) for m in lm.materials(lm.color_material_face)
+                for p in lm.color_material_properties() if (id(m), p) in pending]
+        st.track_color_material()
+        for m, p, v in kept:
+            setattr(m, p, v)
 
 
 @entry

@@ -103,3 +103,44 @@ def vbo_mesh(gl, glu, w, h):
     gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
     gl.glDeleteBuffers(3, names)
+
+
+@scene("bug5_color_material_unchanged", 200, 100)
+def color_material_unchanged(gl, glu, w, h):
+    """Red Book colormat.c's start: diffuse 0.5 set by glMaterial, then glColorMaterial and
+    glEnable(GL_COLOR_MATERIAL) with the current colour still (1, 1, 1, 1).  Mesa commits the
+    pending glMaterial after the enable's colour, so the first sphere is lit with 0.5; the
+    second sphere calls glColor with the current colour inside glBegin/glEnd, which Mesa sends
+    per vertex (diffuse 1); the third follows a changed glColor."""
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-3, 3, -1.5, 1.5, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.5, 0.5, 0.5, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 25.0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 1.0, 1.0, 0.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glColorMaterial(gl.GL_FRONT, gl.GL_DIFFUSE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    q = glu.gluNewQuadric()
+    gl.glTranslatef(-2, 0, 0)
+    glu.gluSphere(q, 0.9, 24, 12)
+    gl.glTranslatef(2, 0, 0)
+    gl.glBegin(gl.GL_TRIANGLE_FAN)                   # a lit disc, glColor equal to current
+    gl.glColor4f(1.0, 1.0, 1.0, 1.0)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex3f(0, 0, 0)
+    for k in range(25):
+        a = k * 2 * np.pi / 24
+        gl.glNormal3f(0.6 * np.cos(a), 0.6 * np.sin(a), 0.8)
+        gl.glVertex3f(0.9 * np.cos(a), 0.9 * np.sin(a), 0)
+    gl.glEnd()
+    gl.glTranslatef(2, 0, 0)
+    gl.glColor4f(0.2, 0.6, 0.3, 1.0)
+    glu.gluSphere(q, 0.9, 24, 12)
+    glu.gluDeleteQuadric(q)

@@ -5,6 +5,8 @@ import os
 import sys
 import time
 
+from softgl.explain import cli as explain_cli
+
 
 class UsageError(Exception):
     pass
@@ -39,6 +41,8 @@ def _parser():
                    help="Blinn's N.H (OpenGL's, the default) or Phong's R.V highlights")
     d.add_argument("--compare", action="store_true",
                    help="write one labelled sheet of the lecture's comparisons instead")
+    d.add_argument("--explain", type=explain_cli.pixel, metavar="X,Y",
+                   help="print why pixel X,Y (origin bottom-left) has its colour, instead")
     r = sub.add_parser("run", help="run a PyOpenGL/GLUT program headless (or in a Tk window)",
                        description="Run an unmodified PyOpenGL program (OpenGL.GL, OpenGL.GLU,"
                        " OpenGL.GLUT) on softgl, driving its GLUT main loop offscreen.")
@@ -72,6 +76,7 @@ def _parser():
     v.add_argument("--shadow", action="store_true",
                    help="on a ground plane, with the mesh's planar shadow")
     v.add_argument("--fps", type=float, default=30.0, help="frames per second of a GIF/MP4")
+    explain_cli.add_parser(sub, _positive, _size)
     return p
 
 
@@ -226,6 +231,8 @@ def demo(args):
     from softgl import gl, glu
     from softgl.demo import comparison_sheet, lecture_scene
 
+    if args.explain is not None:
+        return explain_cli.demo(args, UsageError)
     _check_writable(args.output)
     w, h = args.size
     start = time.perf_counter()
@@ -255,6 +262,8 @@ def main(argv=None):
             return run(args)
         elif args.command == "view":
             view(args)
+        elif args.command == "explain":
+            return explain_cli.run(args, UsageError)
         else:
             _parser().print_help()
             return 2

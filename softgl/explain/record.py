@@ -21,6 +21,7 @@ the base and older entries are dropped (the story then starts there).
 import copy
 import os
 import sys
+import weakref
 
 import numpy as np
 
@@ -31,6 +32,7 @@ from . import replay, terms
 _SOFTGL_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # softgl's own scenes: their lines are the "user's" lines of the built-in demo and viewer
 _SCENE_FILES = {os.path.join(_SOFTGL_DIR, f) for f in ("demo.py", "mesh.py", "lab.py")}
+LIVE = weakref.WeakSet()           # every recorder (softgl explain finds a frame's context)
 LIMIT = 256 << 20                  # bytes of recorded vertex data kept per frame
 _WRAPPERS = {"gl_call", "wrapper", "rp", "rpv", "wp", "wpv"}
 
@@ -40,9 +42,10 @@ def _library(filename):
 
 
 def where(depth=2):
-    """(call, through, source) of the GL call being executed: the outermost gl*/glu*/glut*
+    """(call, through, source, stack) of the GL call being executed: the outermost gl*/glu*/glut*
     function the user's code called (``call``), the innermost gl* entry point under it
-    (``through``: the one that drew), and the user's ``file:line``."""
+    (``through``: the one that drew), the user's ``file:line`` and the user's frames
+    ((file:line, function), innermost first)."""
     f = sys._getframe(depth)
     names = []
     while f is not None and _library(f.f_code.co_filename):
@@ -50,15 +53,21 @@ def where(depth=2):
         if name.startswith("gl") and name not in _WRAPPERS:
             names.append(name)
         f = f.f_back
-    if f is None:
-        source = None
-    else:
-        path = f.f_code.co_filename
-        rel = os.path.relpath(path) if not path.startswith("<") else path
-        source = f"{path if rel.startswith('..') else rel}:{f.f_lineno}"
+    source = _line(f) if f is not None else None
     call = names[-1] if names else None
     through = names[0] if names else None
-    return call, through, source
+    stack = []                           # the user's frames above it, for the report
+    while f is not None and len(stack) < 4 and not _library(f.f_code.co_filename) and \
+            os.path.basename(f.f_code.co_filename) != "runpy.py":
+        stack.append((_line(f), f.f_code.co_name))
+        f = f.f_back
+    return call, through, source, tuple(stack)
+
+
+def _line(f):
+    path = f.f_code.co_filename
+    rel = os.path.relpath(path) if not path.startswith("<") else path
+    return f"{path if rel.startswith('..') else rel}:{f.f_lineno}"
 
 
 class Entry:
@@ -99,25 +108,27 @@ class Recorder:
         self.nbytes = 0
         self._frame = None
         self._rebase()
+        LIVE.add(self)
 
     # --- the frame ----------------------------------------------------------------------
-    def _rebase(self):
+    def _rebase(self, bounded=False):
+        """The buffers as they are become the base; the log restarts (``bounded``: to keep
+        the memory bounded, within a frame, which the story then says)."""
         fb = self.ctx.framebuffer
         self._fb = fb
         self.width, self.height = fb.width, fb.height
         self.bits = dict(depth_bits=fb.depth_bits, stencil_bits=fb.stencil_bits,
                          alpha_bits=fb.alpha_bits, accum_bits=0)
         self.base = (fb.color.copy(), fb.depth.copy(), fb.stencil.copy())
-        self.dropped += len(self.entries)
+        self.dropped = self.dropped + len(self.entries) if bounded else 0
         self.entries = []
         self.nbytes = 0
 
     def _add(self, entry, nbytes=0):
         if self.ctx.framebuffer is not self._fb:         # resized: new buffers, new story
             self._rebase()
-            self.dropped = 0
         if self.nbytes + nbytes > LIMIT:
-            self._rebase()
+            self._rebase(bounded=True)
         self.count += 1
         entry.number = self.count
         self.entries.append(entry)
@@ -130,7 +141,6 @@ class Recorder:
         fb = self.ctx.framebuffer
         if fb is not self._fb:
             self._rebase()
-            self.dropped = 0
         if copy_final:
             return Frame(self, (fb.color.copy(), fb.depth.copy(), fb.stencil.copy()))
         if self._frame is None:
@@ -142,7 +152,7 @@ class Recorder:
         rm = getattr(self.ctx.state, "render_mode_state", None)
         if d.empty or (rm is not None and rm.mode != C.GL_RENDER):
             return                       # draws nothing (GL_SELECT / GL_FEEDBACK record)
-        call, through, source = where()
+        call, through, source, stack = where()
         lighting = None
         lights = ()
         if d.lit:
@@ -155,7 +165,7 @@ class Recorder:
                   batch.elements)
         nbytes = sum(a.nbytes for a in (batch.pos_obj, batch.color, batch.normal,
                                         batch.elements) if a is not None)
-        self._add(Entry("draw", call=call, through=through, source=source, d=d, batch=b,
+        self._add(Entry("draw", call=call, through=through, source=source, stack=stack, d=d, batch=b,
                         lighting=lighting, lights=lights), nbytes)
 
     def clear(self, box, mask):
@@ -168,22 +178,23 @@ class Recorder:
             depth=st.clear_depth if (mask & C.GL_DEPTH_BUFFER_BIT and st.depth_mask) else None,
             stencil=st.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None,
             stencil_writemask=st.stencil_writemask)
-        call, through, source = where()
+        call, through, source, stack = where()
         fb = self.ctx.framebuffer
         whole = tuple(box) == (0, 0, fb.width, fb.height)
         starts = bool(mask & C.GL_COLOR_BUFFER_BIT) and whole
         if starts:
             self._rebase()
-        self._add(Entry("clear", call=call or "glClear", through=through, source=source,
+            self.count = 0                   # draws are numbered within their frame
+        self._add(Entry("clear", call=call or "glClear", through=through, source=source, stack=stack,
                         box=tuple(box), fields=fields, in_base=starts))
 
     def pixels(self, xs, ys, rgba, z, rect, fs, fsf):
         """Fragments of a pixel rectangle or bitmap at (xs, ys), colours rgba (N or 1, 4),
         depths z (N or 1,), in the clip rectangle ``rect`` with the fragment state fs, fsf."""
-        call, through, source = where()
+        call, through, source, stack = where()
         rgba = np.atleast_2d(np.asarray(rgba, np.float64))
         z = np.atleast_1d(np.asarray(z, np.float64))
-        self._add(Entry("pixels", call=call, through=through, source=source,
+        self._add(Entry("pixels", call=call, through=through, source=source, stack=stack,
                         xs=np.asarray(xs), ys=np.asarray(ys), rgba=rgba, z=z,
                         rect=np.array(rect), fs=fs, fsf=fsf),
                   rgba.nbytes + z.nbytes + np.asarray(xs).nbytes * 2)
@@ -191,18 +202,18 @@ class Recorder:
     def stencil(self, xs, ys, values, rect, writemask):
         """Stencil indices written straight into the buffer (glDrawPixels / glCopyPixels of
         GL_STENCIL)."""
-        call, through, source = where()
-        self._add(Entry("stencil", call=call, through=through, source=source,
+        call, through, source, stack = where()
+        self._add(Entry("stencil", call=call, through=through, source=source, stack=stack,
                         xs=np.asarray(xs), ys=np.asarray(ys), values=np.asarray(values),
                         rect=np.array(rect), writemask=int(writemask) & 0xFF))
 
     def overwrite(self, box, what):
         """The colour buffer in ``box`` (x0, y0, x1, y1) was written by ``what`` (glAccum's
         GL_RETURN): its new contents."""
-        call, through, source = where()
+        call, through, source, stack = where()
         x0, y0, x1, y1 = box
         block = self.ctx.framebuffer.color[y0:y1, x0:x1].copy()
-        self._add(Entry("overwrite", call=call or what, through=through, source=source,
+        self._add(Entry("overwrite", call=call or what, through=through, source=source, stack=stack,
                         what=what, box=tuple(box), block=block), block.nbytes)
 
     # --- explaining -----------------------------------------------------------------------

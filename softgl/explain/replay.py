@@ -27,7 +27,7 @@ from ..primitive import assembly, clip
 from ..primitive.primitives import LINES, POINTS
 from ..raster import setup
 from ..raster._kernels import COLOR, PHONG
-from ..state.enums import BLEND_EQUATIONS, BLEND_FACTORS, STENCIL_OPS
+from ..state import enums
 from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FOG_EXP, FOG_LINEAR, FS, \
     FSF, VARY
 from ..vertex import stage as vertex
@@ -38,6 +38,19 @@ from .story import Fragment, Story
 
 FUNCS = ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL",
          "GL_GEQUAL", "GL_ALWAYS")
+# names of the tokens of softgl.state.enums, by the positions the fragment state codes them as
+STENCIL_OPS = ("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT",
+               "GL_INCR_WRAP", "GL_DECR_WRAP")
+BLEND_FACTORS = ("GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+                 "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA",
+                 "GL_DST_ALPHA", "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR",
+                 "GL_ONE_MINUS_CONSTANT_COLOR", "GL_CONSTANT_ALPHA",
+                 "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE")
+BLEND_EQUATIONS = ("GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN",
+                   "GL_MAX")
+assert tuple(getattr(C, n) for n in STENCIL_OPS) == enums.STENCIL_OPS
+assert tuple(getattr(C, n) for n in BLEND_FACTORS) == enums.BLEND_FACTORS
+assert tuple(getattr(C, n) for n in BLEND_EQUATIONS) == enums.BLEND_EQUATIONS
 
 
 class ExplainError(ValueError):

@@ -36,6 +36,7 @@ class Fragment:
         self.call = entry.call or entry.through
         self.through = entry.through
         self.source = entry.source
+        self.stack = getattr(entry, "stack", ())
         self.primitive = primitive
         self.index = None
         self.shading = None
@@ -131,7 +132,14 @@ def _where(f):
     call = f.call or "?"
     if f.through and f.through != f.call:
         call = f"{call} (drawn by {f.through})"
-    return f"{call} at {f.source}" if f.source else call
+    if not f.source:
+        return call
+    out = f"{call} at {f.source}"
+    if f.stack:
+        out += f" in {f.stack[0][1]}()" + "".join(f", called from {line} in {fn}()"
+                                                 for line, fn in f.stack[1:3]
+                                                 if fn != "<module>")
+    return out
 
 
 def _event(i, f):
@@ -156,7 +164,7 @@ def _event(i, f):
     kind = {"triangle": "triangle", "line": "line", "point": "point", "pixels": "pixel",
             "bitmap": "bitmap bit"}[f.primitive]
     out = [f"{head}Draw {f.draw}: {_where(f)}: {kind} {f.index}"
-           + (f", {f.shading} shading" if f.shading else "")
+           + ({"unlit": ", unlit (lighting off)", None: ""}.get(f.shading, f", {f.shading} shading"))
            + (f", {f.face} face" if f.face and f.primitive == "triangle" else "")
            + (f", window depth {f.depth:.6f}" if f.depth is not None else "") + "."]
     t, ch = f.tests, f.checks
@@ -171,7 +179,7 @@ def _event(i, f):
                    (f" (before fog {_vec(f.fog['before'])}; fog factor {f.fog['factor']:.3f} at "
                     f"distance {f.fog['coordinate']:.3f})" if f.fog else "") + ".")
     if f.lighting is not None:
-        out.extend(_lighting(f.lighting, pad))
+        out.extend(_lighting(f.lighting, pad, f.primitive))
     out.extend(_tests(f, pad))
     return out
 
@@ -186,7 +194,7 @@ def _tests(f, pad):
     if "stencil" in ch:
         ref, func, s, m, op, new = ch["stencil"]
         parts.append(f"stencil test ref {ref} {func[3:]} stored {s} (mask 0x{m:02X}): "
-                     f"{'passed' if t['stencil'] else 'FAILED'}, {op[3:] if op.startswith('GL_') else op}"
+                     f"{'passed' if t['stencil'] else 'FAILED'}, {op[3:]}"
                      f" -> stencil {new}")
     if "depth" in ch:
         z, func, stored = ch["depth"]
@@ -211,7 +219,8 @@ def _tests(f, pad):
             out.append(pad + f"Logic op 0x{f.blend[1]:04X} on the bytes {_bytes(f.blend[2])}.")
     if f.written:
         out.append(pad + f"Written: the pixel is now {_bytes(f.result)}" +
-                   (f" (colour mask {ch['mask']})" if "mask" in ch else "") + ".")
+                   (f" (colour mask {ch['mask']})" if not all(ch.get("mask", [1, 1, 1])[:3])
+                    else "") + ".")
     elif t and any(v is False for v in t.values()):
         out.append(pad + f"Not written: the pixel stays {_bytes(f.result)}.")
     elif f.visible is None and t:
@@ -219,17 +228,18 @@ def _tests(f, pad):
     return out
 
 
-def _lighting(L, pad):
+def _lighting(L, pad, kind):
     out = []
     pts = L["points"]
     if L["where"] == "fragment":
         out.append(pad + "Lit per fragment (GL_PHONG_WIN): eye position and normal interpolated "
                    "from the vertices (weights " + ", ".join(_f(w, 3) for w in L["weights"]) +
                    "), the normal renormalized, then the lighting equation:")
+    elif len(pts) == 1 and kind == "point":
+        out.append(pad + f"Lit at its vertex {pts[0]['_vertex']} (a point has its vertex's colour):")
     elif len(pts) == 1:
-        out.append(pad + f"Lit at vertex {pts[0]['_vertex']} (its colour is the whole "
-                   f"{'point' if L['weights'] == [1.0] else 'primitive'}'s"
-                   f"{': flat shading' if len(L['_vertices']) == 1 else ''}):")
+        out.append(pad + f"Lit at vertex {pts[0]['_vertex']}, the provoking vertex (flat "
+                   f"shading: its colour is the whole {kind}'s):")
     else:
         out.append(pad + f"Lit at its {len(pts)} vertices; the fragment's colour is their colours "
                    "mixed with the perspective-correct weights " +

@@ -11,9 +11,34 @@ _FOG_MODES = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}
 
 def pack(st, fb):
     """-> (fs int64 (FS.SIZE,), fsf float64 (FSF.SIZE,)) for the state ``st`` drawing into the
-    framebuffer ``fb``.  A buffer the framebuffer lacks takes no part (4.1.5, 4.1.6): without a
-    depth buffer the depth test passes and writes nothing, without a stencil buffer the stencil
-    test passes, without an alpha buffer alpha is not written (it reads as 1)."""
+    framebuffer ``fb``: packed once per distinct fragment state (the key is the values
+    themselves), a fresh copy per draw."""
+    en = st.enabled
+    key = (en[C.GL_DEPTH_TEST], st.depth_func, st.depth_mask, en[C.GL_STENCIL_TEST],
+           st.stencil_func, st.stencil_op, st.stencil_writemask, en[C.GL_BLEND], st.blend_func,
+           tuple(st.color_mask), st.blend_equation, en[C.GL_COLOR_LOGIC_OP], st.logic_op,
+           en[C.GL_ALPHA_TEST], st.alpha_func, tuple(st.blend_color),
+           en[C.GL_POLYGON_STIPPLE] and bytes(st.polygon_stipple), en[C.GL_FOG],
+           en[C.GL_FOG] and (st.fog_mode, tuple(st.fog_color), st.fog_density, st.fog_start,
+                             st.fog_end),
+           fb.depth_bits, fb.stencil_bits, fb.alpha_bits)
+    hit = _PACKED.get(key)
+    if hit is None:
+        hit = _pack(st, fb)
+        if len(_PACKED) >= 256:
+            _PACKED.clear()
+        _PACKED[key] = hit
+    return hit[0].copy(), hit[1].copy()
+
+
+_PACKED = {}
+
+
+def _pack(st, fb):
+    """The packing itself (see ``pack``).  A buffer the framebuffer lacks takes no part (4.1.5,
+    4.1.6): without a depth buffer the depth test passes and writes nothing, without a stencil
+    buffer the stencil test passes, without an alpha buffer alpha is not written (it reads
+    as 1)."""
     fs = np.zeros(FS.SIZE, np.int64)
     fsf = np.zeros(FSF.SIZE, np.float64)
     en = st.enabled

@@ -82,3 +82,68 @@ def with_color_material(model, lighting):
         (1 if face in (C.GL_FRONT, C.GL_FRONT_AND_BACK) else 0) | \
         (2 if face in (C.GL_BACK, C.GL_FRONT_AND_BACK) else 0)
     return model
+
+
+# --- the packed state, cached on its values --------------------------------------------------
+# Programs change the material and the matrices between draws far more often than the lights:
+# the lights and the materials are each packed once per distinct value (the key is the values
+# themselves, so a cache hit is always right), and the arrays are shared by the draws, which
+# only read them.  (They are not marked read-only: Numba would compile every kernel again for
+# read-only arrays.)
+
+def _values(v):
+    """A parameter as a hashable tuple of floats (state stores tuples or small arrays)."""
+    return v if type(v) is tuple else tuple(np.ravel(v).tolist())
+
+
+def lights_key(lighting, enabled):
+    """Everything PackedLights reads: the enabled lights' parameters and the light model."""
+    return (tuple((i, _values(lt.ambient), _values(lt.diffuse), _values(lt.specular),
+                   _values(lt.position), _values(lt.spot_direction), float(lt.spot_exponent),
+                   float(lt.spot_cutoff), _values(lt.attenuation))
+                  for i, lt in enumerate(lighting.lights) if enabled[C.GL_LIGHT0 + i]),
+            _values(lighting.model_ambient), bool(lighting.local_viewer),
+            lighting.specular_model)
+
+
+_LIGHTS, _MATERIALS = {}, {}
+_CACHE_SIZE = 256
+
+
+def packed_lights(lighting, enabled):
+    """(PackedLights, lights array, count, model array) for the current lights and light model,
+    packed once per distinct value."""
+    key = lights_key(lighting, enabled)
+    hit = _LIGHTS.get(key)
+    if hit is None:
+        lights = PackedLights(lighting, enabled)
+        packed, n, _, model = pack(lights, ())
+        hit = (lights, packed, n, model)
+        if len(_LIGHTS) >= _CACHE_SIZE:
+            _LIGHTS.clear()
+        _LIGHTS[key] = hit
+    return hit
+
+
+def packed_materials(front, back):
+    """The (2, MATERIAL.SIZE) array of the front and back materials, packed once per distinct
+    value."""
+    key = (_material_key(front), _material_key(back))
+    hit = _MATERIALS.get(key)
+    if hit is None:
+        hit = np.zeros((2, MATERIAL.SIZE))
+        for f, (ambient, diffuse, specular, emission, shininess) in enumerate(key):
+            hit[f, MATERIAL.AMBIENT:MATERIAL.AMBIENT + 4] = ambient
+            hit[f, MATERIAL.DIFFUSE:MATERIAL.DIFFUSE + 4] = diffuse
+            hit[f, MATERIAL.SPECULAR:MATERIAL.SPECULAR + 4] = specular
+            hit[f, MATERIAL.EMISSION:MATERIAL.EMISSION + 4] = emission
+            hit[f, MATERIAL.SHININESS] = shininess
+        if len(_MATERIALS) >= _CACHE_SIZE:
+            _MATERIALS.clear()
+        _MATERIALS[key] = hit
+    return hit
+
+
+def _material_key(m):
+    return (_values(m.ambient), _values(m.diffuse), _values(m.specular), _values(m.emission),
+            float(m.shininess))

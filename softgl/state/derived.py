@@ -6,6 +6,8 @@ object (``derive``).  The stages and their kernels read only this and the batch.
 
 The arrays the kernels take are packed here in the named layouts of softgl.state.layout.
 """
+import functools
+
 import numpy as np
 
 from .. import constants as C
@@ -61,8 +63,7 @@ class Draw:
         self.eye_from_object = np.ascontiguousarray(mv)
         self.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
         self.normalize = en[C.GL_NORMALIZE]
-        self.normal_matrix, self.rescale = normal_matrix(mv, self.normalize,
-                                                         en[C.GL_RESCALE_NORMAL])
+        self._rescale_on = en[C.GL_RESCALE_NORMAL]
         lm = st.lighting
         self.lighting = lm
         self.lit = en[C.GL_LIGHTING]
@@ -72,9 +73,9 @@ class Draw:
             st.polygon_mode == (C.GL_FILL, C.GL_FILL)
         self.color_material = en[C.GL_COLOR_MATERIAL]
         if self.lit:
-            self.packed_lights = lighting_pack.PackedLights(lm, en)
-            self.lights, self.nlights, self.material, self.model = \
-                lighting_pack.pack(self.packed_lights, (lm.front, lm.back))
+            self.packed_lights, self.lights, self.nlights, self.model = \
+                lighting_pack.packed_lights(lm, en)
+            self.material = lighting_pack.packed_materials(lm.front, lm.back)
         else:
             self.packed_lights = None
             self.lights, self.nlights, self.material, self.model = NO_LIGHTS
@@ -101,6 +102,20 @@ class Draw:
                 or fs[FS.LOGIC_OP] >= 0)
         self._model_cm = None
 
+    @functools.cached_property
+    def _normals(self):
+        return normal_matrix(self.eye_from_object, self.normalize, self._rescale_on)
+
+    @property
+    def normal_matrix(self):
+        """The normal matrix (3, 3) (computed on first use: unlit draws need none)."""
+        return self._normals[0]
+
+    @property
+    def rescale(self):
+        """The GL_RESCALE_NORMAL factor (0: none)."""
+        return self._normals[1]
+
     @property
     def empty(self):
         """Nothing can be drawn: the clip rectangle holds no pixel."""
@@ -114,7 +129,7 @@ class Draw:
         the current ones (glMaterial between glBegin and glEnd)."""
         material = self.material
         if materials is not None:
-            _, _, material, _ = lighting_pack.pack(self.packed_lights, materials)
+            material = lighting_pack.packed_materials(*materials)
         model = self.model
         if varying_colors and self.color_material:
             if self._model_cm is None:

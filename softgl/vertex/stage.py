@@ -17,6 +17,7 @@ from .outcodes import user_codes
 # threads (softgl._parallel.parts_for); benchmarks/ measures them.
 VERTEX_NS, VERTEX_LIT_NS = 15, 40
 _NO_ROWS = np.zeros((0, 4))
+_NO_NORMALS = (np.eye(3), 0.0)         # unlit, no eye-space output: normals unused
 
 
 class Vertices:
@@ -55,7 +56,8 @@ def run(d, batch, lit, want_eye):
     launch(_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
         np.ascontiguousarray(batch.color, np.float64), d.clip_from_object, d.eye_from_object,
-        d.normal_matrix, d.rescale, d.normalize, d.vp_scale, d.vp_trans, lit, two_side,
+        *((d.normal_matrix, d.rescale) if lit or want_eye else _NO_NORMALS), d.normalize,
+        d.vp_scale, d.vp_trans, lit, two_side,
         lights, nlights, material, model,
         clip_out, win, fixed, codes, front, back, eye, normal_eye),
         parts_for(n * (VERTEX_LIT_NS if lit else VERTEX_NS)))

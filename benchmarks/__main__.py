@@ -31,6 +31,13 @@ BENCHMARKS = [
     ("phong-720p", "phong_720p", 1280, 720, "~100k triangles, 3 lights, per-fragment shading"),
     ("million", "million", 640, 480, "~1M small triangles in 16 spheres, Gouraud"),
     ("immediate", "immediate", 640, 480, "10,000 lit triangles through glBegin/glEnd"),
+    ("many-draws", "many_draws", 640, 480,
+     "~650 draws: 50 GLU spheres (a strip per stack) and 50 glBegin/glEnd cubes, each with its own material and matrix"),
+    ("fill-1080p", "fill_1080p", 1920, 1080, "a lit floor and wall under 8 lights, then a blended full-window quad"),
+    ("shadows-720p", "shadows_720p", 1280, 720, "stencilled, blended planar shadows of lit spheres on a ground"),
+    ("clear-1080p", "clear_1080p", 1920, 1080, "glClear of colour, depth and stencil"),
+    ("phong-720p-tight", "phong_720p", 1280, 720,
+     "phong-720p against a GLSL reference unrolled for its three lights (no loop, no branch on disabled lights)"),
 ]
 
 
@@ -83,9 +90,18 @@ def scene_for(func_name, backend):
     return fn
 
 
-def time_pair(func_name, w, h, frames):
+def mesa_scene(name, func_name):
+    """The Mesa side of benchmark ``name``: phong-720p-tight takes the tight reference program."""
+    if name == "phong-720p-tight":
+        from benchmarks import scenes, tight_phong
+        return lambda gl, glu, w, h: scenes.phong_720p(gl, glu, w, h,
+                                                        per_fragment=tight_phong.per_fragment)
+    return scene_for(func_name, "mesa")
+
+
+def time_pair(name, func_name, w, h, frames):
     mesa, soft = MesaTarget(w, h), SoftglTarget(w, h)
-    fm, fs = scene_for(func_name, "mesa"), scene_for(func_name, "softgl")
+    fm, fs = mesa_scene(name, func_name), scene_for(func_name, "softgl")
     mesa.frame(fm)                                   # warm-up (shader compile, kernel compile)
     soft.frame(fs)
     tm, ts = [], []
@@ -207,7 +223,7 @@ def main(argv=None):
     for name, func, w, h, what in BENCHMARKS:
         if args.only and name not in args.only:
             continue
-        tm, ts = time_pair(func, w, h, args.frames)
+        tm, ts = time_pair(name, func, w, h, args.frames)
         row = {"benchmark": name, "what": what, "size": f"{w}x{h}", "frames": args.frames,
                "mesa_ms_median": statistics.median(tm), "mesa_ms_min": min(tm),
                "softgl_ms_median": statistics.median(ts), "softgl_ms_min": min(ts)}

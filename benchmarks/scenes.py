@@ -111,3 +111,135 @@ def phong_720p(gl, glu, w, h, per_fragment=None):
         gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2 + 0.03 * i, 0.4, 0.9 - 0.03 * i, 1))
         _draw_arrays(gl, p, n, idx)
         gl.glPopMatrix()
+
+
+def many_draws(gl, glu, w, h):
+    """About 650 small draws: a 10 x 10 grid of lit GLU spheres (16 x 12: one strip per stack)
+    and glBegin/glEnd cubes, each with its own glMaterial and matrix."""
+    _camera(gl, glu, w, h, eye=(0, 0, 14), fovy=45)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 3, 4, 1))
+    key = ("quadric", glu.__name__)
+    if key not in _CACHE:
+        _CACHE[key] = glu.gluNewQuadric()
+    quadric = _CACHE[key]
+    for i in range(100):
+        gl.glPushMatrix()
+        gl.glTranslatef(-4.5 + i % 10, -4.5 + i // 10, 0)
+        gl.glRotatef(7.0 * i, 1, 1, 0)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.008 * i, 0.5, 0.9 - 0.008 * i, 1))
+        if i % 2 == 0:
+            glu.gluSphere(quadric, 0.4, 16, 12)
+        else:
+            _cube(gl, 0.3)
+        gl.glPopMatrix()
+
+
+def _cube(gl, s):
+    gl.glBegin(gl.GL_QUADS)
+    for n, quad in _CUBE_FACES:
+        gl.glNormal3f(*n)
+        for v in quad:
+            gl.glVertex3f(v[0] * s, v[1] * s, v[2] * s)
+    gl.glEnd()
+
+
+_CUBE_FACES = [
+    ((0, 0, 1), ((-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1))),
+    ((0, 0, -1), ((-1, -1, -1), (-1, 1, -1), (1, 1, -1), (1, -1, -1))),
+    ((0, 1, 0), ((-1, 1, -1), (-1, 1, 1), (1, 1, 1), (1, 1, -1))),
+    ((0, -1, 0), ((-1, -1, -1), (1, -1, -1), (1, -1, 1), (-1, -1, 1))),
+    ((1, 0, 0), ((1, -1, -1), (1, 1, -1), (1, 1, 1), (1, -1, 1))),
+    ((-1, 0, 0), ((-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1))),
+]
+
+
+def fill_1080p(gl, glu, w, h):
+    """A few large Gouraud-lit triangles (a floor and a wall of 2 quads each) under 8 lights,
+    then a blended quad over the whole window: fill rate."""
+    _camera(gl, glu, w, h, eye=(0, 1.5, 4), fovy=60)
+    gl.glEnable(gl.GL_LIGHTING)
+    for i in range(8):
+        gl.glEnable(gl.GL_LIGHT0 + i)
+        a = i * 0.785
+        gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_POSITION, (3 * np.cos(a), 1.5, 3 * np.sin(a) - 1, 1))
+        gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_DIFFUSE, (0.15 + 0.1 * (i % 3), 0.15, 0.12, 1))
+        gl.glLightfv(gl.GL_LIGHT0 + i, gl.GL_SPECULAR, (0.3, 0.3, 0.3, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.5, 0.5, 0.5, 1))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 20)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0, 1, 0)
+    for x, z in ((-6, 3), (6, 3), (6, -6), (-6, -6)):
+        gl.glVertex3f(x, -1, z)
+    gl.glNormal3f(0, 0, 1)
+    for x, y in ((-6, -1), (6, -1), (6, 5), (-6, 5)):
+        gl.glVertex3f(x, y, -6)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glColor4f(0.2, 0.3, 0.8, 0.3)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_BLEND)
+
+
+def shadows_720p(gl, glu, w, h):
+    """Stencilled planar shadows: the ground writes the stencil, the objects' projected shadows
+    are blended where it is set (each pixel once), then the lit objects."""
+    from softgl.geometry.shadow import plane_from_point_normal, shadow_matrix
+    _camera(gl, glu, w, h, eye=(0, 3, 6), fovy=45)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    light = (2.0, 5.0, 3.0, 1.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, light)
+    p, n, idx = _sphere_arrays(48, 24, 0.6)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.6, 0.6, 0.55, 1))
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0, 1, 0)
+    for x, z in ((-5, 5), (5, 5), (5, -5), (-5, -5)):
+        gl.glVertex3f(x, -1, z)
+    gl.glEnd()
+    objects = [(-1.5, -0.4, 0), (0, -0.4, -1), (1.5, -0.4, 0.5)]
+    # the shadows: where the ground is and no shadow yet (stencil 1 -> 2), blended darker
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glColor4f(0, 0, 0, 0.5)
+    m = shadow_matrix(plane_from_point_normal((0, -0.999, 0), (0, 1, 0)), light)
+    for x, y, z in objects:
+        gl.glPushMatrix()
+        gl.glMultMatrixf(m)
+        gl.glTranslatef(x, y, z)
+        _draw_arrays(gl, p, n, idx)
+        gl.glPopMatrix()
+    gl.glDisable(gl.GL_BLEND)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    for i, (x, y, z) in enumerate(objects):
+        gl.glPushMatrix()
+        gl.glTranslatef(x, y, z)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.3 + 0.2 * i, 0.2, 1))
+        _draw_arrays(gl, p, n, idx)
+        gl.glPopMatrix()
+
+
+def clear_1080p(gl, glu, w, h):
+    """glClear of colour, depth and stencil alone."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)

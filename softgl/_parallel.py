@@ -52,6 +52,8 @@ PART_NS = 2_000_000
 def parts_for(cost_ns):
     """How many parts a piece of work is worth, from an estimate of its serial time in
     nanoseconds: one per PART_NS, at most the threads."""
+    if cost_ns < 2 * PART_NS:                # one part: no need to ask how many threads
+        return 1
     return int(max(1, min(thread_count(), cost_ns // PART_NS)))
 
 

@@ -69,6 +69,12 @@ def _module(name, sources, extra=None):
     return m
 
 
+def _package(name):
+    m = _module(name, [])
+    m.__path__ = []
+    return m
+
+
 class _NullFunction:
     """A GL function PyOpenGL has and softgl does not: false, as PyOpenGL's null functions are
     (programs test ``if not glCreateShader:``), and a NullFunctionError when called."""
@@ -160,6 +166,7 @@ def install_pyopengl():
     import softgl
     from softgl import gl, glu, glut
     from softgl.api.texture import ARB_MULTITEXTURE
+    from softgl.api import extensions
     from softgl.errors import GLError
     error = _module("OpenGL.error", [], {"GLError": GLError, "Error": GLError,
                                          "NullFunctionError": NullFunctionError,
@@ -199,6 +206,12 @@ def install_pyopengl():
     modules["OpenGL.GL.ARB"].__path__ = []
     for m in (GL, GLU, GLUT):
         _add_pyopengl_names(m, modules, GLError)
+    for ext in extensions.MODULES:                # OpenGL.GL.ARB.vertex_buffer_object & co.
+        vendor, name = ext.split(".")
+        if f"OpenGL.GL.{ext}" not in modules:
+            modules[f"OpenGL.GL.{ext}"] = _module(f"OpenGL.GL.{ext}", [], extensions.names(ext, gl))
+            setattr(modules.setdefault(f"OpenGL.GL.{vendor}", _package(f"OpenGL.GL.{vendor}")),
+                    name, modules[f"OpenGL.GL.{ext}"])
     for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
         del sys.modules[name]                     # PyOpenGL's, if anything imported them
     sys.modules.update(modules)

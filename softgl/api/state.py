@@ -370,6 +370,9 @@ def _fog(ctx, pname, values):
     elif pname == C.GL_FOG_COORD_SRC:
         if int(v[0]) not in (C.GL_FRAGMENT_DEPTH, C.GL_FOG_COORD):
             reject(C.GL_INVALID_ENUM)
+        if int(v[0]) == C.GL_FOG_COORD:
+            raise NotImplementedError("glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE): softgl"
+                                      " fogs by fragment depth only (GL_FRAGMENT_DEPTH)")
     else:
         reject(C.GL_INVALID_ENUM)
 

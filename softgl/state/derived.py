@@ -13,9 +13,11 @@ import numpy as np
 
 from .. import constants as C
 from ..fragment import ops
+from ..fragment import texture as texture_pack
 from ..geometry.matrices import normal_matrix
 from ..lighting import pack as lighting_pack
 from ..raster.setup import DEPTH_MRD, MAX_WIDTH, clip_rect
+from ..vertex import texgen
 from ..vertex.transform import clip_from_object_f32
 from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
 from .limits import MAX_LIGHTS
@@ -47,6 +49,11 @@ class Draw:
     Fragment:  fs, fsf (FS / FSF), early_z, plain, two_pass (a visibility pass before the
                per-fragment shading: depth LESS/LEQUAL writing, no blend, stencil, alpha test,
                fog or logic op)
+    Texture:   textures (softgl.fragment.texture.PackedTextures, or None when no unit is on),
+               tex_units (the packed units' texgen, texture matrices and current coordinates:
+               softgl.vertex.texgen.UnitVertexState, or None); separate_specular (lit with
+               GL_SEPARATE_SPECULAR_COLOR: the specular term is a second colour, added after
+               texturing)
     """
 
     def __init__(self, ctx):
@@ -101,6 +108,11 @@ class Draw:
             st.depth_func in (C.GL_LESS, C.GL_LEQUAL) and not (
                 fs[FS.BLEND] or fs[FS.STENCIL_TEST] or fs[FS.ALPHA_TEST] or fs[FS.FOG]
                 or fs[FS.LOGIC_OP] >= 0)
+        # --- texture (3.8): the units that are on, packed once per draw; cheap when none is
+        self.textures = texture_pack.pack_units(st)
+        self.tex_units = texgen.pack(st, self.textures.units) if self.textures else None
+        self.separate_specular = self.lit and \
+            lm.color_control == C.GL_SEPARATE_SPECULAR_COLOR
         self._model_cm = None
 
     @functools.cached_property

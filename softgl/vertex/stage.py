@@ -10,7 +10,7 @@ from .._parallel import launch, parts_for
 from ..geometry.matrices import apply
 from ..lighting import reference
 from ..state.layout import VARY
-from . import _kernels
+from . import _kernels, texgen
 from .outcodes import user_codes
 
 # Rough serial costs (ns) per vertex that decide whether the kernel is worth splitting across
@@ -40,6 +40,7 @@ class Vertices:
 def run(d, batch, lit, want_eye):
     """Transform (and light, when ``lit``) every vertex of the batch in the vertex kernel.
     Sets batch.pos_clip, .win, .fixed, .codes, .front, .back (None unless two-sided lighting),
+    .spec (GL_SEPARATE_SPECULAR_COLOR's secondary colours, front then back, when lit with it),
     .pos_eye / .normal_eye when ``want_eye``, .user and .fog."""
     n = len(batch.pos_obj)
     two_side = lit and d.two_side
@@ -53,16 +54,19 @@ def run(d, batch, lit, want_eye):
     back = np.empty((n, 4)) if two_side else _NO_ROWS
     eye = np.empty((n, 3)) if want_eye else _NO_ROWS
     normal_eye = np.empty((n, 3)) if want_eye else _NO_ROWS
+    separate = lit and d.separate_specular
+    spec = np.empty((n, 6)) if separate else _NO_ROWS
     launch(_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
         np.ascontiguousarray(batch.color, np.float64), d.clip_from_object, d.eye_from_object,
         *((d.normal_matrix, d.rescale) if lit or want_eye else _NO_NORMALS), d.normalize,
         d.vp_scale, d.vp_trans, lit, two_side,
         lights, nlights, material, model,
-        clip_out, win, fixed, codes, front, back, eye, normal_eye),
+        clip_out, win, fixed, codes, front, back, eye, normal_eye, spec),
         parts_for(n * (VERTEX_LIT_NS if lit else VERTEX_NS)))
     batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes
     batch.front, batch.back = front, (back if two_side else None)
+    batch.spec = spec if separate else None
     if want_eye:
         batch.pos_eye, batch.normal_eye = eye, normal_eye
     # User clip planes: each vertex's signed distances, and outcode bits for those outside.
@@ -117,7 +121,9 @@ def vertices(d, batch, per_fragment):
     - colour (the lit or clamped front colour; back colours apart, for two-sided lighting),
       then the fog coordinate when fog is on;
     - per-fragment lighting (``per_fragment``): the clamped vertex colour, the eye position and
-      the eye normal; the fog coordinate is then |z| of the eye position."""
+      the eye normal; the fog coordinate is then |z| of the eye position;
+    - then GL_SEPARATE_SPECULAR_COLOR's secondary colour (3, per vertex lighting), then the
+      texture coordinates of the packed units (4 each: softgl.vertex.texgen)."""
     n = len(batch.pos_clip)
     fog = batch.fog
     vl = np.full(VARY.SIZE, -1, np.int64)
@@ -128,13 +134,29 @@ def vertices(d, batch, per_fragment):
         vl[VARY.EYE], vl[VARY.NORMAL] = 4, 7
         if fog is not None:
             vl[VARY.FOG] = vl[VARY.EYE] + 2
-        return Vertices(batch.pos_clip, batch.win, batch.fixed, batch.codes, batch.user, vary,
-                        None, vl)
-    if fog is not None:
-        vl[VARY.FOG] = 4
-    vary, vary_back = batch.front, batch.back
-    if fog is not None:
-        vary = np.hstack([vary, fog[:, None]])
-        vary_back = None if vary_back is None else np.hstack([vary_back, fog[:, None]])
+        vary_back = None
+    else:
+        if fog is not None:
+            vl[VARY.FOG] = 4
+        vary, vary_back = batch.front, batch.back
+        if fog is not None:
+            vary = np.hstack([vary, fog[:, None]])
+            vary_back = None if vary_back is None else np.hstack([vary_back, fog[:, None]])
+    spec = getattr(batch, "spec", None)
+    tex = texgen.texcoords(d, batch)
+    if spec is not None or tex is not None:
+        front, back = [vary], [vary_back]
+        k = vary.shape[1]
+        if spec is not None:
+            vl[VARY.SPEC] = k
+            front.append(spec[:, :3])
+            back.append(spec[:, 3:6])
+            k += 3
+        if tex is not None:
+            vl[VARY.TEX] = k
+            front.append(tex)
+            back.append(tex)
+        vary = np.hstack(front)
+        vary_back = None if vary_back is None else np.hstack(back)
     return Vertices(batch.pos_clip, batch.win, batch.fixed, batch.codes, batch.user, vary,
                     vary_back, vl)

@@ -26,7 +26,6 @@ import weakref
 import numpy as np
 
 from .. import constants as C
-from ..pipeline import Batch
 from . import replay, terms
 
 _SOFTGL_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -161,8 +160,7 @@ class Recorder:
             lighting.front, lighting.back = lm.front.copy(), lm.back.copy()
             en = self.ctx.state.enabled
             lights = tuple(i for i in range(len(lm.lights)) if en[C.GL_LIGHT0 + i])
-        b = Batch(batch.mode, batch.pos_obj, batch.color, batch.normal, batch.materials,
-                  batch.elements)
+        b = copy.copy(batch)           # its inputs (the stages set fields on the original)
         nbytes = sum(a.nbytes for a in (batch.pos_obj, batch.color, batch.normal,
                                         batch.elements) if a is not None)
         self._add(Entry("draw", call=call, through=through, source=source, stack=stack, d=d, batch=b,

@@ -22,7 +22,6 @@ from .. import constants as C
 from ..fragment._kernels import lit_call
 from ..framebuffer import DEPTH_MAX, Framebuffer
 from ..lighting import reference
-from ..pipeline import Batch
 from ..primitive import assembly, clip
 from ..primitive.primitives import LINES, POINTS
 from ..raster import setup
@@ -287,7 +286,7 @@ def build(entry, extra=None):
     it, the back ones in the back varyings, for ctx.terms)."""
     d = replay_draw(entry)
     src = entry.batch
-    batch = Batch(src.mode, src.pos_obj, src.color, src.normal, src.materials, src.elements)
+    batch = copy.copy(src)
     geo = Group()
     geo.d, geo.batch, geo.entry = d, batch, entry
     geo.groups = []

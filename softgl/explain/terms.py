@@ -110,7 +110,7 @@ def _draw_lit(target, entry):
     steps, with the recorded Draw)."""
     d = _no_blend(replay.replay_draw(entry))
     src = entry.batch
-    batch = replay.Batch(src.mode, src.pos_obj, src.color, src.normal, src.materials, src.elements)
+    batch = copy.copy(src)
     with np.errstate(all="ignore"):
         per_fragment = d.phong and batch.mode in assembly.TRIANGLE_MODES
         per_vertex_materials = d.lit and not per_fragment and bool(batch.materials)

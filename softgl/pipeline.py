@@ -29,7 +29,8 @@ from .vertex import stage as vertex
 class Batch:
     """One draw's vertices as structure-of-arrays; the vertex stage adds fields as it goes."""
 
-    def __init__(self, mode, pos_obj, color, normal, materials=None, elements=None):
+    def __init__(self, mode, pos_obj, color, normal, materials=None, elements=None,
+                 texcoord=None):
         self.mode = mode
         # glDrawElements: the primitives' vertices, as indices into these arrays (else 0..N-1)
         self.elements = elements
@@ -38,6 +39,9 @@ class Batch:
         self.normal = normal            # (N, 3) object-space normals, or (1, 3) for all
         # glMaterial calls between glBegin and glEnd: ((front, back) at glBegin, changes)
         self.materials = materials
+        # texture coordinates per GL unit: None (every unit takes its current coordinates) or
+        # a sequence indexed by unit of (N, 4) / (1, 4) arrays, or None for the current ones
+        self.texcoord = texcoord
         # set by the vertex stage (softgl.vertex.stage.run)
         self.pos_clip = None            # (N, 4) clip space
         self.win = None                 # (N, 4) window x, y, z, 1/w
@@ -49,6 +53,8 @@ class Batch:
         self.fog = None                 # (N,) fog coordinates, when fog is on
         self.front = None               # (N, 4) lit (or clamped) colours
         self.back = None                # (N, 4) back colours of two-sided lighting, or None
+        self.spec = None                # (N, 6) secondary colours (front, back) of
+                                        # GL_SEPARATE_SPECULAR_COLOR, or None
 
 
 _RASTERIZE = {LINES: lines.draw, POINTS: points.draw}

@@ -166,8 +166,10 @@ def _set_model(ctx, pname, values, integer):
     elif pname == C.GL_LIGHT_MODEL_TWO_SIDE:
         lm.two_side = bool(as_vector(values, 1, "params")[0])
     elif pname == C.GL_LIGHT_MODEL_COLOR_CONTROL:
-        if int(as_vector(values, 1, "params")[0]) not in (C.GL_SINGLE_COLOR,):
-            reject(C.GL_INVALID_ENUM)        # GL_SEPARATE_SPECULAR_COLOR is not implemented yet
+        control = int(as_vector(values, 1, "params")[0])
+        if control not in (C.GL_SINGLE_COLOR, C.GL_SEPARATE_SPECULAR_COLOR):
+            reject(C.GL_INVALID_ENUM)
+        lm.color_control = control
     elif pname == C.GL_LIGHT_MODEL_SPECULAR_SOFTGL:
         model = int(as_vector(values, 1, "params")[0])
         if model not in (C.GL_BLINN_SOFTGL, C.GL_PHONG_SOFTGL):
@@ -303,7 +305,7 @@ def glColorMaterial(ctx, face, mode):
 query.register(C.GL_LIGHT_MODEL_AMBIENT, lambda c: c.state.lighting.model_ambient, "n")
 query.register(C.GL_LIGHT_MODEL_LOCAL_VIEWER, lambda c: (c.state.lighting.local_viewer,), "b")
 query.register(C.GL_LIGHT_MODEL_TWO_SIDE, lambda c: (c.state.lighting.two_side,), "b")
-query.register(C.GL_LIGHT_MODEL_COLOR_CONTROL, lambda c: (C.GL_SINGLE_COLOR,))
+query.register(C.GL_LIGHT_MODEL_COLOR_CONTROL, lambda c: (c.state.lighting.color_control,))
 query.register(C.GL_LIGHT_MODEL_SPECULAR_SOFTGL, lambda c: (c.state.lighting.specular_model,))
 query.register(C.GL_COLOR_MATERIAL_FACE, lambda c: (c.state.lighting.color_material_face,))
 query.register(C.GL_COLOR_MATERIAL_PARAMETER, lambda c: (c.state.lighting.color_material_mode,))

@@ -19,7 +19,9 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     """Light one point: eye position (ex, ey, ez), normal (nx, ny, nz), vertex colour (for
     colour material); ``back``: the back face of a two-sided polygon; ``renormalize``: make the
     normal unit length first (per fragment; per vertex GL uses the normal as it comes).
-    Writes r, g, b, a clamped to [0, 1] into out[0:4]."""
+    Writes r, g, b, a clamped to [0, 1] into out[0:4].  An ``out`` of 7 entries asks for
+    GL_SEPARATE_SPECULAR_COLOR (2.14.1): the specular terms are left out of out[0:4] and their
+    sum, clamped, goes to out[4:7] (the secondary colour, added after texturing)."""
     if renormalize:
         length = math.sqrt(nx * nx + ny * ny + nz * nz)
         if length > 0.0:
@@ -72,6 +74,10 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
     phong = model[MODEL.PHONG] != 0.0
+    separate = out.shape[0] >= 7
+    spr = 0.0
+    spg = 0.0
+    spb = 0.0
     for i in range(nlights):
         if lights[i, LIGHT.POSITIONAL] != 0.0:
             lx = lights[i, LIGHT.POSITION] - ex
@@ -112,11 +118,23 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             spec = 1.0 if shininess == 0.0 else max(s, 0.0) ** shininess      # x^0 = 1
         diff = max(ndl, 0.0)
         ka, kd, ks = LIGHT.AMBIENT, LIGHT.DIFFUSE, LIGHT.SPECULAR
+        if separate:
+            r += att * (ar * lights[i, ka] + diff * dr * lights[i, kd])
+            g += att * (ag * lights[i, ka + 1] + diff * dg * lights[i, kd + 1])
+            b += att * (ab * lights[i, ka + 2] + diff * db * lights[i, kd + 2])
+            spr += att * spec * sr * lights[i, ks]
+            spg += att * spec * sg * lights[i, ks + 1]
+            spb += att * spec * sb * lights[i, ks + 2]
+            continue
         r += att * (ar * lights[i, ka] + diff * dr * lights[i, kd] + spec * sr * lights[i, ks])
         g += att * (ag * lights[i, ka + 1] + diff * dg * lights[i, kd + 1] +
                     spec * sg * lights[i, ks + 1])
         b += att * (ab * lights[i, ka + 2] + diff * db * lights[i, kd + 2] +
                     spec * sb * lights[i, ks + 2])
+    if separate:
+        out[4] = min(max(spr, 0.0), 1.0)
+        out[5] = min(max(spg, 0.0), 1.0)
+        out[6] = min(max(spb, 0.0), 1.0)
     out[0] = min(max(r, 0.0), 1.0)
     out[1] = min(max(g, 0.0), 1.0)
     out[2] = min(max(b, 0.0), 1.0)

@@ -11,8 +11,10 @@ import numpy as np
 
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
-from ..fragment._kernels import (_lit, compare, fragment, fragment_color, lit_call, unorm8,
-                                 write_plain)
+from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
+                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
+from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE
+from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
 
@@ -24,6 +26,19 @@ def _z24(z):
     if z >= 1.0:
         return np.int64(DEPTH_MAX)
     return np.int64(z * DEPTH_MAX + 0.5)
+
+
+# The texture arguments of a draw that textures nothing (ntex = 0): tu, tf, texels.
+NO_TEXTURES = (np.zeros((1, TU_SIZE), np.int64), np.zeros((1, TF_SIZE), np.float32),
+               (np.zeros(4, np.uint8),) * MAX_TEXTURE_UNITS)
+
+
+def texture_args(d):
+    """(ntex, tu, tf, texels) of the draw ``d`` for the raster kernels."""
+    t = d.textures
+    if t is None:
+        return (0,) + NO_TEXTURES
+    return (t.n, t.tu, t.tf, t.texels)
 
 
 # What draw_triangles does with a covered pixel.
@@ -63,6 +78,25 @@ def _owns(dx, dy):
     centres exactly on it?  llvmpipe draws GL window-system buffers y-flipped with the top-left
     rule, which in GL's y-up window coordinates owns left edges and bottom edges."""
     return dy < 0 or (dy == 0 and dx > 0)
+
+
+@helper
+def _textures_fit(vl, ncol, ntex, tu, tf, texels):
+    """Do the texture-coordinate and secondary-colour columns lie inside the attribute arrays,
+    and the ``ntex`` packed units inside their tables?"""
+    if ntex < 0 or ntex > tu.shape[0] or ntex > tf.shape[0] or ntex > len(texels):
+        return False
+    if ntex > 0 and not (0 <= vl[VARY.TEX] and vl[VARY.TEX] + 4 * ntex <= ncol):
+        return False
+    return vl[VARY.SPEC] < 0 or vl[VARY.SPEC] + 3 <= ncol
+
+
+@helper
+def _need_lod(ntex, tu):
+    for k in range(ntex):
+        if tu[k, TU_NEED_LOD] == 1:
+            return True
+    return False
 
 
 @helper
@@ -113,8 +147,8 @@ def _setup_planes(pl, win, vary, i0, i1, i2, ax, ay, bx, by, cx, cy, offset_fact
 @kernel
 def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
                    cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
-                   mode, ids, out_planes, out_back, lights, nlights, material, model, band,
-                   nbands):
+                   mode, ids, out_planes, out_back, lights, nlights, material, model, ntex, tu,
+                   tf, texels, separate, band, nbands):
     """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
     the rows of ``band`` of ``nbands`` (rows r with (r // BAND_ROWS) % nbands == band): the
     bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
@@ -133,6 +167,11 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
     (lights, material, model as softgl.lighting.pack packs them); VISIBILITY, the depth test
     and write only, recording the triangle in ``ids``.
 
+    Texturing: ``ntex`` packed units (tu, tf, texels: softgl.fragment.texture.PackedTextures;
+    their coordinates in the columns vl[VARY.TEX] on), and GL_SEPARATE_SPECULAR_COLOR's colour
+    sum (the secondary colour in the columns vl[VARY.SPEC], or lit per fragment when
+    ``separate`` in PHONG mode): fragment._kernels.texture_call, decided once per call.
+
     The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
     the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
     fragment colour, fragment operations.  It is written out in this one function with inlined
@@ -144,12 +183,25 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
         return
     if two_side and mode == COLOR and vary_back.shape[1] < vary.shape[1]:
         return
+    if mode != VISIBILITY and not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
+        return
     pl = np.empty((k, 3))
-    rgba = np.empty(4)
+    lit = mode == PHONG
+    rgba = np.empty(7 if lit and separate else 4)
     flat = np.empty(4)
     store = out_planes.shape[0] == tris.shape[0] and band == 0
     stipple = fs[FS.STIPPLE]
-    lit = mode == PHONG
+    # texturing and the colour sum (once per call: the untextured pixel loop stays as it was)
+    spec = SPEC_NONE
+    if mode == PHONG and separate:
+        spec = SPEC_LIT
+    elif mode == COLOR and vl[VARY.SPEC] >= 0:
+        spec = SPEC_PLANE
+    textured = mode != VISIBILITY and (ntex > 0 or spec != SPEC_NONE)
+    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+    spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
+    need_lod = _need_lod(ntex, tu)
+    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
     # the depth test may come first (it then decides without the colour), and may leave only
     # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
     early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
@@ -301,7 +353,7 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
                 if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
                     continue                       # hidden: nothing to interpolate or light
                 inv = 0.0
-                if lit or not use_flat or fog != 0:    # (flat colours need no 1/w)
+                if lit or not use_flat or fog != 0 or textured:    # (flat colours need no 1/w)
                     oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
                     inv = 1.0 / oow if oow != 0.0 else 0.0
                 # the primary colour: lit per fragment, flat, or interpolated ...
@@ -314,7 +366,10 @@ def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris,
                     for c in range(4):
                         row = colour + c
                         rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
-                # ... then the fragment colour
+                # ... then texturing and the colour sum, then the fragment colour
+                if textured:
+                    texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, height,
+                                 spec, spec_row, inv, rgba)
                 fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                 if direct:                 # the depth test passed above: write, as fragment()
                     write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
@@ -338,13 +393,21 @@ def _plane(pl, c, v0, v1, v2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0):
 
 @kernel
 def shade_visible(color, ids, rect, planes, back, vl, lights, nlights, material, model, fs,
-                  band, nbands):
+                  ntex, tu, tf, texels, separate, band, nbands):
     """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
-    that won its depth test, and write it (no blending, stencil or alpha test on this path)."""
+    that won its depth test, texture it as draw_triangles does, and write it (no blending,
+    stencil, alpha test or fog on this path)."""
     h, w = ids.shape
     if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
         return
-    rgba = np.empty(4)
+    if not _textures_fit(vl, planes.shape[1] - 2, ntex, tu, tf, texels):
+        return
+    rgba = np.empty(7 if separate else 4)
+    spec = SPEC_LIT if separate else SPEC_NONE
+    textured = ntex > 0 or separate
+    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+    need_lod = _need_lod(ntex, tu)
+    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
     for py in range(max(rect[1], 0), min(rect[3], h)):
         if (py >> BAND_BITS) % nbands != band:
             continue
@@ -358,27 +421,46 @@ def shade_visible(color, ids, rect, planes, back, vl, lights, nlights, material,
             oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
             inv = 1.0 / oow if oow != 0.0 else 0.0
             _lit(pl, vl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+            if textured:
+                texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, h, spec, 2,
+                             inv, rgba)
             for c in range(4):
                 if fs[FS.MASK + c] != 0:
                     color[py, px, c] = unorm8(rgba[c])
 
 
-@kernel
 def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf):
+    """draw_points without textures."""
+    draw_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf, 0, *NO_TEXTURES)
+
+
+@kernel
+def draw_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf, ntex, tu, tf,
+                texels):
     """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2], carrying the
     varyings vary[i] (columns as ``vl`` names them): an odd size is centred on the pixel
     holding the point, an even one on the nearest pixel corner, i.e. the pixels
     floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
-    (x0, y0, x1, y1).  A point's varyings are constant: its planes have no slope."""
+    (x0, y0, x1, y1).  A point's varyings are constant: its planes have no slope (so its
+    texture coordinates are the same at every pixel of its quads: no minification).  Textures
+    and the colour sum as draw_triangles applies them."""
     h, w = depth.shape
     if not _layout_fits(vl, vary.shape[1], COLOR, fs[FS.FOG]) or vary.shape[0] < xyz.shape[0]:
         return
+    if not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
+        return
+    spec = SPEC_PLANE if vl[VARY.SPEC] >= 0 else SPEC_NONE
+    textured = ntex > 0 or spec != SPEC_NONE
+    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+    spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
+    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
     rx0 = max(clip_rect[0], 0)
     ry0 = max(clip_rect[1], 0)
     rx1 = min(clip_rect[2], w)
     ry1 = min(clip_rect[3], h)
     lead = (size - 1) * 0.5
     pl = np.zeros((2 + vary.shape[1], 3))
+    pl[0, 0] = 1.0                                    # 1/w: the varyings are taken as they are
     rgba = np.empty(4)
     fog = fs[FS.FOG]
     colour = 2 + vl[VARY.COLOR]
@@ -401,6 +483,9 @@ def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf
             for px in range(int(px0), int(px1)):
                 for c in range(4):
                     rgba[c] = vary[i, colour - 2 + c]
+                if textured:
+                    texture_call(pl, tex_row, ntex, False, tu, tf, texels, tc, px, py, h, spec,
+                                 spec_row, 1.0, rgba)
                 fragment_color(pl, fog_row, fog, px + 0.5, py + 0.5, 1.0, fsf, rgba)
                 fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
                          color, depth, stencil, fs, fsf)

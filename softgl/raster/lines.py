@@ -26,4 +26,4 @@ def draw(ctx, d, prims):
         fs[FS.STIPPLE] = 0
     quads = Vertices(None, win, fixed, None, None, vary, None, verts.vl)
     run_kernel(fb, d, quads, tris, tris[:, 0].copy(), d.rect, fs, _kernels.COLOR, False, False,
-               False, d.lighting_state(False))
+               False, d.lighting_state(False), textures=_kernels.texture_args(d))

@@ -12,6 +12,6 @@ def draw(ctx, d, prims):
     xyz = np.ascontiguousarray(verts.win[idx, :3])
     vary = np.ascontiguousarray(np.broadcast_to(verts.vary, (len(verts.win), verts.vary.shape[1]))[idx],
                                 np.float64)
-    announce_compile(_kernels.raster_points)
-    _kernels.raster_points(fb.color, fb.depth, fb.stencil, xyz, vary, verts.vl, d.point_size,
-                           d.rect, d.fs, d.fsf)
+    announce_compile(_kernels.draw_points)
+    _kernels.draw_points(fb.color, fb.depth, fb.stencil, xyz, vary, verts.vl, d.point_size,
+                         d.rect, d.fs, d.fsf, *_kernels.texture_args(d))

@@ -12,12 +12,15 @@ from . import _kernels
 # (softgl._parallel.parts_for): per triangle, per pixel of the draw's bounding box.
 TRIANGLE_NS, PIXEL_NS, PHONG_PIXEL_NS = 20, 60, 150
 _NO_IDS = np.zeros((1, 1), np.int32)
+_NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
-               lighting, ids=_NO_IDS, store=0):
+               lighting, ids=_NO_IDS, store=0, textures=None):
     """One launch of draw_triangles; returns the stored (planes, back) when ``store``.
-    ``polygon``: culling and polygon offset apply (not to the triangles lines are drawn as)."""
+    ``polygon``: culling and polygon offset apply (not to the triangles lines are drawn as);
+    ``textures``: the draw's (ntex, tu, tf, texels) (raster._kernels.texture_args), or None
+    for none."""
     factor, units = d.offset if polygon else (0.0, 0.0)
     cull = d.cull if polygon else CULL_NONE
     vary = np.ascontiguousarray(verts.vary)
@@ -27,7 +30,8 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
     launch(_kernels.draw_triangles,
            (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,
-            d.fsf, mode, ids, planes, back, *lighting),
+            d.fsf, mode, ids, planes, back, *lighting,
+            *(textures or _NO_TEXTURES), bool(getattr(d, "separate_specular", False))),
            parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
                      (PHONG_PIXEL_NS if mode == _kernels.PHONG else PIXEL_NS)))
     return planes, back
@@ -37,13 +41,15 @@ def draw(ctx, d, prims, lighting=None):
     """Filled triangles: colours interpolated (or flat), or - given the draw's packed
     ``lighting`` state - lit per fragment (GL_PHONG_WIN)."""
     fb, verts = ctx.framebuffer, prims.verts
+    textures = _kernels.texture_args(d)
     if lighting is None:
         run_kernel(fb, d, verts, prims.index, prims.provoking, d.rect, d.fs, _kernels.COLOR,
-                   d.flat, verts.vary_back is not None, prims.polygon, d.lighting_state(False))
+                   d.flat, verts.vary_back is not None, prims.polygon, d.lighting_state(False),
+                   textures=textures)
         return
     if not d.two_pass:
         run_kernel(fb, d, verts, prims.index, prims.provoking, d.rect, d.fs, _kernels.PHONG,
-                   False, d.two_side, prims.polygon, lighting)
+                   False, d.two_side, prims.polygon, lighting, textures=textures)
         return
     # A visibility pass first resolves depth, so that only the fragment that survives is
     # shaded.  The shading pass only needs the pixels the draw can cover.
@@ -56,7 +62,8 @@ def draw(ctx, d, prims, lighting=None):
                               _kernels.VISIBILITY, False, d.two_side, prims.polygon, lighting,
                               ids, len(prims.index))
     launch(_kernels.shade_visible,
-           (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs),
+           (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
+            bool(getattr(d, "separate_specular", False))),
            parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))
 
 

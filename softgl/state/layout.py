@@ -50,8 +50,10 @@ property bits (CM_AMBIENT ...) and face bits (1 front, 2 back) when the draw's c
 CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
 
 # --- varyings: which column of a draw's (N, K) attribute array holds what ----------------------
-VARY = layout("VARY", "color eye normal fog")
+VARY = layout("VARY", "color eye normal fog tex spec")
 """Each entry is the first column of that varying in the draw's attribute array (-1: not
 carried); the triangle kernel's plane of column c is row 2 + c (rows 0, 1: 1/w and depth).
 color: rgba (4); eye: eye position (3) and normal: eye normal (3) for per-fragment lighting;
-fog: the fog coordinate (1)."""
+fog: the fog coordinate (1); tex: (s, t, r, q) of each packed texture unit in slot order
+(4 per unit; never flat-shaded); spec: the secondary colour's rgb (3) of
+GL_SEPARATE_SPECULAR_COLOR, added after texturing."""

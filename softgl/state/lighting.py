@@ -46,6 +46,7 @@ class Lighting:
         self.local_viewer = False
         self.two_side = False
         self.specular_model = C.GL_BLINN_SOFTGL
+        self.color_control = C.GL_SINGLE_COLOR     # GL_LIGHT_MODEL_COLOR_CONTROL (GL 1.2)
         self.front = Material()
         self.back = Material()
         self.color_material_face = C.GL_FRONT_AND_BACK

@@ -23,7 +23,7 @@ from .viewport import snap
 def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
                  lit, two_side, lights, nlights, material, model,
                  out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
-                 out_normal, part, parts):
+                 out_normal, out_spec, part, parts):
     """pos (N, 4) object space; normal (N, 3) and color (N, 4), or one row each for every
     vertex; mvp (4, 4) float32 clip_from_object;
     mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
@@ -32,13 +32,16 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
     x, y (N, 2), outcodes (N,)
     and, when ``lit``, the lit front (and back) colours, else the clamped colour; out_eye /
     out_normal (N, 3) receive eye-space position and normal when they have N rows.  Works on
-    the vertices of ``part`` of ``parts`` equal slices (one per thread)."""
+    the vertices of ``part`` of ``parts`` equal slices (one per thread).  With N rows, out_spec
+    receives GL_SEPARATE_SPECULAR_COLOR's secondary colours (front in columns 0:3, back in
+    3:6), and the lit colours leave the specular out."""
     n = pos.shape[0]
     want_eye = out_eye.shape[0] == n
     per_vertex_color = color.shape[0] == n
     per_vertex_normal = normal.shape[0] == n
     f32 = np.float32
-    rgba = np.empty(4)
+    separate = lit and out_spec.shape[0] == n
+    rgba = np.empty(7 if separate else 4)
     for i in range(part * n // parts, (part + 1) * n // parts):
         ci = i if per_vertex_color else 0
         ni = i if per_vertex_normal else 0
@@ -110,8 +113,14 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
               lights, nlights, material, model, rgba, False)
         for c in range(4):                       # colours are single precision in GL
             out_front[i, c] = np.float64(f32(rgba[c]))
+        if separate:
+            for c in range(3):
+                out_spec[i, c] = np.float64(f32(rgba[4 + c]))
         if two_side:
             shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3],
                   True, lights, nlights, material, model, rgba, False)
             for c in range(4):
                 out_back[i, c] = np.float64(f32(rgba[c]))
+            if separate:
+                for c in range(3):
+                    out_spec[i, 3 + c] = np.float64(f32(rgba[4 + c]))

@@ -3,7 +3,7 @@
 light, a directional light), with no loop and no branch on disabled lights - as Mesa's own
 fixed-function programs are built per state.  tests.reference.per_fragment is the general
 program (a loop over eight lights); this one shows what a tightly written shader costs."""
-from tests.reference import PHONG_VERTEX, _compile
+from tests.reference import PHONG_VERTEX, use_program
 
 FRAGMENT = """
 #version 120
@@ -52,12 +52,4 @@ void main() {
 
 
 def per_fragment(gl):
-    prog = gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)
-    if not prog:
-        prog = gl.glCreateProgram()
-        gl.glAttachShader(prog, _compile(gl, gl.GL_VERTEX_SHADER, PHONG_VERTEX))
-        gl.glAttachShader(prog, _compile(gl, gl.GL_FRAGMENT_SHADER, FRAGMENT))
-        gl.glLinkProgram(prog)
-        if not gl.glGetProgramiv(prog, gl.GL_LINK_STATUS):
-            raise RuntimeError(gl.glGetProgramInfoLog(prog).decode())
-        gl.glUseProgram(prog)
+    use_program(gl, PHONG_VERTEX, FRAGMENT)

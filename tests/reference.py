@@ -202,21 +202,28 @@ def _compile(gl, kind, source):
     return shader
 
 
+def use_program(gl, vertex, fragment):
+    """The current GLSL program, or (the first time) one built from the two sources and made
+    current."""
+    prog = gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)
+    if not prog:
+        prog = gl.glCreateProgram()
+        gl.glAttachShader(prog, _compile(gl, gl.GL_VERTEX_SHADER, vertex))
+        gl.glAttachShader(prog, _compile(gl, gl.GL_FRAGMENT_SHADER, fragment))
+        gl.glLinkProgram(prog)
+        if not gl.glGetProgramiv(prog, gl.GL_LINK_STATUS):
+            raise RuntimeError(gl.glGetProgramInfoLog(prog).decode())
+        gl.glUseProgram(prog)
+    return prog
+
+
 def per_fragment(gl):
     """Light what follows per fragment: GL_PHONG_WIN on softgl; on Mesa the GLSL program above,
     its uniforms taken from the current fixed-function state (call again after changing it)."""
     if _is_softgl(gl):
         gl.glShadeModel(gl.GL_PHONG_WIN)
         return
-    prog = gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)
-    if not prog:
-        prog = gl.glCreateProgram()
-        gl.glAttachShader(prog, _compile(gl, gl.GL_VERTEX_SHADER, PHONG_VERTEX))
-        gl.glAttachShader(prog, _compile(gl, gl.GL_FRAGMENT_SHADER, PHONG_FRAGMENT))
-        gl.glLinkProgram(prog)
-        if not gl.glGetProgramiv(prog, gl.GL_LINK_STATUS):
-            raise RuntimeError(gl.glGetProgramInfoLog(prog).decode())
-        gl.glUseProgram(prog)
+    prog = use_program(gl, PHONG_VERTEX, PHONG_FRAGMENT)
 
     def set_bool(name, value):
         gl.glUniform1i(gl.glGetUniformLocation(prog, name), int(bool(value)))

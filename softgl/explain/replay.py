@@ -19,13 +19,14 @@ import copy
 import numpy as np
 
 from .. import constants as C
+from ..fragment import _kernels as F
 from ..fragment._kernels import lit_call
 from ..framebuffer import DEPTH_MAX, Framebuffer
 from ..lighting import reference
 from ..primitive import assembly, clip
 from ..primitive.primitives import LINES, POINTS
 from ..raster import setup
-from ..raster._kernels import COLOR, PHONG
+from ..raster._kernels import COLOR, PHONG, _z24
 from ..state import enums
 from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FOG_EXP, FOG_LINEAR, FS, \
     FSF, VARY
@@ -56,81 +57,37 @@ class ExplainError(ValueError):
     """A pixel that cannot be explained (outside the window) or a context without a record."""
 
 
-# --- the fragment operations, as softgl.fragment._kernels does them ---------------------------
+# --- the fragment operations: the kernels' own functions, called one fragment at a time ------
+# (softgl.fragment._kernels and the raster kernel's depth conversion, so the story cannot drift
+# from what the kernels do)
 
 def compare(func, a, b):
-    return (False, a < b, a == b, a <= b, a > b, a != b, a >= b, True)[func]
+    return bool(F.compare(func, a, b))
 
 
 def _stencil_op(op, s, ref):
-    if op == 0:
-        return s
-    if op == 1:
-        return 0
-    if op == 2:
-        return ref
-    if op == 3:
-        return s + 1 if s < 255 else 255
-    if op == 4:
-        return s - 1 if s > 0 else 0
-    if op == 5:
-        return (~s) & 0xFF
-    if op == 6:
-        return (s + 1) & 0xFF
-    return (s - 1) & 0xFF
+    return int(F._stencil_op(op, s, ref))
 
 
 def _factor4(f, s, d, fsf):
-    sr, sg, sb, sa = s
-    dr, dg, db, da = d
-    c = FSF.BLEND_COLOR
-    bc = [float(v) for v in fsf[c:c + 4]]
-    table = {0: (0.0,) * 4, 1: (1.0,) * 4, 2: (sr, sg, sb, sa),
-             3: (1.0 - sr, 1.0 - sg, 1.0 - sb, 1.0 - sa), 4: (dr, dg, db, da),
-             5: (1.0 - dr, 1.0 - dg, 1.0 - db, 1.0 - da), 6: (sa,) * 4, 7: (1.0 - sa,) * 4,
-             8: (da,) * 4, 9: (1.0 - da,) * 4, 10: tuple(bc),
-             11: tuple(1.0 - v for v in bc), 12: (bc[3],) * 4, 13: (1.0 - bc[3],) * 4}
-    if f in table:
-        return table[f]
-    k = min(sa, 1.0 - da)
-    return (k, k, k, 1.0)
+    return F._factor4(f, *s, *d, fsf)
 
 
 def _equation(eq, s, d, fs_, fd):
-    if eq == 0:
-        v = s * fs_ + d * fd
-    elif eq == 1:
-        v = s * fs_ - d * fd
-    elif eq == 2:
-        v = d * fd - s * fs_
-    elif eq == 3:
-        v = min(s, d)
-    else:
-        v = max(s, d)
-    return min(max(v, 0.0), 1.0)
+    return float(F._equation(eq, s, d, fs_, fd))
 
 
-_LOGIC = (lambda s, d: 0, lambda s, d: s & d, lambda s, d: s & ~d, lambda s, d: s,
-          lambda s, d: ~s & d, lambda s, d: d, lambda s, d: s ^ d, lambda s, d: s | d,
-          lambda s, d: ~(s | d), lambda s, d: ~(s ^ d), lambda s, d: ~d, lambda s, d: s | ~d,
-          lambda s, d: ~s, lambda s, d: ~s | d, lambda s, d: ~(s & d), lambda s, d: 255)
-_ROUND = 6755399441055744.0
+def _logic(op, s, d):
+    return int(F._logic(op, s, d))
 
 
 def unorm8(c):
     """llvmpipe's float -> unorm8 (softgl.fragment._kernels.unorm8)."""
-    if not (c > 0.0):
-        return 0
-    t = np.float32(np.float32(c) * np.float32(0.99609375))
-    return int((float(t) * 256.0 + _ROUND) - _ROUND)
+    return int(F.unorm8(float(c)))
 
 
 def z24(z):
-    if not (z > 0.0):
-        return 0
-    if z >= 1.0:
-        return DEPTH_MAX
-    return int(z * DEPTH_MAX + 0.5)
+    return int(_z24(float(z)))
 
 
 class Pixel:
@@ -202,7 +159,7 @@ def fragment_ops(px, z, rgba, fs, fsf, frag):
         s8 = [unorm8(v) for v in src]
         for c in range(4):
             if mask[c]:
-                px.color[c] = _LOGIC[op](s8[c], px.color[c]) & 0xFF
+                px.color[c] = _logic(op, s8[c], px.color[c])
         frag.blend = ("logic", C.GL_CLEAR + op, s8)
         frag.written = any(mask)
         return

@@ -1,5 +1,5 @@
 """softgl.glu: gluPerspective, gluLookAt, gluOrtho2D, gluProject, gluUnProject, the quadrics, the
-polygon tessellator (GLU 1.3)."""
+polygon tessellator (GLU 1.3), the NURBS renderer."""
 import math
 
 import numpy as np
@@ -18,6 +18,8 @@ from .mipmap import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa:
 from .pick import gluPickMatrix  # noqa: F401
 from . import tess as _tess
 from .tess import *  # noqa: F401,F403  (gluNewTess & co., GLU_TESS_*)
+from . import nurbs as _nurbs
+from .nurbs import *  # noqa: F401,F403  (gluNewNurbsRenderer & co., the NURBS GLU_* names)
 from .quadrics import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE,  # noqa: F401
                                 GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_LINE, GLU_NONE,
                                 GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
@@ -32,7 +34,8 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps", "gluBuild1DMipmaps",
            "gluScaleImage",
            "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_OUT_OF_MEMORY",
-           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION", "gluPickMatrix"] + _tess.__all__
+           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION", "gluPickMatrix"] + _tess.__all__ \
+    + _nurbs.__all__
 
 GLU_VERSION, GLU_EXTENSIONS = 100800, 100801
 GLU_VERSION_1_1 = GLU_VERSION_1_2 = GLU_VERSION_1_3 = 1       # glu.h's feature macros
@@ -213,13 +216,3 @@ def gluGetString(name):
     """GLU_VERSION and GLU_EXTENSIONS as Mesa's (SGI) GLU reports them; None otherwise."""
     return {GLU_VERSION: b"1.3",
             GLU_EXTENSIONS: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}.get(name)
-
-
-def _not_yet(name, what):
-    def call(*args, **kwargs):
-        raise NotImplementedError(f"{name}: softgl's GLU has no {what} yet")
-    call.__name__ = call.__qualname__ = name
-    return call
-
-
-gluNewNurbsRenderer = _not_yet("gluNewNurbsRenderer", "NURBS")

@@ -34,8 +34,8 @@ __all__ = ["gluPerspective", "gluLookAt", "gluOrtho2D", "gluProject", "gluUnProj
            "gluGetString", "gluNewNurbsRenderer", "gluBuild2DMipmaps", "gluBuild1DMipmaps",
            "gluScaleImage",
            "GLU_VERSION_1_1", "GLU_VERSION_1_2", "GLU_VERSION_1_3", "GLU_OUT_OF_MEMORY",
-           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION", "gluPickMatrix"] + _tess.__all__ \
-    + _nurbs.__all__
+           "GLU_INVALID_OPERATION", "GLU_INCOMPATIBLE_GL_VERSION", "gluPickMatrix"] \
+    + _tess.__all__ + _nurbs.__all__
 
 GLU_VERSION, GLU_EXTENSIONS = 100800, 100801
 GLU_VERSION_1_1 = GLU_VERSION_1_2 = GLU_VERSION_1_3 = 1       # glu.h's feature macros

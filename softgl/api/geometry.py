@@ -11,6 +11,7 @@ from .. import constants as C
 from .. import pipeline
 from ..context import current
 from ..state import buffers
+from ..state.texture import MAX_TEXTURE_UNITS
 from ._entry import as_enum, as_int, entry, reject
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
 
@@ -53,6 +54,8 @@ def _vertex(x, y, z=0.0, w=1.0):
     st.imm_pos.extend(v)
     st.imm_col.extend(st.color)
     st.imm_nrm.extend(st.normal)
+    for coords, unit in st.imm_tex:
+        coords.extend(unit.texcoord)
 
 
 # Integer colour components map to [0, 1] (signed: [-1, 1]) as table 2.9 of the spec gives.
@@ -150,6 +153,9 @@ def glVertex3f(x, y, z):
     st.imm_pos.extend(v)
     st.imm_col.extend(st.color)
     st.imm_nrm.extend(st.normal)
+    if st.imm_tex:
+        for coords, unit in st.imm_tex:
+            coords.extend(unit.texcoord)
 
 
 def glVertex2f(x, y):
@@ -166,6 +172,9 @@ def glVertex2f(x, y):
     st.imm_pos.extend(v)
     st.imm_col.extend(st.color)
     st.imm_nrm.extend(st.normal)
+    if st.imm_tex:
+        for coords, unit in st.imm_tex:
+            coords.extend(unit.texcoord)
 
 
 def glNormal3f(x, y, z):
@@ -220,6 +229,10 @@ def glBegin(ctx, mode):
     # flat float arrays: appending is cheap and glEnd hands their memory to NumPy as is
     st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
     st.imm_materials = []                     # glMaterial calls until glEnd
+    # texture coordinates: (coordinates, unit) of each unit given a glTexCoord since glBegin
+    # (the other units' vertices take their current coordinates, one row for the draw)
+    st.imm_tex = []
+    st.imm_tex_units = {}
     st.imm_color_start = st.color
     st.imm_color_called = False               # a glColor inside: the colour is per vertex
     st.material_pending = set()               # Mesa commits pending glMaterial calls here
@@ -235,13 +248,16 @@ def glEnd(ctx):
     mode, pos, col, nrm = st.begin_mode, st.imm_pos, st.imm_col, st.imm_nrm
     changes = st.imm_materials
     materials = (st.imm_material_start, changes) if changes else None
+    texcoord = _imm_texcoords(st)
     st.begin_mode = None
     st.imm_pos = st.imm_col = st.imm_nrm = st.imm_materials = None
+    st.imm_tex, st.imm_tex_units = [], {}
     if st.compiling is not None:
         if pos:
             batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
                                    np.frombuffer(col, np.float64).reshape(-1, 4),
-                                   np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
+                                   np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
+                                   texcoord=texcoord)
             st.compiling.record_batch(st, batch, True, changes)
         return
     if st.color != st.imm_color_start:        # the material follows a changed colour
@@ -255,8 +271,48 @@ def glEnd(ctx):
         # even of the current value, Mesa sends the colour per vertex.
         colors = colors[:1]
     batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
-                           np.frombuffer(nrm, np.float64).reshape(-1, 3), materials)
+                           np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
+                           texcoord=texcoord)
     pipeline.draw(ctx, batch)
+
+
+def _imm_texcoords(st):
+    """The batch's texcoord field for the vertices since glBegin: per unit given a glTexCoord
+    inside, its coordinates per vertex; None for the others (and None when there are none)."""
+    if not st.imm_tex:
+        return None
+    out = [None] * MAX_TEXTURE_UNITS
+    for u, coords in st.imm_tex_units.items():
+        out[u] = np.frombuffer(coords, np.float64).reshape(-1, 4)
+    return out
+
+
+def track_texcoord(st, u):
+    """Between glBegin and glEnd, before unit u's current texture coordinates change: from now
+    on its vertices carry coordinates of their own (those before take the value they had)."""
+    if u in st.imm_tex_units:
+        return
+    unit = st.texture.units[u]
+    coords = array("d", unit.texcoord * (len(st.imm_pos) // 4))
+    st.imm_tex_units[u] = coords
+    st.imm_tex.append((coords, unit))
+
+
+def set_texcoord(ctx, u, coords):
+    """Unit u's current texture coordinates (s, t, r, q): glTexCoord (unit 0) and
+    glMultiTexCoord; between glBegin and glEnd they go with the following vertices.  While a
+    display list is compiled the call is recorded and the value kept too (as glColor's is), so
+    that vertices after it in the list that carry no coordinates of their own take it."""
+    st = ctx.state
+    if st.begin_mode is not None:
+        track_texcoord(st, u)
+    elif st.compiling is not None:
+        st.compiling.record_call(st, _replay_texcoord, (u, coords), {})
+    st.texture.units[u].texcoord = coords
+
+
+def _replay_texcoord(u, coords):
+    set_texcoord(current(), u, coords)
 
 
 # --- client arrays ------------------------------------------------------------------------
@@ -343,7 +399,8 @@ def glNormalPointerd(pointer):
 
 
 _ARRAY_NAMES = {C.GL_VERTEX_ARRAY: "vertex", C.GL_COLOR_ARRAY: "colour",
-                C.GL_NORMAL_ARRAY: "normal"}
+                C.GL_NORMAL_ARRAY: "normal", C.GL_TEXTURE_COORD_ARRAY: "texture coordinate"}
+_NOT_NORMALIZED = (C.GL_VERTEX_ARRAY, C.GL_TEXTURE_COORD_ARRAY)   # integers taken as they are
 
 
 def _fetch(a, indices, which, out=None):
@@ -364,7 +421,7 @@ def _fetch(a, indices, which, out=None):
         out[:, :a.size] = view[indices]                 # converted as it is copied
         return out[:, :a.size]
     out = view[indices].astype(np.float64)
-    if which != C.GL_VERTEX_ARRAY and dtype.kind in "iu":
+    if which not in _NOT_NORMALIZED and dtype.kind in "iu":
         bits = dtype.itemsize * 8
         if dtype.kind == "u":
             out /= float(2 ** bits - 1)
@@ -387,9 +444,12 @@ def _check_range(ctx, last):
     st = ctx.state
     if not st.client_enabled[C.GL_VERTEX_ARRAY]:
         return
-    for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY):
-        a = st.arrays[which]
-        if st.client_enabled[which] and a.data is not None and last >= _array_length(a):
+    arrays = [(which, st.arrays[which], st.client_enabled[which])
+              for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY)]
+    arrays += [(C.GL_TEXTURE_COORD_ARRAY, *st.texture.unit_array(st, u))
+               for u in range(MAX_TEXTURE_UNITS)]
+    for which, a, enabled in arrays:
+        if enabled and a.data is not None and last >= _array_length(a):
             raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
                              f" array, which holds {_array_length(a)} elements")
 
@@ -416,7 +476,25 @@ def _gather(ctx, indices):
         normal = _fetch(st.arrays[C.GL_NORMAL_ARRAY], indices, C.GL_NORMAL_ARRAY)
     else:
         normal = np.array([st.normal], np.float64)
-    return pos4, color, normal
+    return pos4, color, normal, _gather_texcoords(st, indices, n)
+
+
+def _gather_texcoords(st, indices, n):
+    """The batch's texcoord field from the enabled texture-coordinate arrays (one per unit;
+    r = 0, q = 1 where an array gives fewer), or None when none is enabled."""
+    out = None
+    for u in range(MAX_TEXTURE_UNITS):
+        a, enabled = st.texture.unit_array(st, u)
+        if not enabled or a.data is None:
+            continue
+        tc = _fetch(a, indices, C.GL_TEXTURE_COORD_ARRAY)
+        full = np.empty((n, 4))
+        full[:, :tc.shape[1]] = tc
+        full[:, tc.shape[1]:] = (0.0, 0.0, 0.0, 1.0)[tc.shape[1]:]
+        if out is None:
+            out = [None] * MAX_TEXTURE_UNITS
+        out[u] = full
+    return out
 
 
 def _draw_indices(ctx, mode, indices, elements=False):
@@ -438,9 +516,9 @@ def _draw_indices(ctx, mode, indices, elements=False):
             indices = slice(lo, hi + 1)
         else:                                           # sparse: the distinct ones
             indices, order = np.unique(indices, return_inverse=True)
-    pos, color, normal = _gather(ctx, indices)
+    pos, color, normal, texcoord = _gather(ctx, indices)
     st.material_pending = set()
-    submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order))
+    submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order, texcoord=texcoord))
 
 
 def _check_mode(mode):
@@ -548,6 +626,10 @@ def glArrayElement(ctx, i):
         st.imm_color_called = st.begin_mode is not None
     if st.client_enabled[C.GL_NORMAL_ARRAY] and st.arrays[C.GL_NORMAL_ARRAY].data is not None:
         st.normal = tuple(_fetch(st.arrays[C.GL_NORMAL_ARRAY], idx, C.GL_NORMAL_ARRAY)[0].tolist())
+    texcoord = _gather_texcoords(st, idx, 1)
+    for u, tc in enumerate(texcoord or ()):
+        if tc is not None:
+            set_texcoord(ctx, u, tuple(tc[0].tolist()))
     if st.client_enabled[C.GL_VERTEX_ARRAY] and st.arrays[C.GL_VERTEX_ARRAY].data is not None:
         _vertex(*_fetch(st.arrays[C.GL_VERTEX_ARRAY], idx, C.GL_VERTEX_ARRAY)[0].tolist())
 
@@ -583,19 +665,32 @@ def _make_rects():
 globals().update(_make_rects())
 
 
-# --- texture coordinates: accepted so that textured programs run; softgl has no textures yet ---
+# --- texture coordinates (2.7): glTexCoord sets unit 0's ---------------------------------------
+
+@entry(in_begin=True, compiled=False)
+def _tex_coord(ctx, s, t, r, q):
+    set_texcoord(ctx, 0, (s, t, r, q))
+
+
+_tex_coord.__name__ = "glTexCoord"
+
 
 def _make_texcoords():
     out = {}
     for n in (1, 2, 3, 4):
-        for t in ("f", "d", "i", "s"):
+        for ty in ("f", "d", "i", "s"):
             def tc(*args, _n=n):
                 if len(args) != _n:
                     raise TypeError(f"glTexCoord{_n} takes {_n} arguments, got {len(args)}")
+                v = tuple(_num(a) for a in args) + (0.0, 0.0, 1.0)[_n - 1:]
+                _tex_coord(*v[:4])
 
-            def tcv(v):
-                pass
-            out[f"glTexCoord{n}{t}"], out[f"glTexCoord{n}{t}v"] = tc, tcv
+            def tcv(v, _n=n):
+                v = tuple(np.asarray(v).reshape(-1).tolist())
+                if len(v) < _n:
+                    _short(v, _n)
+                tc(*v[:_n], _n=_n)
+            out[f"glTexCoord{n}{ty}"], out[f"glTexCoord{n}{ty}v"] = tc, tcv
     for name, f in out.items():
         f.__name__ = f.__qualname__ = name
     return out
@@ -604,11 +699,12 @@ def _make_texcoords():
 globals().update(_make_texcoords())
 
 
-def draw_group(mode, pos, normals=None):
+def draw_group(mode, pos, normals=None, texcoords=None):
     """What glBegin(mode), a glNormal before some vertices and a glVertex3 for each, glEnd()
     do, from arrays (for GLU and GLUT, which build their shapes in NumPy): pos (N, 3); normals
     (N, 3) with NaN rows where no glNormal precedes the vertex (it keeps the previous normal),
-    or None (all take the current normal)."""
+    or None (all take the current normal); texcoords (N, 2) or (N, 4): a glTexCoord before
+    every vertex (unit 0), or None."""
     ctx = current()
     st = ctx.state
     inside = st.begin_mode is not None
@@ -629,10 +725,20 @@ def draw_group(mode, pos, normals=None):
                        np.asarray(st.normal, np.float64))
         if given.any():
             st.normal = tuple(float(v) for v in nrm[-1])
+    if texcoords is not None:
+        track_texcoord(st, 0)                   # (before the vertices: none to fill in)
     st.imm_pos.frombytes(np.ascontiguousarray(pos4).tobytes())
     st.imm_col.frombytes(np.ascontiguousarray(
         np.broadcast_to(np.asarray(st.color, np.float64), (n, 4))).tobytes())
     st.imm_nrm.frombytes(np.ascontiguousarray(nrm).tobytes())
+    if texcoords is not None:
+        tc = np.asarray(texcoords, np.float64)
+        full = np.empty((n, 4))
+        full[:, :tc.shape[1]] = tc
+        full[:, tc.shape[1]:] = (0.0, 0.0, 0.0, 1.0)[tc.shape[1]:]
+        st.imm_tex_units[0].frombytes(np.ascontiguousarray(full).tobytes())
+        if n:
+            st.texture.units[0].texcoord = tuple(full[-1].tolist())
     glEnd()
 
 
@@ -672,8 +778,8 @@ _INTERLEAVED = {
 
 @entry
 def glInterleavedArrays(ctx, format, stride, pointer):
-    """Set and enable the vertex, colour and normal arrays from one interleaved array (texture
-    coordinates are skipped: softgl has no textures yet)."""
+    """Set and enable the vertex, colour, normal and (for the client-active unit) texture
+    coordinate arrays from one interleaved array."""
     fmt, stride = as_enum(format, "format"), as_int(stride, "stride")
     if fmt not in _INTERLEAVED:
         reject(C.GL_INVALID_ENUM)
@@ -705,4 +811,7 @@ def glInterleavedArrays(ctx, format, stride, pointer):
         set_array(C.GL_NORMAL_ARRAY, 3, C.GL_FLOAT, noffset)
     else:
         st.client_enabled[C.GL_NORMAL_ARRAY] = False
-    st.client_enabled[C.GL_TEXTURE_COORD_ARRAY] = bool(tsize)
+    if tsize:
+        set_array(C.GL_TEXTURE_COORD_ARRAY, tsize, C.GL_FLOAT, 0)
+    else:
+        st.client_enabled[C.GL_TEXTURE_COORD_ARRAY] = False

@@ -5,8 +5,8 @@ through the same entry point (so errors arise on execution, as the spec says), a
 vertices of a glBegin/glEnd pair or of a glDraw* call, gathered into arrays once when the list is
 compiled and drawn as one batch each time it is called — never re-interpreted vertex by vertex.
 
-The current colour and normal are list-relative: a vertex recorded before any glColor in the list
-takes the colour current when the list is *called*.  While compiling, the current colour and
+The current colour, normal and texture coordinates are list-relative: a vertex recorded before
+any glColor in the list takes the colour current when the list is *called*.  While compiling, the current colour and
 normal hold a NaN marker for "not set in this list"; vertices that carry it are filled in on
 replay.  GL_COMPILE_AND_EXECUTE compiles, then calls the list at glEndList.
 """
@@ -22,6 +22,7 @@ from ._entry import as_enum, as_int, entry, raise_deferred, reject
 
 UNSET_COLOR = (float("nan"),) * 4
 UNSET_NORMAL = (float("nan"),) * 3
+UNSET_TEXCOORD = (float("nan"),) * 4
 
 
 def _same(a, b):
@@ -42,12 +43,17 @@ def _freeze(v):
 class RecordedBatch:
     """The arrays of one recorded draw, and what replaying it does to the current state."""
 
-    def __init__(self, batch, end_of_begin, final_color, final_normal, material_changes):
+    def __init__(self, batch, end_of_begin, final_color, final_normal, material_changes,
+                 final_texcoords=None):
         self.mode = batch.mode
         self.pos = np.ascontiguousarray(batch.pos_obj).copy()
         self.elements = None if batch.elements is None else batch.elements.copy()
         self.color, self.color_unset = self._split(batch.color)
         self.normal, self.normal_unset = self._split(batch.normal)
+        # per unit: (coordinates, unset rows) of the units that have some, else None
+        self.texcoord = None if batch.texcoord is None else [
+            None if tc is None else self._split(tc) for tc in batch.texcoord]
+        self.final_texcoords = final_texcoords    # {unit: (s, t, r, q)} set inside glBegin
         self.end_of_begin = end_of_begin          # glEnd's effects apply after drawing
         self.final_color = final_color
         self.final_normal = final_normal
@@ -76,12 +82,20 @@ class RecordedBatch:
         materials = None
         if self.material_changes:
             materials = ((lm.front.copy(), lm.back.copy()), self.material_changes)
+        texcoord = None
+        if self.texcoord is not None:
+            units = st.texture.units
+            texcoord = [None if tc is None or tc[0] is None else
+                        self._fill(tc[0], tc[1], units[u].texcoord)
+                        for u, tc in enumerate(self.texcoord)]
         batch = pipeline.Batch(self.mode, self.pos, self._fill(self.color, self.color_unset, st.color),
                                self._fill(self.normal, self.normal_unset, st.normal), materials,
-                               self.elements)
+                               self.elements, texcoord)
         pipeline.draw(ctx, batch)
         if not self.end_of_begin:
             return
+        for u, tc in (self.final_texcoords or {}).items():
+            st.texture.units[u].texcoord = tc
         for _, face, update in self.material_changes or ():
             for m in lm.materials(face):
                 for k, val in update.items():
@@ -102,6 +116,10 @@ class Compiling:
         lm = st.lighting
         self.saved = (st.color, st.normal, lm.front.copy(), lm.back.copy())
         st.color, st.normal = UNSET_COLOR, UNSET_NORMAL
+        units = st.texture.units
+        self.saved_texcoords = [unit.texcoord for unit in units]
+        for unit in units:
+            unit.texcoord = UNSET_TEXCOORD
         self.emitted_color, self.emitted_normal = UNSET_COLOR, UNSET_NORMAL
         self.begin_color = self.begin_normal = None
 
@@ -122,6 +140,7 @@ class Compiling:
     def begin(self, st):
         self.flush_current(st)
         self.begin_color, self.begin_normal = st.color, st.normal
+        self.begin_texcoords = [unit.texcoord for unit in st.texture.units]
 
     def record_batch(self, st, batch, end_of_begin=False, material_changes=None):
         if not end_of_begin:
@@ -130,8 +149,10 @@ class Compiling:
             return
         final_color = None if _same(st.color, self.begin_color) else st.color
         final_normal = None if _same(st.normal, self.begin_normal) else st.normal
+        final_texcoords = {u: unit.texcoord for u, unit in enumerate(st.texture.units)
+                           if not _same(unit.texcoord, self.begin_texcoords[u])}
         self.ops.append(("batch", RecordedBatch(batch, True, final_color, final_normal,
-                                                material_changes)))
+                                                material_changes, final_texcoords)))
         if final_color is not None:
             self.emitted_color = st.color
         if final_normal is not None:
@@ -141,6 +162,8 @@ class Compiling:
         self.flush_current(st)
         lm = st.lighting
         st.color, st.normal, lm.front, lm.back = self.saved
+        for unit, tc in zip(st.texture.units, self.saved_texcoords):
+            unit.texcoord = tc
         return self.ops
 
 

@@ -19,7 +19,7 @@ from ..state.texture import (COORDS, ENV_MODES, GEN_MODES, INTERNAL_FORMATS, MAG
                              TARGETS, WRAPS, Level, TextureObject, quantize)
 from . import query
 from ._entry import as_enum, as_float, as_int, as_vector, entry, reject
-from .geometry import _pointer
+from .geometry import _pointer, set_texcoord
 
 # formats glTexImage / glTexSubImage take (3.8.1): every colour format of glDrawPixels
 TEX_FORMATS = {f for f in transfer.FORMATS if f != C.GL_DEPTH_COMPONENT}
@@ -805,10 +805,9 @@ def glClientActiveTexture(ctx, texture):
     _tex(ctx).set_client_active(ctx.state, _unit(texture))
 
 
-@entry(in_begin=True)
+@entry(in_begin=True, compiled=False)      # (set_texcoord records it in a display list)
 def _multi_tex_coord(ctx, target, s, t, r, q):
-    u = _unit(target, "target")
-    _tex(ctx).units[u].texcoord = (s, t, r, q)
+    set_texcoord(ctx, _unit(target, "target"), (s, t, r, q))
 
 
 def _make_multi_tex_coords():

@@ -42,11 +42,38 @@ def _sincos(angles):
     return np.sin(a).astype(f32), np.cos(a).astype(f32)
 
 
-def _group(mode, pos, normals=None):
+def _group(mode, pos, normals=None, tex=None):
     """One glBegin(mode) ... glEnd() group: pos (N, 3); normals (N, 3) float with NaN rows for
-    "no glNormal before this vertex", or None for none at all."""
+    "no glNormal before this vertex", or None for none at all; tex (N, 2): a glTexCoord2f
+    before every vertex (gluQuadricTexture), or None."""
     draw_group(mode, np.asarray(pos, np.float64),
-               None if normals is None else np.asarray(normals, np.float64))
+               None if normals is None else np.asarray(normals, np.float64),
+               None if tex is None else np.asarray(tex, np.float32).astype(np.float64))
+
+
+def _interleave(a, b):
+    """Rows a0, b0, a1, b1, ... (a quad strip's order)."""
+    out = np.empty((2 * len(a),) + a.shape[1:], a.dtype)
+    out[0::2], out[1::2] = a, b
+    return out
+
+
+def _frac(i, n):
+    """GLU's (float) i / n: a float32 quotient."""
+    return (np.asarray(i, np.float32) / f32(n)).astype(f32)
+
+
+def _st(s, t):
+    """(N, 2) texture coordinates from s and t (broadcast against each other)."""
+    s, t = np.broadcast_arrays(np.asarray(s, f32), np.asarray(t, f32))
+    return np.stack([s, t], 1)
+
+
+def _disk_tex(radius, outer, s, c):
+    """gluPartialDisk's coordinates on a ring of GLfloat ``radius``: texLow = radius / outer /
+    2 (a GLfloat), then texLow * sin + 0.5 (in double, passed as a float)."""
+    tex = f32(float(radius) / outer / 2)
+    return _st((tex * s).astype(np.float64) + 0.5, (tex * c).astype(np.float64) + 0.5)
 
 
 def _strip(high, low, n_high=None, n_low=None):
@@ -101,14 +128,25 @@ def cylinder(q, base, top, height, slices, stacks):
         r = f32(base - float(delta) * float(f32(j / stacks)))
         return np.stack([r * s, r * c, np.full(slices + 1, z)], 1)
 
+    # gluQuadricTexture: (1 - i / slices, j / stacks)
+    tex_s = (f32(1) - _frac(np.arange(slices + 1), slices)).astype(f32)
+
+    def ring_tex(j):
+        return _st(tex_s, _frac(j, stacks)) if q.texture else None
+
     style = q.draw_style
     if style == GLU_FILL:
         for j in range(stacks):
             lo, hi = ring(j), ring(j + 1)
             # a glNormal before each pair: the same normal for both vertices
-            first, second = (lo, hi) if q.orientation == GLU_OUTSIDE else (hi, lo)
+            outside = q.orientation == GLU_OUTSIDE
+            first, second = (lo, hi) if outside else (hi, lo)
             pos, nrm = _strip(first, second, face_n, None if face_n is None else face_n)
-            _group(C.GL_QUAD_STRIP, pos, nrm)
+            tex = None
+            if q.texture:
+                tex = _interleave(*((ring_tex(j), ring_tex(j + 1)) if outside else
+                                    (ring_tex(j + 1), ring_tex(j))))
+            _group(C.GL_QUAD_STRIP, pos, nrm, tex)
     elif style == GLU_POINT:
         n_pt = None if q.normals == GLU_NONE else smooth[:slices]
         pos = np.stack([ring(j)[:slices] for j in range(stacks + 1)], 1).reshape(-1, 3)
@@ -117,19 +155,23 @@ def cylinder(q, base, top, height, slices, stacks):
             nrm = np.full((slices, stacks + 1, 3), np.nan)
             nrm[:, 0] = n_pt
             nrm = nrm.reshape(-1, 3)
-        _group(C.GL_POINTS, pos, nrm)
+        tex = None
+        if q.texture:
+            tex = np.stack([ring_tex(j)[:slices] for j in range(stacks + 1)], 1).reshape(-1, 2)
+        _group(C.GL_POINTS, pos, nrm, tex)
     elif style in (GLU_LINE, GLU_SILHOUETTE):
         line_n = {GLU_SMOOTH: smooth, GLU_FLAT: flat}.get(q.normals)
         rings = (list(range(1, stacks)) if style == GLU_LINE else []) + [0, stacks]
         for j in rings:
-            _group(C.GL_LINE_STRIP, ring(j), line_n)
+            _group(C.GL_LINE_STRIP, ring(j), line_n, ring_tex(j))
         for k in range(slices):
             pos = np.stack([ring(j)[k] for j in range(stacks + 1)])
             nrm = None
             if q.normals != GLU_NONE:
                 nrm = np.full((stacks + 1, 3), np.nan)
                 nrm[0] = (smooth[k, 0], smooth[k, 1], 0.0)
-            _group(C.GL_LINE_STRIP, pos, nrm)
+            tex = _st(tex_s[k], _frac(np.arange(stacks + 1), stacks)) if q.texture else None
+            _group(C.GL_LINE_STRIP, pos, nrm, tex)
 
 
 def partial_disk(q, inner, outer, slices, loops, start, sweep):
@@ -156,37 +198,59 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
     def ring(r, idx=slice(None)):
         return np.stack([r * s[idx], r * c[idx], np.zeros_like(s[idx])], 1)
 
+    def tex(r, idx=slice(None)):
+        return _disk_tex(r, outer, s[idx], c[idx]) if q.texture else None
+
+    def radial(k):
+        """Vertices (and coordinates) of the line from the outer to the inner radius at k."""
+        pos = np.stack([ring(radius(j))[k] for j in range(loops + 1)])
+        return pos, (np.stack([tex(radius(j))[k] for j in range(loops + 1)]) if q.texture
+                     else None)
+
     style = q.draw_style
     if style == GLU_FILL:
         if inner == 0.0:
             finish = loops - 1
             r = radius(loops - 1)
-            rim = ring(r)
-            rim = rim[::-1] if q.orientation == GLU_OUTSIDE else rim
-            _group(C.GL_TRIANGLE_FAN, np.vstack([[[0, 0, 0]], rim]))
+            rim, rim_tex = ring(r), tex(r)
+            if q.orientation == GLU_OUTSIDE:
+                rim = rim[::-1]
+                rim_tex = None if rim_tex is None else rim_tex[::-1]
+            _group(C.GL_TRIANGLE_FAN, np.vstack([[[0, 0, 0]], rim]), None,
+                   None if rim_tex is None else np.vstack([[[0.5, 0.5]], rim_tex]))
         else:
             finish = loops
         for j in range(finish):
             lo, hi = ring(radius(j)), ring(radius(j + 1))
-            first, second = (lo, hi) if q.orientation == GLU_OUTSIDE else (hi, lo)
-            _group(C.GL_QUAD_STRIP, _strip(first, second)[0])
+            t_lo, t_hi = tex(radius(j)), tex(radius(j + 1))
+            outside = q.orientation == GLU_OUTSIDE
+            first, second = (lo, hi) if outside else (hi, lo)
+            t = None if t_lo is None else (_interleave(t_lo, t_hi) if outside else
+                                           _interleave(t_hi, t_lo))
+            _group(C.GL_QUAD_STRIP, _strip(first, second)[0], None, t)
     elif style == GLU_POINT:
         pts = [ring(radius(j), slice(0, slices2)) for j in range(loops + 1)]
-        _group(C.GL_POINTS, np.stack(pts, 1).reshape(-1, 3))
+        t = None
+        if q.texture:
+            t = np.stack([tex(radius(j), slice(0, slices2)) for j in range(loops + 1)],
+                         1).reshape(-1, 2)
+        _group(C.GL_POINTS, np.stack(pts, 1).reshape(-1, 3), None, t)
     elif style == GLU_LINE:
         if inner == outer:
-            _group(C.GL_LINE_STRIP, ring(f32(inner)))
+            t = _st((s / f32(2)).astype(np.float64) + 0.5,
+                    (c / f32(2)).astype(np.float64) + 0.5) if q.texture else None
+            _group(C.GL_LINE_STRIP, ring(f32(inner)), None, t)
             return
         for j in range(loops + 1):
-            _group(C.GL_LINE_STRIP, ring(radius(j)))
+            _group(C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
         for k in range(slices2):
-            _group(C.GL_LINE_STRIP, np.stack([ring(radius(j))[k] for j in range(loops + 1)]))
+            _group(C.GL_LINE_STRIP, *radial(k))
     elif style == GLU_SILHOUETTE:
         if sweep < 360.0:
             for k in (0, slices):
-                _group(C.GL_LINE_STRIP, np.stack([ring(radius(j))[k] for j in range(loops + 1)]))
+                _group(C.GL_LINE_STRIP, *radial(k))
         for j in (0, loops):
-            _group(C.GL_LINE_STRIP, ring(radius(j)))
+            _group(C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
             if inner == outer:
                 break
 
@@ -214,6 +278,11 @@ def sphere(q, radius, slices, stacks):
 
     def normals(sa, ca, st, ct):
         return np.stack([sa * st, ca * st, np.full(len(sa), ct)], 1)
+
+    tex_s = (f32(1) - _frac(np.arange(slices + 1), slices)).astype(f32)
+
+    def sphere_tex(j):
+        return _st(tex_s, f32(1) - _frac(j, stacks))
 
     style = q.draw_style
     if style == GLU_FILL:
@@ -243,6 +312,10 @@ def sphere(q, radius, slices, stacks):
                 _group(C.GL_TRIANGLE_FAN, pos, nrm if (smooth or flat) else None)
         for j in range(start, finish):
             hi, lo = ring(j + 1), ring(j)
+            tex = None
+            if q.texture:             # (1 - i / slices, 1 - j / stacks) at ring j
+                t_hi, t_lo = sphere_tex(j + 1), sphere_tex(j)
+                tex = _interleave(t_hi, t_lo) if outside else _interleave(t_lo, t_hi)
             n_first = n_second = None
             if smooth:
                 j3, j4 = (j + 1, j) if outside else (j, j + 1)
@@ -252,14 +325,16 @@ def sphere(q, radius, slices, stacks):
                 n_second = normals(s3a, c3a, s3b[j + 1], c3b[j + 1])
             first, second = (hi, lo) if outside else (lo, hi)
             pos, nrm = _strip(first, second, n_first, n_second)
-            _group(C.GL_QUAD_STRIP, pos, nrm)
+            _group(C.GL_QUAD_STRIP, pos, nrm, tex)
     elif style == GLU_POINT:
         pos = np.vstack([ring(j)[:slices] for j in range(stacks + 1)])
         nrm = None
         if smooth or flat:
             nrm = np.vstack([normals(s1a[:slices], c1a[:slices], s2b[j], c2b[j])
                              for j in range(stacks + 1)])
-        _group(C.GL_POINTS, pos, nrm)
+        tex = np.vstack([sphere_tex(j)[:slices] for j in range(stacks + 1)]) if q.texture \
+            else None
+        _group(C.GL_POINTS, pos, nrm, tex)
     elif style in (GLU_LINE, GLU_SILHOUETTE):
         for j in range(1, stacks):
             nrm = None
@@ -267,7 +342,7 @@ def sphere(q, radius, slices, stacks):
                 nrm = normals(s1a, c1a, s2b[j], c2b[j])
             elif flat:
                 nrm = normals(s3a, c3a, s2b[j], c2b[j])
-            _group(C.GL_LINE_STRIP, ring(j), nrm)
+            _group(C.GL_LINE_STRIP, ring(j), nrm, sphere_tex(j) if q.texture else None)
         for k in range(slices):
             pos = np.stack([s1a[k] * s1b, c1a[k] * s1b, c1b], 1)
             nrm = None
@@ -275,4 +350,6 @@ def sphere(q, radius, slices, stacks):
                 nrm = np.stack([s1a[k] * s2b, c1a[k] * s2b, c2b], 1)
             elif flat:
                 nrm = np.stack([s1a[k] * s3b, c1a[k] * s3b, c3b], 1)
-            _group(C.GL_LINE_STRIP, pos, nrm)
+            tex = _st(tex_s[k], f32(1) - _frac(np.arange(stacks + 1), stacks)) if q.texture \
+                else None
+            _group(C.GL_LINE_STRIP, pos, nrm, tex)

@@ -583,50 +583,85 @@ class NurbsRenderer:
             gl.glPolygonMode(C.GL_FRONT, int(saved[0]))
             gl.glPolygonMode(C.GL_BACK, int(saved[-1]))
 
-    def _patch_steps(self, vpts, pta, ptb):
-        """(Patchspec s, Patchspec t) of the patch [pta, ptb]: SGI's steps for the vertex map
-        (a surface with no vertex map samples once per patch)."""
-        sr, tr = f32(ptb[0] - pta[0]), f32(ptb[1] - pta[1])
-        if vpts is None:
-            return Patchspec(sr), Patchspec(tr)
-        q, pts, dom = vpts
-        return self.surface_steps(xform_sampling(self.smat, pts, q.rational), sr, tr)
-
     def _sliced_patch(self, vpts, pta, ptb, line, outline_patch, loops):
-        ps, pt = self._patch_steps(vpts, pta, ptb)
-        s0, t0, s1, t1 = f32(pta[0]), f32(pta[1]), f32(ptb[0]), f32(ptb[1])
-        # the border, tessellated as Subdivider::tessellate does (arctess.cc pwl_*)
-        bottom = _pwl_up(s0, s1, ps.sidestep0)            # s at t0, s0 -> s1
-        right = _pwl_up(t0, t1, pt.sidestep1)             # t at s1, t0 -> t1
-        top = _pwl_down(s1, s0, ps.sidestep1)             # s at t1, s1 -> s0
-        left = _pwl_down(t1, t0, pt.sidestep0)            # t at s0, t1 -> t0
+        """One Bezier patch the way SGI's subdivider and slicer take it (splitInT ->
+        samplingSplit -> render -> Slicer::slice_new)."""
+        spts = None
+        if vpts is not None:
+            q, pts, dom = vpts
+            spts = xform_sampling(self.smat, pts, q.rational)
+        lo = (f32(pta[0]), f32(pta[1]))
+        hi = (f32(ptb[0]), f32(ptb[1]))
+        border = {"bottom": None, "right": None, "top": None, "left": None}
         mode = C.GL_LINE if line else C.GL_FILL
+        self._sampling_split(spts, lo, hi, border, SUBDIVISIONS, 0, mode, outline_patch, loops)
+
+    def _sampling_split(self, spts, lo, hi, border, subdivisions, param, mode, outline_patch,
+                        loops):
+        """Subdivider::samplingSplit on a rectangle: its steps, its border arcs tessellated
+        (those not yet: None), halved while the step is below the minimum (SGI's Patchlist
+        tests the s direction's need for both, so the halving alternates t, s, t, ...)."""
+        sr, tr = f32(hi[0] - lo[0]), f32(hi[1] - lo[1])
+        if spts is None:
+            ps, pt = Patchspec(sr), Patchspec(tr)
+        else:
+            ps, pt = self.surface_steps(spts, sr, tr)
+        (s0, t0), (s1, t1) = lo, hi
+        # Subdivider::tessellate: the arcs still Bezier get their points (arctess.cc pwl_*)
+        if border["bottom"] is None:
+            border["bottom"] = _pwl_up(s0, s1, ps.sidestep0)     # s at t0, s0 -> s1
+        if border["right"] is None:
+            border["right"] = _pwl_up(t0, t1, pt.sidestep1)      # t at s1, t0 -> t1
+        if border["top"] is None:
+            border["top"] = _pwl_down(s1, s0, ps.sidestep1)      # s at t1, s1 -> s0
+        if border["left"] is None:
+            border["left"] = _pwl_down(t1, t0, pt.sidestep0)     # t at s0, t1 -> t0
         if outline_patch:
             # Subdivider::outline -> Slicer::outline: each border arc, its points in reverse
-            for arc in ([(s0, t) for t in left], [(s, t1) for s in top],
-                        [(s1, t) for t in right], [(s, t0) for s in bottom]) \
-                    if loops is None else [[tuple(p) for p in lp] for lp in loops]:
+            arcs = ([(s0, t) for t in border["left"]], [(s, t1) for s in border["top"]],
+                    [(s1, t) for t in border["right"]], [(s, t0) for s in border["bottom"]])
+            for arc in (arcs if loops is None else [[tuple(p) for p in lp] for lp in loops]):
                 gl.glBegin(C.GL_LINE_STRIP)
                 for u, v in reversed(arc):
                     gl.glEvalCoord2f(float(u), float(v))
                 gl.glEnd()
             return
+        needs = ps.stepsize < ps.minstepsize
+        if needs and subdivisions > 0 and loops is None:
+            param = 1 - param
+            mid = f32(f32(lo[param] + hi[param]) * f32(0.5))
+            d = f32(f32(mid - lo[param]) / (sr if param == 0 else tr))
+            low_b, up_b = _split_border(border, param, mid)
+            if param == 0:
+                lower, upper = subdivide(spts, d)
+                self._sampling_split(lower, lo, (mid, hi[1]), low_b, subdivisions - 1, param,
+                                     mode, outline_patch, loops)
+                self._sampling_split(upper, (mid, lo[1]), hi, up_b, subdivisions - 1, param,
+                                     mode, outline_patch, loops)
+            else:
+                lower, upper = subdivide(np.swapaxes(spts, 0, 1), d)
+                self._sampling_split(np.swapaxes(lower, 0, 1), lo, (hi[0], mid), low_b,
+                                     subdivisions - 1, param, mode, outline_patch, loops)
+                self._sampling_split(np.swapaxes(upper, 0, 1), (lo[0], mid), hi, up_b,
+                                     subdivisions - 1, param, mode, outline_patch, loops)
+            return
         # Slicer::slice_new: how many lines cross the patch
         du, dv = abs(ps.stepsize), abs(pt.stepsize)
-        n_u = 2 if du > f32(s1 - s0) else 3 + int(f32(f32(s1 - s0) / du))
-        n_v = 2 if dv >= f32(t1 - t0) else 2 + int(f32(f32(t1 - t0) / dv))
+        n_u = 2 if du > sr else 3 + int(f32(sr / du))
+        n_v = 2 if dv >= tr else 2 + int(f32(tr / dv))
         if loops is not None:
             nu, nv = max(1, n_u - 1), max(1, n_v - 1)
-            gl.glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1])
-            _trimmed_patch(loops, pta, ptb, nu, nv, mode)
+            gl.glMapGrid2d(nu, s0, s1, nv, t1, t0)
+            _trimmed_patch(loops, lo, hi, nu, nv, mode)
             return
         if n_u <= 2 or n_v <= 2:
             # SGI's triangulateRect (no inner lines) is not ported: one grid over the patch
             nu, nv = max(1, n_u - 1), max(1, n_v - 1)
-            gl.glMapGrid2d(nu, pta[0], ptb[0], nv, ptb[1], pta[1])
+            gl.glMapGrid2d(nu, s0, s1, nv, t1, t0)
             gl.glEvalMesh2(mode, 0, nu, 0, nv)
             return
-        _rect_gen(s0, t0, s1, t1, bottom, right, top, left, n_u - 2, n_v - 2, mode)
+        _rect_gen(s0, t0, s1, t1, border["bottom"], border["right"], border["top"],
+                  border["left"], n_u - 2, n_v - 2, mode)
 
     def _trim_loops(self):
         """Every trim loop as one closed (n, 2) polyline in the domain."""
@@ -646,6 +681,29 @@ class NurbsRenderer:
                 poly = poly[:-1]
             loops.append(poly)
         return loops
+
+
+def _cut(vals, mid, ascending):
+    """intersect.cc arc_split on an axis-aligned arc: (the part before mid, the part after),
+    sharing the vertex at mid (an existing one, or a new one)."""
+    vals = list(vals)
+    before = [x for x in vals if (x < mid if ascending else x > mid)]
+    after = [x for x in vals if (x > mid if ascending else x < mid)]
+    return before + [mid], [mid] + after
+
+
+def _split_border(border, param, mid):
+    """Subdivider::split of a rectangle's four arcs at s = mid (param 0) or t = mid: the lower
+    and upper rectangles' arcs, the new arc along the cut still Bezier (None)."""
+    if param == 0:
+        b_lo, b_up = _cut(border["bottom"], mid, True)
+        t_up, t_lo = _cut(border["top"], mid, False)
+        return ({"bottom": b_lo, "right": None, "top": t_lo, "left": border["left"]},
+                {"bottom": b_up, "right": border["right"], "top": t_up, "left": None})
+    r_lo, r_up = _cut(border["right"], mid, True)
+    l_up, l_lo = _cut(border["left"], mid, False)
+    return ({"bottom": border["bottom"], "right": r_lo, "top": None, "left": l_lo},
+            {"bottom": None, "right": r_up, "top": border["top"], "left": l_up})
 
 
 def _nsteps(large, small, rate):
@@ -774,19 +832,22 @@ def _inside(loops, pts):
 
 
 def _cell_hit(loops, u, v):
-    """Grid cells (nv, nu) that a trim-loop edge passes through (conservatively: its bounding
-    box overlaps the cell)."""
+    """Grid cells (nv, nu) that a trim-loop edge passes through or touches: the edges sampled
+    at a quarter of the smaller cell side, a point on a grid line marking both cells."""
     nu, nv = len(u) - 1, len(v) - 1
     hit = np.zeros((nv, nu), bool)
+    h = min(np.diff(u).min(), np.diff(v).min()) / 4
     for loop in loops:
         a, b = loop, np.roll(loop, -1, axis=0)
-        lo, hi = np.minimum(a, b), np.maximum(a, b)
-        i0 = np.clip(np.searchsorted(u, lo[:, 0], "right") - 1, 0, nu - 1)
-        i1 = np.clip(np.searchsorted(u, hi[:, 0], "left") - 1, 0, nu - 1)
-        j0 = np.clip(np.searchsorted(v, lo[:, 1], "right") - 1, 0, nv - 1)
-        j1 = np.clip(np.searchsorted(v, hi[:, 1], "left") - 1, 0, nv - 1)
-        for e in range(len(a)):                  # one slice per trim edge (not per pixel)
-            hit[j0[e]:j1[e] + 1, i0[e]:i1[e] + 1] = True
+        n = np.maximum(1, np.ceil(np.hypot(*(b - a).T) / h)).astype(int)
+        k = np.repeat(np.arange(len(a)), n + 1)
+        f = np.concatenate([np.linspace(0, 1, m + 1) for m in n])[:, None]
+        pts = a[k] * (1 - f) + b[k] * f
+        for side in ("left", "right"):
+            i = np.clip(np.searchsorted(u, pts[:, 0], side) - 1, 0, nu - 1)
+            for vside in ("left", "right"):
+                j = np.clip(np.searchsorted(v, pts[:, 1], vside) - 1, 0, nv - 1)
+                hit[j, i] = True
     return hit
 
 
@@ -806,11 +867,11 @@ def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
         jj = nv - 1 - j                           # grid rows count down from v1
         for s, e in zip(starts, ends):
             gl.glEvalMesh2(mode, int(s), int(e), jj, jj + 1)
-    cells = np.argwhere(hit)
-    if not len(cells):
-        return
+    # the ring between the trim loops and those cells: one tessellation whose contours are the
+    # trim loops and the cells' outline (clockwise, so the cells cancel out), the triangles
+    # joining trim vertices to grid vertices as SGI's sampleMonoPoly strips do
     t = _tess.gluNewTess()
-    _tess.gluTessProperty(t, _tess.GLU_TESS_WINDING_RULE, _tess.GLU_TESS_WINDING_ABS_GEQ_TWO)
+    _tess.gluTessProperty(t, _tess.GLU_TESS_WINDING_RULE, _tess.GLU_TESS_WINDING_POSITIVE)
     _tess.gluTessNormal(t, 0, 0, 1)
     _tess.gluTessCallback(t, _tess.GLU_TESS_BEGIN, gl.glBegin)
     _tess.gluTessCallback(t, _tess.GLU_TESS_END, gl.glEnd)
@@ -818,16 +879,44 @@ def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
     _tess.gluTessCallback(t, _tess.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1]))
     if mode == C.GL_LINE:
         _tess.gluTessCallback(t, _tess.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
-    for j, i in cells:
-        cell = [(u[i], v[j]), (u[i + 1], v[j]), (u[i + 1], v[j + 1]), (u[i], v[j + 1])]
-        _tess.gluTessBeginPolygon(t, None)
-        for contour in [np.asarray(cell)] + [lp for lp in loops]:
-            _tess.gluTessBeginContour(t)
-            for p in contour:
-                _tess.gluTessVertex(t, (float(p[0]), float(p[1]), 0.0),
-                                    (float(p[0]), float(p[1])))
-            _tess.gluTessEndContour(t)
-        _tess.gluTessEndPolygon(t)
+    _tess.gluTessBeginPolygon(t, None)
+    for contour in list(loops) + _cells_outline(inside, u, v):
+        _tess.gluTessBeginContour(t)
+        for p in contour:
+            _tess.gluTessVertex(t, (float(p[0]), float(p[1]), 0.0), (float(p[0]), float(p[1])))
+        _tess.gluTessEndContour(t)
+    _tess.gluTessEndPolygon(t)
+
+
+def _cells_outline(inside, u, v):
+    """The outline of the union of the cells marked in ``inside`` (nv, nu), as clockwise closed
+    loops of grid points: each cell's edges reversed, the edges two cells share dropped."""
+    nv, nu = inside.shape
+    edges = {}
+    for j, i in np.argwhere(inside):
+        corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i + 1, j)]       # clockwise
+        for a, b in zip(corners, corners[1:] + corners[:1]):
+            if (b, a) in edges:
+                del edges[(b, a)]
+            else:
+                edges[(a, b)] = True
+    succ = {}
+    for a, b in edges:
+        succ.setdefault(a, []).append(b)
+    loops = []
+    while succ:
+        start = next(iter(succ))
+        loop, cur = [start], start
+        while True:
+            nxt = succ[cur].pop()
+            if not succ[cur]:
+                del succ[cur]
+            if nxt == start:
+                break
+            loop.append(nxt)
+            cur = nxt
+        loops.append([(u[i], v[j]) for i, j in loop])
+    return loops
 
 
 # --- the GLU entry points (PyOpenGL's signatures) -------------------------------------------

@@ -954,8 +954,8 @@ def gluNurbsCallback(nurb, which, function):
         n.error_callback = function
     elif which in _CALLBACKS:
         n.callbacks[which] = function
-    else:
-        n.post(GLU_INVALID_ENUM)
+    else:                                        # as PyOpenGL (which never reaches GLU)
+        raise ValueError(f"gluNurbsCallback: no NURBS callback {which!r}")
 
 
 def gluNurbsCallbackData(nurb, userData):

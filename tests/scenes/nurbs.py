@@ -223,3 +223,29 @@ def nurbs_loaded_matrices(gl, glu, w, h):
     glu.gluNurbsSurface(nurb, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(), gl.GL_MAP2_VERTEX_3)
     glu.gluEndSurface(nurb)
     gl.glPopMatrix()
+
+
+def redbook_trim(gl, glu, w, h, display_mode="GLU_FILL"):
+    """trim.c: surface.c's surface with an outer pwl boundary and a hole of a NURBS curve and a
+    pwl curve.  Not registered (softgl approximates SGI's slicer here; see test_nurbs.py)."""
+    _view(gl, glu, w, h)
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_SAMPLING_TOLERANCE, 25.0)
+    glu.gluNurbsProperty(nurb, glu.GLU_DISPLAY_MODE, getattr(glu, display_mode))
+    edge = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
+    curve = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
+    pwl = [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]
+    gl.glPushMatrix()
+    gl.glRotatef(330.0, 1.0, 0.0, 0.0)
+    gl.glScalef(0.5, 0.5, 0.5)
+    glu.gluBeginSurface(nurb)
+    glu.gluNurbsSurface(nurb, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(), gl.GL_MAP2_VERTEX_3)
+    glu.gluBeginTrim(nurb)
+    glu.gluPwlCurve(nurb, edge, glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(nurb)
+    glu.gluBeginTrim(nurb)
+    glu.gluNurbsCurve(nurb, BEZIER_KNOTS, curve, glu.GLU_MAP1_TRIM_2)
+    glu.gluPwlCurve(nurb, pwl, glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(nurb)
+    glu.gluEndSurface(nurb)
+    gl.glPopMatrix()

@@ -571,6 +571,8 @@ class NurbsRenderer:
                         gl.glEnable(q.type)
                         if q.type in _VERTEX_TYPES:
                             vpts = (q, pts, dom)
+                    # Patchlist::get_uorder/get_vorder (the slicer's "linear" cases)
+                    self._orders = np.array(quilts[0].orders)
                     if self.is_domain_distance and not outline_patch and not trimmed:
                         nu = max(1, int(f32(self.domain_u_rate * f32(ptb[0] - pta[0]))))
                         nv = max(1, int(f32(self.domain_v_rate * f32(ptb[1] - pta[1]))))
@@ -655,10 +657,15 @@ class NurbsRenderer:
             _trimmed_patch(loops, lo, hi, nu, nv, mode)
             return
         if n_u <= 2 or n_v <= 2:
-            # SGI's triangulateRect (no inner lines) is not ported: one grid over the patch
-            nu, nv = max(1, n_u - 1), max(1, n_v - 1)
-            gl.glMapGrid2d(nu, s0, s1, nv, t1, t0)
-            gl.glEvalMesh2(mode, 0, nu, 0, nv)
+            top = [(x, t1) for x in border["top"]]
+            left = [(s0, y) for y in border["left"]]
+            bot = [(x, t0) for x in border["bottom"]]
+            right = [(s1, y) for y in border["right"]]
+            ulinear, vlinear = self._orders == 2
+            if vlinear or (not ulinear and len(top) + len(bot) >= len(left) + len(right)):
+                _rect_aux(top, bot, left, right)
+            else:
+                _rect_aux(left, right, bot, top)
             return
         _rect_gen(s0, t0, s1, t1, border["bottom"], border["right"], border["top"],
                   border["left"], n_u - 2, n_v - 2, mode)
@@ -776,6 +783,54 @@ def _eval_strip(upper, v_upper, lower, v_lower, swap):
                 k += 1
             _fan(fan)
             j, left = k, pt(lower[k - 1], v_lower)
+
+
+def _rect_aux(top, bot, left, right):
+    """slicer.cc triangulateRectAux: a rectangle with no inner lines, as fans from its corners'
+    neighbours (and a quad strip between top and bottom when both have inner points).  Each side
+    is a list of (u, v) in the loop's direction (top right to left, then left, bottom, right)."""
+    nt, nb, nl, nr = len(top), len(bot), len(left), len(right)
+    d = nl // 2
+    if nt == 2:
+        _fan([top[0]] + left + bot[1:nb - 1])
+        _fan([bot[nb - 2]] + right)
+        return
+    if nb == 2:
+        _fan([bot[0]] + right + top[1:nt - 1])
+        _fan([top[nt - 2]] + left)
+        return
+    _fan([top[nt - 2]] + left[:d + 1])
+    _fan([bot[1], top[nt - 2]] + left[d:])
+    d = nr // 2
+    if d < nr - 1:
+        _fan([top[1]] + right[d:])
+    _fan([bot[nb - 2]] + right[:d + 1] + [top[1]])
+    topd_left, topd_right, botd_left, botd_right = nt - 2, 1, 1, nb - 2
+    if nt < nb:
+        delta = nb - nt
+        half = delta // 2
+        botd_left, botd_right = 1 + half, nb - 2 - (delta - half)
+        if botd_left > 1:
+            _fan([top[nt - 2]] + bot[1:botd_left + 1])
+        if botd_right < nb - 2:
+            _fan([top[1]] + bot[botd_right:nb - 1])
+    elif nt > nb:
+        delta = nt - nb
+        half = delta // 2
+        topd_left, topd_right = nt - 2 - half, 1 + delta - half
+        if topd_left < nt - 2:
+            _fan([bot[1]] + top[topd_left:nt - 1])
+        if topd_right > 1:
+            _fan([bot[nb - 2]] + top[1:topd_right + 1])
+    if topd_left <= topd_right:
+        return
+    gl.glBegin(C.GL_QUAD_STRIP)
+    j = botd_left
+    for i in range(topd_left, topd_right - 1, -1):
+        for u, v in (top[i], bot[j]):
+            gl.glEvalCoord2f(float(u), float(v))
+        j += 1
+    gl.glEnd()
 
 
 def _rect_gen(s0, t0, s1, t1, bottom, right, top, left, n_ulines, n_vlines, mode):

@@ -96,6 +96,38 @@ def nurbs_fine_tolerance(gl, glu, w, h):
                     ("GLU_DISPLAY_MODE", glu.GLU_OUTLINE_POLYGON))
 
 
+@scene("nurbs_coarse_tolerance", 250, 250)
+def nurbs_coarse_tolerance(gl, glu, w, h):
+    """Tolerance 3000: no inner lines, SGI's triangulateRect fans."""
+    redbook_surface(gl, glu, w, h, ("GLU_SAMPLING_TOLERANCE", 3000.0))
+
+
+@scene("nurbs_coarse_outline", 250, 250)
+def nurbs_coarse_outline(gl, glu, w, h):
+    redbook_surface(gl, glu, w, h, ("GLU_SAMPLING_TOLERANCE", 1500.0),
+                    ("GLU_DISPLAY_MODE", glu.GLU_OUTLINE_POLYGON))
+
+
+@scene("nurbs_linear_surface", 240, 200)
+def nurbs_linear_surface(gl, glu, w, h):
+    """Order 2 in s (linear), cubic in t, and the reverse: the slicer's linear cases."""
+    _view(gl, glu, w, h)
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_POLYGON)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glPushMatrix()
+    gl.glRotatef(310.0, 1.0, 0.0, 0.0)
+    gl.glScalef(0.45, 0.45, 0.45)
+    ribbon = [[[-3.0 + 3.0 * u, 3.0 * (v - 1.5), 2.0 * (v in (1, 2)) - 1.0] for v in range(4)]
+              for u in range(2)]
+    glu.gluNurbsSurface(nurb, [0.0, 0.0, 1.0, 1.0], BEZIER_KNOTS, ribbon, gl.GL_MAP2_VERTEX_3)
+    gl.glTranslatef(3.5, 0.0, 0.0)
+    ribbon_t = [[[3.0 * (u - 1.5) / 1.5, 2.0 * v - 2.0, 1.5 * (u in (1, 2)) - 1.0]
+                 for v in range(2)] for u in range(4)]
+    glu.gluNurbsSurface(nurb, BEZIER_KNOTS, [0.0, 0.0, 1.0, 1.0], ribbon_t, gl.GL_MAP2_VERTEX_3)
+    gl.glPopMatrix()
+
+
 @scene("nurbs_bspline_surface", 240, 200)
 def nurbs_bspline_surface(gl, glu, w, h):
     """A 6 x 5 bicubic B-spline with interior knots (3 x 2 Bezier patches), a colour map beside

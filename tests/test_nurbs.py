@@ -5,7 +5,6 @@ tests/scenes/nurbs.py and match exactly)."""
 import numpy as np
 import pytest
 
-import softgl
 from softgl import gl as sgl, glu as sglu
 from softgl.glu import nurbs as N
 from tests import reference
@@ -217,3 +216,112 @@ def test_surface_leaves_gl_state(ctx):
     assert not sgl.glIsEnabled(sgl.GL_MAP2_VERTEX_3)
     assert sgl.glGetMapiv(sgl.GL_MAP2_VERTEX_3, sgl.GL_ORDER).tolist() == [4, 4]
     assert sgl.glGetError() == sgl.GL_NO_ERROR
+
+
+# --- a GLUT program, unchanged, through softgl run and on Mesa + freeglut -------------------
+
+SURFACE_PROGRAM = '''"""The Red Book's surface.c in PyOpenGL: a lit NURBS surface; 'c' shows
+the control points (drawn as points), 'o' outlines the surface (GLU_OUTLINE_POLYGON)."""
+import sys
+
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+
+show_points = False
+outline = False
+ctlpoints = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5),
+               3.0 if (u in (1, 2) and v in (1, 2)) else -3.0] for v in range(4)]
+             for u in range(4)]
+theNurb = None
+errors = []
+
+
+def init():
+    global theNurb
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
+    glMaterialfv(GL_FRONT, GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    glMaterialfv(GL_FRONT, GL_SHININESS, [100.0])
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_DEPTH_TEST)
+    glEnable(GL_AUTO_NORMAL)
+    glEnable(GL_NORMALIZE)
+    theNurb = gluNewNurbsRenderer()
+    gluNurbsProperty(theNurb, GLU_SAMPLING_TOLERANCE, 25.0)
+    gluNurbsProperty(theNurb, GLU_DISPLAY_MODE, GLU_FILL)
+    gluNurbsCallback(theNurb, GLU_ERROR, lambda code: errors.append(gluErrorString(code)))
+
+
+def display():
+    knots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    gluNurbsProperty(theNurb, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON if outline else GLU_FILL)
+    glPushMatrix()
+    glRotatef(330.0, 1.0, 0.0, 0.0)
+    glScalef(0.5, 0.5, 0.5)
+    gluBeginSurface(theNurb)
+    gluNurbsSurface(theNurb, knots, knots, ctlpoints, GL_MAP2_VERTEX_3)
+    gluEndSurface(theNurb)
+    if show_points:
+        glPointSize(5.0)
+        glDisable(GL_LIGHTING)
+        glColor3f(1.0, 1.0, 0.0)
+        glBegin(GL_POINTS)
+        for row in ctlpoints:
+            for p in row:
+                glVertex3f(*p)
+        glEnd()
+        glEnable(GL_LIGHTING)
+    glPopMatrix()
+    glutSwapBuffers()
+    if errors:
+        sys.exit("NURBS error: %r" % errors)
+
+
+def reshape(w, h):
+    glViewport(0, 0, w, h)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(45.0, w / float(h), 3.0, 8.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0.0, 0.0, -5.0)
+
+
+def keyboard(key, x, y):
+    global show_points, outline
+    if key == b"c":
+        show_points = not show_points
+    elif key == b"o":
+        outline = not outline
+    glutPostRedisplay()
+
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH)
+glutInitWindowSize(300, 300)
+glutCreateWindow(b"surface")
+init()
+glutReshapeFunc(reshape)
+glutDisplayFunc(display)
+glutKeyboardFunc(keyboard)
+glutMainLoop()
+'''
+
+
+@pytest.mark.parametrize("keys,frames", [("", 1), ("c", 2), ("o,c", 3)])
+def test_surface_program_matches_mesa_and_freeglut(keys, frames, xdisplay, tmp_path):
+    from tests.glut_programs import load, run_mesa, run_softgl
+    prog = tmp_path / "surface.py"
+    prog.write_text(SURFACE_PROGRAM)
+    ours, theirs = str(tmp_path / "softgl.png"), str(tmp_path / "mesa.png")
+    r = run_softgl(str(prog), ours, keys, frames)
+    assert r.returncode == 0, r.stderr
+    m = run_mesa(str(prog), theirs, xdisplay, keys, frames)
+    assert m.returncode == 0, m.stderr
+    a, b = load(ours), load(theirs)
+    assert (b.reshape(-1, 3).std(axis=0) > 0).any(), "the reference frame is blank"
+    ok, frac, mean = reference.compare(b, a)
+    assert ok, f"keys={keys!r}: {frac:.3%} of pixels off, mean {mean:.3f}/255"

@@ -180,6 +180,17 @@ def test_trimmed_surface_within_measured_bound(mesa):
             assert (out[90, 100, :3] == 0).all() and (ref[90, 100, :3] == 0).all()
 
 
+def test_trimmed_bspline_within_measured_bound(mesa):
+    """A trimmed surface of several patches, coarsely sampled: SGI's slicer triangulates each
+    monotone piece of each patch on its own grid; here the patch grids and the ring differ more.
+    Measured: 8.0% of pixels off, mean 1.45/255."""
+    ref = reference.render_mesa(scenes.bspline_trim, 240, 200)
+    out = reference.render_softgl(scenes.bspline_trim, 240, 200)
+    ok, frac, mean = reference.compare(ref, out, max_frac=0.09, max_mean=1.6)
+    assert ok, f"{frac:.3%} of pixels off, mean {mean:.3f}/255"
+    assert (ref[..., :3] != ref[0, 0, :3]).any() and (out[..., :3] != out[0, 0, :3]).any()
+
+
 # --- argument handling ----------------------------------------------------------------------
 
 

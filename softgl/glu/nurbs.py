@@ -922,11 +922,12 @@ def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
         jj = nv - 1 - j                           # grid rows count down from v1
         for s, e in zip(starts, ends):
             gl.glEvalMesh2(mode, int(s), int(e), jj, jj + 1)
-    # the ring between the trim loops and those cells: one tessellation whose contours are the
-    # trim loops and the cells' outline (clockwise, so the cells cancel out), the triangles
-    # joining trim vertices to grid vertices as SGI's sampleMonoPoly strips do
+    # the ring between the trim loops and those cells, within this patch: one tessellation
+    # whose contours are the trim loops, the patch (both counter-clockwise: winding 2 where
+    # both hold) and the cells' outline (clockwise, so the cells drop to 1); the triangles join
+    # trim vertices to grid vertices as SGI's sampleMonoPoly strips do
     t = _tess.gluNewTess()
-    _tess.gluTessProperty(t, _tess.GLU_TESS_WINDING_RULE, _tess.GLU_TESS_WINDING_POSITIVE)
+    _tess.gluTessProperty(t, _tess.GLU_TESS_WINDING_RULE, _tess.GLU_TESS_WINDING_ABS_GEQ_TWO)
     _tess.gluTessNormal(t, 0, 0, 1)
     _tess.gluTessCallback(t, _tess.GLU_TESS_BEGIN, gl.glBegin)
     _tess.gluTessCallback(t, _tess.GLU_TESS_END, gl.glEnd)
@@ -935,7 +936,8 @@ def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
     if mode == C.GL_LINE:
         _tess.gluTessCallback(t, _tess.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
     _tess.gluTessBeginPolygon(t, None)
-    for contour in list(loops) + _cells_outline(inside, u, v):
+    patch = [(u[0], v[0]), (u[-1], v[0]), (u[-1], v[-1]), (u[0], v[-1])]
+    for contour in list(loops) + [patch] + _cells_outline(inside, u, v):
         _tess.gluTessBeginContour(t)
         for p in contour:
             _tess.gluTessVertex(t, (float(p[0]), float(p[1]), 0.0), (float(p[0]), float(p[1])))

@@ -281,3 +281,27 @@ def redbook_trim(gl, glu, w, h, display_mode="GLU_FILL"):
     glu.gluEndTrim(nurb)
     glu.gluEndSurface(nurb)
     gl.glPopMatrix()
+
+
+def bspline_trim(gl, glu, w, h):
+    """A 3 x 2-span B-spline (nurbs_bspline_surface's net, lit) with a quadrilateral hole
+    across four of its patches.  Not registered, as redbook_trim."""
+    _view(gl, glu, w, h)
+    pts = [[[1.2 * (u - 2.5), 1.2 * (v - 2.0), 0.8 * ((u * 7 + v * 3) % 5 - 2.0)]
+            for v in range(5)] for u in range(6)]
+    nurb = glu.gluNewNurbsRenderer()
+    gl.glPushMatrix()
+    gl.glRotatef(300.0, 1.0, 0.0, 0.0)
+    gl.glScalef(0.55, 0.55, 0.55)
+    glu.gluBeginSurface(nurb)
+    glu.gluNurbsSurface(nurb, [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0], pts, gl.GL_MAP2_VERTEX_3)
+    glu.gluBeginTrim(nurb)
+    glu.gluPwlCurve(nurb, [[0, 0], [3, 0], [3, 1], [0, 1], [0, 0]], glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(nurb)
+    glu.gluBeginTrim(nurb)
+    glu.gluPwlCurve(nurb, [[0.7, 0.3], [1.2, 0.8], [2.4, 0.6], [1.6, 0.2], [0.7, 0.3]],
+                    glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(nurb)
+    glu.gluEndSurface(nurb)
+    gl.glPopMatrix()

@@ -13,16 +13,17 @@ What SGI's GLU does, and so what this does:
 - Untrimmed surfaces with GLU_DOMAIN_DISTANCE take SGI's "optimized untrimmed case"
   (subdivider.cc): per Bezier patch, glMapGrid2d(nu, u0, u1, nv, v1, v0) (v reversed) and
   glEvalMesh2 with nu = (int)(u_step * span).  That path is reproduced exactly.
-- Other surfaces (GLU_PATH_LENGTH, the default, and GLU_PARAMETRIC_ERROR, and trimmed ones)
-  go, in SGI's GLU, through its slicer: boundary strips of triangles evaluated with
-  glEvalCoord2f around an inner glEvalMesh2 grid.  Here the steps are SGI's (patch.cc's path
-  length bound), the inner grid lines are where SGI's triangulateRectGen puts them, and the
-  patch is one glEvalMesh2 over them; only the strips along the patch border are triangulated
-  differently.  Trimmed surfaces: the cells of that grid wholly inside the trimmed region are
-  drawn with glEvalMesh2 runs, the cells the trim curves cross are cut by the trim loops with
-  softgl's port of the GLU tessellator and drawn as triangles of glEvalCoord2f.  SGI's slicer
-  (monotone regions, its own sampling of trim curves) is not reproduced; README states the
-  measured difference.
+- Other surfaces (GLU_PATH_LENGTH, the default, and GLU_PARAMETRIC_ERROR) go through SGI's
+  subdivider and slicer, reproduced for untrimmed patches: the patch's steps from the projected
+  control net (patch.cc), halving while a step is below range / GLU_U_STEP, the border
+  tessellated at its side steps (arctess.cc), then triangulateRectGen's fans between the border
+  and the inner lines (glEvalCoord2f) around one glEvalMesh2 of the inner grid, or
+  triangulateRectAux's fans when there are no inner lines.
+- Trimmed surfaces are approximated: SGI splits the trimmed region into monotone pieces and
+  triangulates each on its own grid (sampleMonoPoly), which is not ported.  Here the grid cells
+  of each patch wholly inside the trim loops are glEvalMesh2 runs, and the ring between them and
+  the trim loops is one tessellation by softgl's GLU tessellator, drawn with glEvalCoord2f;
+  README states the measured difference.
 """
 import math
 
@@ -72,14 +73,6 @@ _CALLBACKS = (GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COL
               GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END, GLU_NURBS_BEGIN_DATA,
               GLU_NURBS_VERTEX_DATA, GLU_NURBS_NORMAL_DATA, GLU_NURBS_COLOR_DATA,
               GLU_NURBS_TEXTURE_COORD_DATA, GLU_NURBS_END_DATA)
-
-
-class NurbsError(Exception):
-    """SGI's longjmp out of a tessellation: the 1-based NURBS error number."""
-
-    def __init__(self, number):
-        super().__init__(number)
-        self.number = number
 
 
 # --- knots and the conversion to Bezier form -----------------------------------------------
@@ -907,9 +900,10 @@ def _cell_hit(loops, u, v):
 
 
 def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
-    """The grid cells of [pta, ptb] wholly inside the trim loops as glEvalMesh2 runs (grid:
-    glMapGrid2d(nu, u0, u1, nv, v1, v0), row j counting down from v1); the cells a trim curve
-    crosses cut by the loops with the GLU tessellator (ABS_GEQ_TWO of loops + cell)."""
+    """The grid cells of [pta, ptb] wholly inside the trim loops (and touching no trim edge) as
+    glEvalMesh2 runs (grid: glMapGrid2d(nu, u0, u1, nv, v1, v0), row j counting down from v1);
+    the rest of the trimmed region in the patch tessellated, every triangle edge drawn in
+    GL_LINE mode as SGI's GLU_OUTLINE_POLYGON draws its triangles'."""
     u = np.linspace(float(pta[0]), float(ptb[0]), nu + 1)
     v = np.linspace(float(pta[1]), float(ptb[1]), nv + 1)
     hit = _cell_hit(loops, u, v)
@@ -933,8 +927,6 @@ def _trimmed_patch(loops, pta, ptb, nu, nv, mode):
     _tess.gluTessCallback(t, _tess.GLU_TESS_END, gl.glEnd)
     _tess.gluTessCallback(t, _tess.GLU_TESS_VERTEX, lambda d: gl.glEvalCoord2f(d[0], d[1]))
     _tess.gluTessCallback(t, _tess.GLU_TESS_COMBINE, lambda c, d, w: (c[0], c[1]))
-    if mode == C.GL_LINE:
-        _tess.gluTessCallback(t, _tess.GLU_TESS_EDGE_FLAG, gl.glEdgeFlag)
     _tess.gluTessBeginPolygon(t, None)
     patch = [(u[0], v[0]), (u[-1], v[0]), (u[-1], v[-1]), (u[0], v[-1])]
     for contour in list(loops) + [patch] + _cells_outline(inside, u, v):
@@ -1001,8 +993,10 @@ def gluNewNurbsRenderer():
 
 def gluDeleteNurbsRenderer(nurb):
     n = _nurb(nurb, "gluDeleteNurbsRenderer")
-    if n.in_surface:
+    if n.in_trim:
         n.nurbs_error(12)                       # NurbsTessellator's destructor
+    n.in_surface = n.in_curve = n.in_trim = 0
+    n._reset()
 
 
 def gluNurbsCallback(nurb, which, function):
@@ -1116,8 +1110,6 @@ def gluEndSurface(nurb):
     try:
         if n.valid:
             n.draw_surface()
-    except NurbsError as e:
-        n.nurbs_error(e.number)
     finally:
         n._reset()
 

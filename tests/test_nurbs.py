@@ -161,12 +161,11 @@ def test_errors_as_mesa(mesa):
 
 def test_trimmed_surface_within_measured_bound(mesa):
     """trim.c: SGI's slicer (monotone regions, its own trim-curve sampling) is not ported; the
-    grid and its boundary ring differ near the trim curves.  Measured: 2.94% of pixels off,
-    mean 0.87/255 (filled); the bound below leaves a little room."""
+    grid and its boundary ring differ near the trim curves.  Measured: 2.93% of pixels off,
+    mean 0.87/255 (filled), 8.50% and 11.5/255 outlined; the bounds leave a little room."""
     w = h = 200
     for mode, max_frac, max_mean in (("GLU_FILL", 0.035, 1.0),
-                                     ("GLU_OUTLINE_POLYGON", 0.095, 12.5),
-                                     ("GLU_OUTLINE_PATCH", 0.005, 0.7)):
+                                     ("GLU_OUTLINE_POLYGON", 0.095, 12.5)):
         def fn(gl, glu, w, h):
             scenes.redbook_trim(gl, glu, w, h, mode)
         ref = reference.render_mesa(fn, w, h)

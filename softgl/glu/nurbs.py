@@ -549,7 +549,7 @@ class NurbsRenderer:
         outline_patch = self.display_mode == GLU_OUTLINE_PATCH
         line = self.display_mode != GLU_FILL
         trimmed = bool(self.trims)
-        loops = self._trim_loops() if trimmed else None
+        loops = self._trim_loops(self._trim_rate(quilts, sb, tb)) if trimmed else None
         gl.glPushAttrib(C.GL_EVAL_BIT)                     # bgnmap2f
         saved = np.asarray(gl.glGetIntegerv(C.GL_POLYGON_MODE)).reshape(-1)
         gl.glPolygonMode(C.GL_FRONT_AND_BACK, C.GL_LINE if line else C.GL_FILL)
@@ -577,6 +577,25 @@ class NurbsRenderer:
             gl.glPopAttrib()
             gl.glPolygonMode(C.GL_FRONT, int(saved[0]))
             gl.glPolygonMode(C.GL_BACK, int(saved[-1]))
+
+    def _trim_rate(self, quilts, sb, tb):
+        """Quilt::findRates: the domain step trim curves are sampled at, min over the quilts of
+        0.4 x their range and of each patch's step over its side (at most 1)."""
+        rate = [f32(min(f32(0.4 * float(q.bps[d][-1] - q.bps[d][0])) for q in quilts))
+                for d in (0, 1)]
+        for q in quilts:
+            if q.type not in _VERTEX_TYPES:
+                continue
+            for i in range(len(sb) - 1):
+                for j in range(len(tb) - 1):
+                    pta, ptb = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+                    pts, dom = q.segment(pta, ptb)
+                    ps, pt = self.surface_steps(xform_sampling(self.smat, pts, q.rational),
+                                                f32(ptb[0] - pta[0]), f32(ptb[1] - pta[1]))
+                    for d, spec in ((0, ps), (1, pt)):
+                        edge = f32(min(abs(float(ptb[d] - pta[d])), 1.0))
+                        rate[d] = min(rate[d], f32(spec.stepsize / edge))
+        return min(rate)
 
     def _sliced_patch(self, vpts, pta, ptb, line, outline_patch, loops):
         """One Bezier patch the way SGI's subdivider and slicer take it (splitInT ->
@@ -615,7 +634,9 @@ class NurbsRenderer:
             # Subdivider::outline -> Slicer::outline: each border arc, its points in reverse
             arcs = ([(s0, t) for t in border["left"]], [(s, t1) for s in border["top"]],
                     [(s1, t) for t in border["right"]], [(s, t0) for s in border["bottom"]])
-            for arc in (arcs if loops is None else [[tuple(p) for p in lp] for lp in loops]):
+            closed = None if loops is None else [[tuple(p) for p in np.concatenate([lp, lp[:1]])]
+                                                 for lp in loops]
+            for arc in (arcs if loops is None else closed):
                 gl.glBegin(C.GL_LINE_STRIP)
                 for u, v in reversed(arc):
                     gl.glEvalCoord2f(float(u), float(v))
@@ -663,7 +684,7 @@ class NurbsRenderer:
         _rect_gen(s0, t0, s1, t1, border["bottom"], border["right"], border["top"],
                   border["left"], n_u - 2, n_v - 2, mode)
 
-    def _trim_loops(self):
+    def _trim_loops(self, geo_stepsize):
         """Every trim loop as one closed (n, 2) polyline in the domain."""
         loops = []
         for loop in self.trims:
@@ -672,7 +693,7 @@ class NurbsRenderer:
                 if kind == "pwl":
                     p = data
                 else:
-                    p = _sample_trim_curve(data)
+                    p = _sample_trim_curve(data, geo_stepsize)
                 if pts and np.allclose(pts[-1][-1], p[0]):
                     p = p[1:]
                 pts.append(p)
@@ -849,20 +870,59 @@ def _rect_gen(s0, t0, s1, t1, bottom, right, top, left, n_ulines, n_vlines, mode
         gl.glEvalMesh2(mode, 0, n_ulines - 1, 0, n_vlines - 1)
 
 
-def _sample_trim_curve(q, per_span=16):
-    """A NURBS trim curve (GLU_MAP1_TRIM_2 / _3) as a polyline: each Bezier span evaluated at
-    ``per_span`` even steps (de Casteljau, float64), divided by w for GLU_MAP1_TRIM_3."""
+def _bernstein_to_power(order):
+    """gl_Bernstein[order-1]: row r gives the coefficient of t**(order-1-r) from the Bezier
+    points."""
+    n = order - 1
+    m = np.zeros((order, order))
+    for r in range(order):
+        k = n - r
+        for j in range(k + 1):
+            m[r, j] = math.comb(n, k) * math.comb(k, j) * (-1) ** (k - j)
+    return m.astype(f32)
+
+
+def _sample_trim_curve(q, geo_stepsize):
+    """A NURBS trim curve (GLU_MAP1_TRIM_2 / _3) as a polyline, each Bezier span as SGI's
+    ArcTessellator::tessellateNonlinear samples it: (int)(size / (geo_stepsize * arc_stepsize))
+    even steps (size: the larger side of the control points' box, arc_stepsize: 1 / the
+    velocity bound), the points by Horner's rule on the power basis in single precision."""
     out = []
-    t = np.linspace(0.0, 1.0, per_span + 1)[:, None]
-    for s in range(q.bez.shape[0]):
-        cp = q.bez[s].astype(np.float64)
-        pts = [np.broadcast_to(c, (len(t), c.shape[0])) for c in cp]
-        while len(pts) > 1:
-            pts = [(1 - t) * a + t * b for a, b in zip(pts[:-1], pts[1:])]
-        p = pts[0]
-        if q.rational:
-            p = p[:, :2] / p[:, 2:3]
-        out.append(p[:, :2] if s == 0 else p[1:, :2])
+    order = q.bez.shape[1]
+    mat = _bernstein_to_power(order)
+    for span in range(q.bez.shape[0]):
+        cp = q.bez[span].astype(f32)
+        xy = (cp[:, :2] / cp[:, 2:3]).astype(f32) if q.rational else cp[:, :2]
+        d = (xy[1:] - xy[:-1]).astype(f32)
+        mag = (f32(0) + d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]).astype(f32)
+        vmax = f32(f32(order - 1) * f32(math.sqrt(float(mag.max()))))
+        arc_step = f32(1.0 / float(vmax)) if vmax > 1.0 else f32(1.0)
+        step = f32(f32(geo_stepsize) * arc_step)
+        size = max(float(cp[:, 0].max() - cp[:, 0].min()), float(cp[:, 1].max() - cp[:, 1].min()))
+        nsteps = max(1, int(f32(f32(size) / step)))
+        dp = f32(1.0 / nsteps)
+        coeffs = []
+        for c in range(cp.shape[1]):
+            row = []
+            for r in range(order):
+                acc = f32(0)
+                for j in range(order):
+                    acc = f32(acc + f32(mat[r, j] * cp[j, c]))
+                row.append(acc)
+            coeffs.append(row)
+        pts = [xy[0]]
+        for k in range(1, nsteps):                  # one Horner sum per step, as SGI's loop
+            t = f32(dp * f32(k))
+            val = []
+            for row in coeffs:
+                acc = row[0]
+                for r in range(1, order):
+                    acc = f32(f32(acc * t) + row[r])
+                val.append(acc)
+            pts.append(np.array([val[0] / val[2], val[1] / val[2]] if q.rational else val[:2],
+                                f32))
+        pts.append(xy[-1])
+        out.append(np.array(pts, np.float64) if span == 0 else np.array(pts[1:], np.float64))
     return np.concatenate(out)
 
 

@@ -1,7 +1,8 @@
 """Scenes of GLU's NURBS renderer, drawn through each library's own GLU (Mesa's is SGI's
 libnurbs): the Red Book's surface.c under every display mode and sampling method, multi-span and
-rational surfaces, NURBS curves.  The trimmed surface of trim.c is not registered here: softgl
-approximates SGI's slicer there, and tests/test_nurbs.py holds it to its measured bound."""
+rational surfaces, NURBS curves.  The filled and polygon-outlined trimmed surface of trim.c is not
+registered here: softgl approximates SGI's slicer there, and tests/test_nurbs.py holds it to its
+measured bound (its GLU_OUTLINE_PATCH, the trim loops alone, is registered and exact)."""
 from . import scene
 
 
@@ -305,3 +306,10 @@ def bspline_trim(gl, glu, w, h):
     glu.gluEndTrim(nurb)
     glu.gluEndSurface(nurb)
     gl.glPopMatrix()
+
+
+@scene("nurbs_trim_outline_patch", 200, 200)
+def nurbs_trim_outline_patch(gl, glu, w, h):
+    """trim.c with GLU_OUTLINE_PATCH: the trim loops drawn on the surface, the NURBS trim curve
+    sampled as SGI's arc tessellator samples it (this one is exact; the filled trim is not)."""
+    redbook_trim(gl, glu, w, h, "GLU_OUTLINE_PATCH")

@@ -36,6 +36,8 @@ BENCHMARKS = [
     ("fill-1080p", "fill_1080p", 1920, 1080, "a lit floor and wall under 8 lights, then a blended full-window quad"),
     ("shadows-720p", "shadows_720p", 1280, 720, "stencilled, blended planar shadows of lit spheres on a ground"),
     ("clear-1080p", "clear_1080p", 1920, 1080, "glClear of colour, depth and stencil"),
+    ("textured-720p", "textured_720p", 1280, 720,
+     "a trilinear-mipmapped floor to the horizon and three lit textured GLU spheres"),
     ("phong-720p-tight", "phong_720p", 1280, 720,
      "phong-720p against a GLSL reference unrolled for its three lights (no loop, no branch on disabled lights)"),
 ]

@@ -243,3 +243,81 @@ def clear_1080p(gl, glu, w, h):
     """glClear of colour, depth and stencil alone."""
     gl.glClearColor(0.1, 0.2, 0.3, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+
+
+_TEXTURES = {}
+
+
+def _floor_image(n=256):
+    if "floor_image" not in _CACHE:
+        y, x = np.mgrid[0:n, 0:n]
+        tile = ((x // 32 + y // 32) % 2).astype(np.float64)
+        grain = np.sin(x * 0.37) * np.cos(y * 0.23) * 0.5 + 0.5
+        img = np.stack([90 + 120 * tile + 30 * grain, 80 + 60 * tile + 50 * grain,
+                        60 + 40 * grain + 20 * (1 - tile)], axis=2)
+        _CACHE["floor_image"] = np.clip(img, 0, 255).astype(np.uint8).tobytes()
+    return _CACHE["floor_image"]
+
+
+def _textures(gl, glu):
+    """The floor's mipmapped texture (gluBuild2DMipmaps, 256x256) and the spheres' 64x32 one,
+    made once per context (the benchmark times drawing, not uploads)."""
+    names = _TEXTURES.get(gl.__name__)
+    if names is not None and all(gl.glIsTexture(t) for t in names):
+        return names
+    names = [int(t) for t in np.ravel(gl.glGenTextures(2))]
+    gl.glBindTexture(gl.GL_TEXTURE_2D, names[0])
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 256, 256, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                          _floor_image())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    y, x = np.mgrid[0:32, 0:64]
+    bands = np.stack([120 + 100 * ((x // 8) % 2), 100 + 120 * ((y // 8) % 2),
+                      np.full_like(x, 200)], axis=2).astype(np.uint8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, names[1])
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 64, 32, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                    bands.tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    _TEXTURES[gl.__name__] = names
+    return names
+
+
+def textured_720p(gl, glu, w, h):
+    """A trilinear-mipmapped floor to the horizon (gluBuild2DMipmaps, MODULATE) and three lit
+    textured spheres (gluSphere with gluQuadricTexture, 48 x 32)."""
+    _camera(gl, glu, w, h, eye=(0, 1.2, 4), fovy=55)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(55, w / h, 0.3, 200)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    floor, ball = _textures(gl, glu)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, floor)
+    gl.glColor3f(1, 1, 1)
+    gl.glBegin(gl.GL_QUADS)
+    for (x, z, s, t) in ((-100, 4, 0, 0), (100, 4, 100, 0), (100, -100, 100, 52),
+                         (-100, -100, 0, 52)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex3f(x, -1, z)
+    gl.glEnd()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 4, 3, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.9, 0.9, 0.9, 1))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 30)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, ball)
+    q = glu.gluNewQuadric()
+    glu.gluQuadricTexture(q, gl.GL_TRUE)
+    for x, z in ((-1.6, -0.5), (0, -1.5), (1.6, -0.5)):
+        gl.glPushMatrix()
+        gl.glTranslatef(x, -0.2, z)
+        gl.glRotatef(-90, 1, 0, 0)
+        glu.gluSphere(q, 0.8, 48, 32)
+        gl.glPopMatrix()
+    glu.gluDeleteQuadric(q)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_TEXTURE_2D)

@@ -10,6 +10,7 @@ W, H = 320, 180
 
 
 @pytest.mark.parametrize("name", ["many_draws", "fill_1080p", "shadows_720p", "clear_1080p",
+                                  "textured_720p",
                                   "sphere_vga", "immediate"])
 def test_benchmark_scene_matches_mesa(name, mesa):
     fn = getattr(scenes, name)

@@ -12,7 +12,7 @@ varyings are plane equations ``pl`` whose rows the layout VARY names.
 """
 import numpy as np
 
-from .._jit import helper, kernel
+from .._jit import _cached, helper, kernel
 from ..lighting._equation import shade
 from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
 from ._texture import TU_NEED_LOD, add_secondary, apply_textures
@@ -183,7 +183,13 @@ def _quad_coords(pl, tex_row, ntex, wx, wy, tc, j):
             tc[k, j, c] = np.float32((pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv)
 
 
-@kernel
+# A kernel without Numba's reference counting: it allocates nothing, and the many array
+# arguments of the sampling helpers it inlines otherwise cost an atomic increment and
+# decrement each, several times per fragment (measured: a nearest sample took 150 ns, 26 without).
+plain_kernel = _cached(_nrt=False)
+
+
+@plain_kernel
 def texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, height, spec, spec_row,
                  inv, rgba):
     """Texturing (3.8.13) and the colour sum (3.9) of the fragment at pixel (px, py), whose

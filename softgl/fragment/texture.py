@@ -68,6 +68,9 @@ def pack_units(st):
     """The draw's texturing state, or None when no unit is on (enabled with a complete
     texture: an incomplete texture disables its unit, 3.8.10 / Mesa's texstate.c)."""
     tex = st.texture
+    en = st.enabled
+    if not (en[C.GL_TEXTURE_2D] or en[C.GL_TEXTURE_1D] or tex.others_on):
+        return None                                  # (the common case, once per draw)
     objs = [(u, tex.current_object(st, u)) for u in range(MAX_TEXTURE_UNITS)]
     objs = [(u, obj) for u, obj in objs if obj is not None]
     if not objs:

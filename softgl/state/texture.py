@@ -207,6 +207,7 @@ class TextureState:
                                   client_array()) for i in range(MAX_TEXTURE_UNITS)]
         self.active = 0
         self.client_active = 0
+        self.others_on = False       # a unit other than the active one has a target enabled
 
     # --- names ---------------------------------------------------------------------------
 
@@ -263,6 +264,11 @@ class TextureState:
         st.enabled.update(new.enables)
         st.stacks[C.GL_TEXTURE] = new.stack
         self.active = u
+        self._update_others()
+
+    def _update_others(self):
+        self.others_on = any(unit.enables[t] for i, unit in enumerate(self.units)
+                             if i != self.active for t in TARGETS)
 
     def unit_array(self, st, u):
         """(ClientArray, enabled) of unit u's texture-coordinate array."""
@@ -329,6 +335,7 @@ class TextureState:
                     st.enabled.update(enables)
                 else:
                     self.units[u].enables = dict(enables)
+            self._update_others()
         if "texcoords" in saved:
             for unit, tc in zip(self.units, saved["texcoords"]):
                 unit.texcoord = tc

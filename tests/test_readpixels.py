@@ -62,3 +62,19 @@ def test_bad_formats_are_errors(painted):
     with pytest.raises(softgl.GLError) as e:
         glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE)
     assert e.value.err == GL_INVALID_VALUE
+
+
+def test_pyopengls_typed_read_pixels_return_what_pyopengl_returns():
+    # PyOpenGL 3.1 on OSMesa, for a 5x3 window cleared to (1, 0.5, 0, 1), GL_RGB:
+    # glReadPixelsf -> float32 (5, 3, 3), glReadPixelsub -> bytes, ui / us -> (5, 3, 3) arrays
+    softgl.Context(5, 3)
+    glClearColor(1, 0.5, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    f = glReadPixelsf(0, 0, 5, 3, GL_RGB)
+    assert f.shape == (5, 3, 3) and f.dtype == np.float32
+    np.testing.assert_allclose(f.reshape(-1)[:3], [1.0, 128 / 255, 0.0], rtol=1e-6)
+    assert glReadPixelsub(0, 0, 5, 3, GL_RGB)[:6] == b"\xff\x80\x00\xff\x80\x00"
+    ui = glReadPixelsui(0, 0, 5, 3, GL_RGB)
+    assert ui.dtype == np.uint32 and ui.reshape(-1)[:3].tolist() == [4294967295, 2155905152, 0]
+    us = glReadPixelsus(0, 0, 5, 3, GL_RGB)
+    assert us.dtype == np.uint16 and us.reshape(-1)[:3].tolist() == [65535, 32896, 0]

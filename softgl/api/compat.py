@@ -7,7 +7,7 @@ from the argument count, ``glRotate`` is glRotated, and so on.
 import numpy as np
 
 from .. import constants as C
-from . import geometry, lighting, matrix, pixels, state
+from . import geometry, lighting, matrix, pixels, query, state
 
 
 def _by_count(name, table):
@@ -43,3 +43,17 @@ glFog = state.glFogfv
 def glColorPointerd(pointer):
     a = np.asarray(pointer, dtype=np.float64)
     geometry.glColorPointer(a.shape[-1] if a.ndim > 1 else 4, C.GL_DOUBLE, 0, a)
+
+
+def _read_pixels_as(gltype, name):
+    def read(x, y, width, height, format):
+        return query.glReadPixels(x, y, width, height, format, gltype)
+    read.__name__ = read.__qualname__ = name
+    read.__doc__ = f"PyOpenGL's typed glReadPixels: the type {name[12:]}."
+    return read
+
+
+glReadPixelsf = _read_pixels_as(C.GL_FLOAT, "glReadPixelsf")
+glReadPixelsub = _read_pixels_as(C.GL_UNSIGNED_BYTE, "glReadPixelsub")
+glReadPixelsui = _read_pixels_as(C.GL_UNSIGNED_INT, "glReadPixelsui")
+glReadPixelsus = _read_pixels_as(C.GL_UNSIGNED_SHORT, "glReadPixelsus")

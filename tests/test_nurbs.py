@@ -190,6 +190,32 @@ def test_trimmed_bspline_within_measured_bound(mesa):
     assert (ref[..., :3] != ref[0, 0, :3]).any() and (out[..., :3] != out[0, 0, :3]).any()
 
 
+def _listed_surface(gl, glu, w, h):
+    scenes._view(gl, glu, w, h)
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_SAMPLING_TOLERANCE, 25.0)
+    gl.glPushMatrix()
+    gl.glRotatef(330.0, 1.0, 0.0, 0.0)
+    gl.glScalef(0.5, 0.5, 0.5)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    glu.gluNurbsSurface(nurb, scenes.BEZIER_KNOTS, scenes.BEZIER_KNOTS, scenes.redbook_points(),
+                        gl.GL_MAP2_VERTEX_3)
+    gl.glEndList()
+    gl.glCallList(lst)
+    gl.glPopMatrix()
+
+
+@pytest.mark.xfail(strict=True, reason="softgl's display lists run glEvalCoord at compile time "
+                   "(softgl/api/eval.py): the border fans GLU draws with glEvalCoord2f between "
+                   "glBegin and glEnd are lost when a path-length surface is compiled")
+def test_path_length_surface_in_display_list(mesa):
+    ref = reference.render_mesa(_listed_surface, 250, 250)
+    out = reference.render_softgl(_listed_surface, 250, 250)
+    ok, frac, mean = reference.compare(ref, out)
+    assert ok, f"{frac:.3%} of pixels off, mean {mean:.3f}/255"
+
+
 # --- argument handling ----------------------------------------------------------------------
 
 

@@ -313,3 +313,38 @@ def nurbs_trim_outline_patch(gl, glu, w, h):
     """trim.c with GLU_OUTLINE_PATCH: the trim loops drawn on the surface, the NURBS trim curve
     sampled as SGI's arc tessellator samples it (this one is exact; the filled trim is not)."""
     redbook_trim(gl, glu, w, h, "GLU_OUTLINE_PATCH")
+
+
+@scene("nurbs_display_list_culling", 240, 200)
+def nurbs_display_list_culling(gl, glu, w, h):
+    """A NURBS surface compiled into a display list (what the list holds is GLU's evaluator
+    calls; GLU reads the matrices at compile time) and called twice, with GLU_DOMAIN_DISTANCE
+    (only glEvalMesh2: softgl's lists do not keep glEvalCoord inside glBegin yet, see the
+    README); GLU_CULLING on for a surface entirely outside the view (culled) and one partly
+    inside (drawn)."""
+    _view(gl, glu, w, h)
+    listed = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(listed, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
+    glu.gluNurbsProperty(listed, glu.GLU_U_STEP, 12.0)
+    glu.gluNurbsProperty(listed, glu.GLU_V_STEP, 9.0)
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_SAMPLING_TOLERANCE, 30.0)
+    glu.gluNurbsProperty(nurb, glu.GLU_CULLING, 1.0)
+    gl.glPushMatrix()
+    gl.glRotatef(330.0, 1.0, 0.0, 0.0)
+    gl.glScalef(0.3, 0.3, 0.3)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    glu.gluNurbsSurface(listed, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(),
+                        gl.GL_MAP2_VERTEX_3)
+    gl.glEndList()
+    gl.glTranslatef(-3.5, 0.0, 0.0)
+    gl.glCallList(lst)
+    gl.glTranslatef(7.0, 0.0, 0.0)
+    gl.glCallList(lst)
+    gl.glTranslatef(40.0, 0.0, 0.0)                  # far outside the frustum: culled
+    glu.gluNurbsSurface(nurb, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(), gl.GL_MAP2_VERTEX_3)
+    gl.glTranslatef(-43.0, 6.0, 0.0)                 # straddling the top edge: drawn
+    glu.gluNurbsSurface(nurb, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(), gl.GL_MAP2_VERTEX_3)
+    gl.glPopMatrix()
+    gl.glDeleteLists(lst, 1)

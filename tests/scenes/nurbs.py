@@ -348,3 +348,19 @@ def nurbs_display_list_culling(gl, glu, w, h):
     glu.gluNurbsSurface(nurb, BEZIER_KNOTS, BEZIER_KNOTS, redbook_points(), gl.GL_MAP2_VERTEX_3)
     gl.glPopMatrix()
     gl.glDeleteLists(lst, 1)
+
+
+@scene("nurbs_object_space", 250, 250)
+def nurbs_object_space(gl, glu, w, h):
+    """GLU_OBJECT_PATH_LENGTH (GLU 1.3): steps from the control net in object space (the
+    sampling matrix becomes the identity, automatic loading off), here in outline."""
+    redbook_surface(gl, glu, w, h, ("GLU_SAMPLING_METHOD", glu.GLU_OBJECT_PATH_LENGTH),
+                    ("GLU_SAMPLING_TOLERANCE", 0.4),
+                    ("GLU_DISPLAY_MODE", glu.GLU_OUTLINE_POLYGON))
+
+
+@scene("nurbs_object_parametric", 250, 250)
+def nurbs_object_parametric(gl, glu, w, h):
+    redbook_surface(gl, glu, w, h, ("GLU_SAMPLING_METHOD", glu.GLU_OBJECT_PARAMETRIC_ERROR),
+                    ("GLU_PARAMETRIC_TOLERANCE", 0.02),
+                    ("GLU_DISPLAY_MODE", glu.GLU_OUTLINE_POLYGON))

@@ -41,6 +41,13 @@ def texture_args(d):
     return (t.n, t.tu, t.tf, t.texels)
 
 
+def textures_or_sum(d, textures):
+    """Does the draw need the kernels' textured variant: texture units to sample (``textures``
+    as texture_args gives them), or GL_SEPARATE_SPECULAR_COLOR's colour sum?"""
+    return (textures is not None and textures[0] > 0) or \
+        bool(getattr(d, "separate_specular", False))
+
+
 # What draw_triangles does with a covered pixel.
 COLOR, PHONG, VISIBILITY = 0, 1, 2
 
@@ -144,238 +151,248 @@ def _setup_planes(pl, win, vary, i0, i1, i2, ax, ay, bx, by, cx, cy, offset_fact
         pl[1, 0] += m * offset_factor + offset_units
 
 
-@kernel
-def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
-                   cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
-                   mode, ids, out_planes, out_back, lights, nlights, material, model, ntex, tu,
-                   tf, texels, separate, band, nbands):
-    """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
-    the rows of ``band`` of ``nbands`` (rows r with (r // BAND_ROWS) % nbands == band): the
-    bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
-    sees the triangles in order.
+def _make_draw_triangles(TEXTURED):
+    """draw_triangles, or with TEXTURED its variant that textures: TEXTURED is a constant of the
+    kernel, so the variant without texturing never compiles the texture code (seconds of the
+    first run).  The drivers launch the textured one only for draws that texture."""
+    @kernel
+    def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
+                       cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
+                       mode, ids, out_planes, out_back, lights, nlights, material, model, ntex, tu,
+                       tf, texels, separate, band, nbands):
+        """Setup and rasterization of a batch of triangles in one pass, in primitive order, for
+        the rows of ``band`` of ``nbands`` (rows r with (r // BAND_ROWS) % nbands == band): the
+        bands run on different threads (softgl._parallel), no two touch a pixel, and every pixel
+        sees the triangles in order.
 
-    win (N, 4): window x, y, z, 1/w; fixed (N, 2): x, y snapped (softgl.vertex.viewport);
-    vary (N, V): the varyings the vertices carry, in the columns ``vl`` (layout VARY) names;
-    vary_back: the same with back colours when ``two_side`` (COLOR mode); tris (T, 3);
-    flat_idx (T,): the provoking vertex of each triangle; rect: clip rectangle x0, y0, x1, y1;
-    cull: 0 none, 1 front, 2 back, 3 both; offset_*: polygon offset (factor, units in depth
-    units).  When out_planes has a row per triangle the planes and facing are stored there
-    (for shade_visible after a VISIBILITY pass), by band 0.
+        win (N, 4): window x, y, z, 1/w; fixed (N, 2): x, y snapped (softgl.vertex.viewport);
+        vary (N, V): the varyings the vertices carry, in the columns ``vl`` (layout VARY) names;
+        vary_back: the same with back colours when ``two_side`` (COLOR mode); tris (T, 3);
+        flat_idx (T,): the provoking vertex of each triangle; rect: clip rectangle x0, y0, x1, y1;
+        cull: 0 none, 1 front, 2 back, 3 both; offset_*: polygon offset (factor, units in depth
+        units).  When out_planes has a row per triangle the planes and facing are stored there
+        (for shade_visible after a VISIBILITY pass), by band 0.
 
-    What happens to a covered pixel, by ``mode``: COLOR, its colour (interpolated or flat) goes
-    through the fragment stage; PHONG, the same with the lighting equation per fragment
-    (lights, material, model as softgl.lighting.pack packs them); VISIBILITY, the depth test
-    and write only, recording the triangle in ``ids``.
+        What happens to a covered pixel, by ``mode``: COLOR, its colour (interpolated or flat) goes
+        through the fragment stage; PHONG, the same with the lighting equation per fragment
+        (lights, material, model as softgl.lighting.pack packs them); VISIBILITY, the depth test
+        and write only, recording the triangle in ``ids``.
 
-    Texturing: ``ntex`` packed units (tu, tf, texels: softgl.fragment.texture.PackedTextures;
-    their coordinates in the columns vl[VARY.TEX] on), and GL_SEPARATE_SPECULAR_COLOR's colour
-    sum (the secondary colour in the columns vl[VARY.SPEC], or lit per fragment when
-    ``separate`` in PHONG mode): fragment._kernels.texture_call, decided once per call.
+        Texturing: ``ntex`` packed units (tu, tf, texels: softgl.fragment.texture.PackedTextures;
+        their coordinates in the columns vl[VARY.TEX] on), and GL_SEPARATE_SPECULAR_COLOR's colour
+        sum (the secondary colour in the columns vl[VARY.SPEC], or lit per fragment when
+        ``separate`` in PHONG mode): fragment._kernels.texture_call, decided once per call.
 
-    The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
-    the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
-    fragment colour, fragment operations.  It is written out in this one function with inlined
-    helpers: called per triangle, a function taking this many arrays cost more than the pixels
-    of a small triangle."""
-    height, width = depth.shape
-    k = 2 + vary.shape[1]
-    if not _layout_fits(vl, vary.shape[1], mode, fs[FS.FOG]):
-        return
-    if two_side and mode == COLOR and vary_back.shape[1] < vary.shape[1]:
-        return
-    if mode != VISIBILITY and not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
-        return
-    pl = np.empty((k, 3))
-    lit = mode == PHONG
-    rgba = np.empty(7 if lit and separate else 4)
-    flat = np.empty(4)
-    store = out_planes.shape[0] == tris.shape[0] and band == 0
-    stipple = fs[FS.STIPPLE]
-    # texturing and the colour sum (once per call: the untextured pixel loop stays as it was)
-    spec = SPEC_NONE
-    if mode == PHONG and separate:
-        spec = SPEC_LIT
-    elif mode == COLOR and vl[VARY.SPEC] >= 0:
-        spec = SPEC_PLANE
-    textured = mode != VISIBILITY and (ntex > 0 or spec != SPEC_NONE)
-    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
-    spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
-    need_lod = _need_lod(ntex, tu)
-    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
-    # the depth test may come first (it then decides without the colour), and may leave only
-    # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
-    early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
-    direct = early_z and fs[FS.PLAIN] != 0
-    # the rows of the planes the fragment colour reads, and the fog mode (once per call)
-    colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
-    fog = fs[FS.FOG] if mode != VISIBILITY else 0
-    fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
-    # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
-    # a small triangle's pixels)
-    nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
-    band_of = np.empty(nchunks, np.int64)
-    for c in range(nchunks):
-        band_of[c] = c % nbands
-    for t in range(tris.shape[0]):
-        i0 = tris[t, 0]
-        i1 = tris[t, 1]
-        i2 = tris[t, 2]
-        ax = fixed[i0, 0]
-        ay = fixed[i0, 1]
-        bx = fixed[i1, 0]
-        by = fixed[i1, 1]
-        cx = fixed[i2, 0]
-        cy = fixed[i2, 1]
-        # bounding box of pixel centres, within the clip rectangle: most small triangles of a
-        # dense mesh hold no pixel centre and end here
-        # (an arithmetic shift is floor division by SUBPIXEL, for negative values too)
-        x0 = max(-((-min(ax, min(bx, cx))) >> SUBPIXEL_BITS), rect[0])
-        y0 = max(-((-min(ay, min(by, cy))) >> SUBPIXEL_BITS), rect[1])
-        x1 = min((max(ax, max(bx, cx)) >> SUBPIXEL_BITS) + 1, rect[2])
-        y1 = min((max(ay, max(by, cy)) >> SUBPIXEL_BITS) + 1, rect[3])
-        if x0 >= x1 or y0 >= y1:
-            continue
-        # leave the triangles that miss this band's rows to the other threads (band 0 sees
-        # them all when it has to store the planes)
-        if not store and nbands > 1:
-            c0 = min(max(y0, 0) >> BAND_BITS, nchunks - 1)
-            c1 = (y1 - 1) >> BAND_BITS
-            if c1 - c0 + 1 < nbands:
-                # the rows are dealt to the bands c0 .. c1 (mod nbands): is this one of them?
-                d = band - band_of[c0]
-                if d < 0:
-                    d += nbands
-                if d > c1 - c0:
-                    continue
-        area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
-        if area == 0:
-            continue
-        # facing from the window-space signed area (2.14.1), then culling
-        front = True
-        if cull != 0 or two_side:
-            area_f = (win[i1, 0] - win[i0, 0]) * (win[i2, 1] - win[i0, 1]) - \
-                (win[i2, 0] - win[i0, 0]) * (win[i1, 1] - win[i0, 1])
-            front = (area_f > 0) == front_ccw
-            if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
+        The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
+        the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
+        fragment colour, fragment operations.  It is written out in this one function with inlined
+        helpers: called per triangle, a function taking this many arrays cost more than the pixels
+        of a small triangle."""
+        height, width = depth.shape
+        k = 2 + vary.shape[1]
+        if not _layout_fits(vl, vary.shape[1], mode, fs[FS.FOG]):
+            return
+        if two_side and mode == COLOR and vary_back.shape[1] < vary.shape[1]:
+            return
+        if mode != VISIBILITY and not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
+            return
+        pl = np.empty((k, 3))
+        lit = mode == PHONG
+        rgba = np.empty(7 if lit and separate else 4)
+        flat = np.empty(4)
+        store = out_planes.shape[0] == tris.shape[0] and band == 0
+        stipple = fs[FS.STIPPLE]
+        # texturing and the colour sum (once per call: the untextured pixel loop stays as it was)
+        spec = SPEC_NONE
+        if mode == PHONG and separate:
+            spec = SPEC_LIT
+        elif mode == COLOR and vl[VARY.SPEC] >= 0:
+            spec = SPEC_PLANE
+        textured = mode != VISIBILITY and (ntex > 0 or spec != SPEC_NONE)
+        tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+        spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
+        need_lod = _need_lod(ntex, tu)
+        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        # the depth test may come first (it then decides without the colour), and may leave only
+        # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
+        early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
+        direct = early_z and fs[FS.PLAIN] != 0
+        # the rows of the planes the fragment colour reads, and the fog mode (once per call)
+        colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
+        fog = fs[FS.FOG] if mode != VISIBILITY else 0
+        fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
+        # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
+        # a small triangle's pixels)
+        nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
+        band_of = np.empty(nchunks, np.int64)
+        for c in range(nchunks):
+            band_of[c] = c % nbands
+        for t in range(tris.shape[0]):
+            i0 = tris[t, 0]
+            i1 = tris[t, 1]
+            i2 = tris[t, 2]
+            ax = fixed[i0, 0]
+            ay = fixed[i0, 1]
+            bx = fixed[i1, 0]
+            by = fixed[i1, 1]
+            cx = fixed[i2, 0]
+            cy = fixed[i2, 1]
+            # bounding box of pixel centres, within the clip rectangle: most small triangles of a
+            # dense mesh hold no pixel centre and end here
+            # (an arithmetic shift is floor division by SUBPIXEL, for negative values too)
+            x0 = max(-((-min(ax, min(bx, cx))) >> SUBPIXEL_BITS), rect[0])
+            y0 = max(-((-min(ay, min(by, cy))) >> SUBPIXEL_BITS), rect[1])
+            x1 = min((max(ax, max(bx, cx)) >> SUBPIXEL_BITS) + 1, rect[2])
+            y1 = min((max(ay, max(by, cy)) >> SUBPIXEL_BITS) + 1, rect[3])
+            if x0 >= x1 or y0 >= y1:
                 continue
-        if area < 0:                                       # make it counter-clockwise
-            i1, i2 = i2, i1
-            bx, cx = cx, bx
-            by, cy = cy, by
-        back = two_side and not front
-        # --- coverage: the covered pixels of this band's rows ------------------------------
-        # Edge e runs from vertex e to e+1; E = dx * (py - ya) - dy * (px - xa) >= bias, the
-        # bias 0 where the edge owns the pixel centres on it (the tie rule), else 1.  Each
-        # row's covered span comes exactly from these integer functions.
-        b0 = 1 - _owns(bx - ax, by - ay)
-        b1 = 1 - _owns(cx - bx, cy - by)
-        b2 = 1 - _owns(ax - cx, ay - cy)
-        x0 = max(x0, 0)                                    # rect lies inside the buffers;
-        y0 = max(y0, 0)                                    # this keeps any rect in bounds
-        x1 = min(x1, width)
-        y1 = min(y1, height)
-        if x0 >= x1 or y0 >= y1:
-            continue
-        e0dx = bx - ax
-        e0dy = by - ay
-        e1dx = cx - bx
-        e1dy = cy - by
-        e2dx = ax - cx
-        e2dy = ay - cy
-        s0 = -e0dy * SUBPIXEL
-        s1 = -e1dy * SUBPIXEL
-        s2 = -e2dy * SUBPIXEL
-        fx = np.int64(x0) * SUBPIXEL
-        narrow = x1 - x0 <= NARROW_SPAN
-        ready = False
-        # whose rows are these: the band of row y0, then the next one every BAND_ROWS rows (an
-        # integer division per row would cost more than a small triangle's pixels)
-        owner = band_of[min(y0 >> BAND_BITS, nchunks - 1)]
-        for py in range(y0, y1):
-            if py != y0 and py & (BAND_ROWS - 1) == 0:
-                owner = owner + 1 if owner + 1 < nbands else 0
-            mine = owner == band
-            if not mine and (ready or not store):
-                continue
-            fy = np.int64(py) * SUBPIXEL
-            E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
-            E1 = e1dx * (fy - by) - e1dy * (fx - bx)
-            E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
-            if narrow:
-                # a few pixels wide: stepping the edge functions beats dividing for the span
-                xs = x1
-                xe = x0
-                for px in range(x0, x1):
-                    if E0 >= b0 and E1 >= b1 and E2 >= b2:
-                        if px < xs:
-                            xs = px
-                        xe = px + 1
-                    E0 += s0
-                    E1 += s1
-                    E2 += s2
-            else:
-                xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
-                                                              _span_start(E2, s2, b2, x0, x1)))
-                xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
-                                                            _span_end(E2, s2, b2, x0, x1)))
-            if xs >= xe:
-                continue
-            if not ready:
-                # --- setup, at the first covered row (most small triangles of a dense mesh
-                # cover none)
-                _setup_planes(pl, win, vary_back if back and mode == COLOR else vary, i0, i1,
-                              i2, ax, ay, bx, by, cx, cy, offset_factor, offset_units)
-                if use_flat:
-                    f = flat_idx[t]
-                    for c in range(4):
-                        flat[c] = vary_back[f, colour - 2 + c] if back else vary[f, colour - 2 + c]
-                if store:                 # (element by element: a slice assignment compiles
-                    for c in range(k):    # a shape check that formats strings, seconds of it)
-                        for j in range(3):
-                            out_planes[t, c, j] = pl[c, j]
-                    out_back[t] = back
-                ready = True
-            if not mine:
-                continue                  # (band 0 storing the planes of another band's triangle)
-            # --- the fragments of the span
-            wy = py + 0.5
-            for px in range(xs, xe):
-                if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
-                    if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+            # leave the triangles that miss this band's rows to the other threads (band 0 sees
+            # them all when it has to store the planes)
+            if not store and nbands > 1:
+                c0 = min(max(y0, 0) >> BAND_BITS, nchunks - 1)
+                c1 = (y1 - 1) >> BAND_BITS
+                if c1 - c0 + 1 < nbands:
+                    # the rows are dealt to the bands c0 .. c1 (mod nbands): is this one of them?
+                    d = band - band_of[c0]
+                    if d < 0:
+                        d += nbands
+                    if d > c1 - c0:
                         continue
-                wx = px + 0.5
-                z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
-                if mode == VISIBILITY:
-                    if compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                        depth[py, px] = np.uint32(z24)
-                        ids[py, px] = t
+            area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+            if area == 0:
+                continue
+            # facing from the window-space signed area (2.14.1), then culling
+            front = True
+            if cull != 0 or two_side:
+                area_f = (win[i1, 0] - win[i0, 0]) * (win[i2, 1] - win[i0, 1]) - \
+                    (win[i2, 0] - win[i0, 0]) * (win[i1, 1] - win[i0, 1])
+                front = (area_f > 0) == front_ccw
+                if cull == 3 or (cull == 1 and front) or (cull == 2 and not front):
                     continue
-                if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                    continue                       # hidden: nothing to interpolate or light
-                inv = 0.0
-                if lit or not use_flat or fog != 0 or textured:    # (flat colours need no 1/w)
-                    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-                    inv = 1.0 / oow if oow != 0.0 else 0.0
-                # the primary colour: lit per fragment, flat, or interpolated ...
-                if lit:
-                    lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-                elif use_flat:
-                    for c in range(4):
-                        rgba[c] = flat[c]
+            if area < 0:                                       # make it counter-clockwise
+                i1, i2 = i2, i1
+                bx, cx = cx, bx
+                by, cy = cy, by
+            back = two_side and not front
+            # --- coverage: the covered pixels of this band's rows ------------------------------
+            # Edge e runs from vertex e to e+1; E = dx * (py - ya) - dy * (px - xa) >= bias, the
+            # bias 0 where the edge owns the pixel centres on it (the tie rule), else 1.  Each
+            # row's covered span comes exactly from these integer functions.
+            b0 = 1 - _owns(bx - ax, by - ay)
+            b1 = 1 - _owns(cx - bx, cy - by)
+            b2 = 1 - _owns(ax - cx, ay - cy)
+            x0 = max(x0, 0)                                    # rect lies inside the buffers;
+            y0 = max(y0, 0)                                    # this keeps any rect in bounds
+            x1 = min(x1, width)
+            y1 = min(y1, height)
+            if x0 >= x1 or y0 >= y1:
+                continue
+            e0dx = bx - ax
+            e0dy = by - ay
+            e1dx = cx - bx
+            e1dy = cy - by
+            e2dx = ax - cx
+            e2dy = ay - cy
+            s0 = -e0dy * SUBPIXEL
+            s1 = -e1dy * SUBPIXEL
+            s2 = -e2dy * SUBPIXEL
+            fx = np.int64(x0) * SUBPIXEL
+            narrow = x1 - x0 <= NARROW_SPAN
+            ready = False
+            # whose rows are these: the band of row y0, then the next one every BAND_ROWS rows (an
+            # integer division per row would cost more than a small triangle's pixels)
+            owner = band_of[min(y0 >> BAND_BITS, nchunks - 1)]
+            for py in range(y0, y1):
+                if py != y0 and py & (BAND_ROWS - 1) == 0:
+                    owner = owner + 1 if owner + 1 < nbands else 0
+                mine = owner == band
+                if not mine and (ready or not store):
+                    continue
+                fy = np.int64(py) * SUBPIXEL
+                E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
+                E1 = e1dx * (fy - by) - e1dy * (fx - bx)
+                E2 = e2dx * (fy - cy) - e2dy * (fx - cx)
+                if narrow:
+                    # a few pixels wide: stepping the edge functions beats dividing for the span
+                    xs = x1
+                    xe = x0
+                    for px in range(x0, x1):
+                        if E0 >= b0 and E1 >= b1 and E2 >= b2:
+                            if px < xs:
+                                xs = px
+                            xe = px + 1
+                        E0 += s0
+                        E1 += s1
+                        E2 += s2
                 else:
-                    for c in range(4):
-                        row = colour + c
-                        rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
-                # ... then texturing and the colour sum, then the fragment colour
-                if textured:
-                    texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, height,
-                                 spec, spec_row, inv, rgba)
-                fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
-                if direct:                 # the depth test passed above: write, as fragment()
-                    write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
-                else:
-                    fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
-                             color, depth, stencil, fs, fsf)
+                    xs = max(_span_start(E0, s0, b0, x0, x1), max(_span_start(E1, s1, b1, x0, x1),
+                                                                  _span_start(E2, s2, b2, x0, x1)))
+                    xe = min(_span_end(E0, s0, b0, x0, x1), min(_span_end(E1, s1, b1, x0, x1),
+                                                                _span_end(E2, s2, b2, x0, x1)))
+                if xs >= xe:
+                    continue
+                if not ready:
+                    # --- setup, at the first covered row (most small triangles of a dense mesh
+                    # cover none)
+                    _setup_planes(pl, win, vary_back if back and mode == COLOR else vary, i0, i1,
+                                  i2, ax, ay, bx, by, cx, cy, offset_factor, offset_units)
+                    if use_flat:
+                        f = flat_idx[t]
+                        for c in range(4):
+                            src = vary_back if back else vary
+                            flat[c] = src[f, colour - 2 + c]
+                    if store:                 # (element by element: a slice assignment compiles
+                        for c in range(k):    # a shape check that formats strings, seconds of it)
+                            for j in range(3):
+                                out_planes[t, c, j] = pl[c, j]
+                        out_back[t] = back
+                    ready = True
+                if not mine:
+                    continue              # (band 0 storing the planes of another band's triangle)
+                # --- the fragments of the span
+                wy = py + 0.5
+                for px in range(xs, xe):
+                    if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
+                        if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+                            continue
+                    wx = px + 0.5
+                    z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
+                    if mode == VISIBILITY:
+                        if compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                            depth[py, px] = np.uint32(z24)
+                            ids[py, px] = t
+                        continue
+                    if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                        continue                       # hidden: nothing to interpolate or light
+                    inv = 0.0
+                    if lit or not use_flat or fog != 0 or textured:    # (flat colours need no 1/w)
+                        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                        inv = 1.0 / oow if oow != 0.0 else 0.0
+                    # the primary colour: lit per fragment, flat, or interpolated ...
+                    if lit:
+                        lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
+                    elif use_flat:
+                        for c in range(4):
+                            rgba[c] = flat[c]
+                    else:
+                        for c in range(4):
+                            row = colour + c
+                            rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
+                    # ... then texturing and the colour sum, then the fragment colour
+                    if TEXTURED and textured:
+                        texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
+                                     height, spec, spec_row, inv, rgba)
+                    fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
+                    if direct:                 # the depth test passed above: write, as fragment()
+                        write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
+                    else:
+                        fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                                 color, depth, stencil, fs, fsf)
+    return draw_triangles
+
+
+draw_triangles = _make_draw_triangles(False)
+draw_triangles_textured = _make_draw_triangles(True)
 
 
 @helper
@@ -391,42 +408,51 @@ def _plane(pl, c, v0, v1, v2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0):
     pl[c, 2] = dqdy
 
 
-@kernel
-def shade_visible(color, ids, rect, planes, back, vl, lights, nlights, material, model, fs,
-                  ntex, tu, tf, texels, separate, band, nbands):
-    """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
-    that won its depth test, texture it as draw_triangles does, and write it (no blending,
-    stencil, alpha test or fog on this path)."""
-    h, w = ids.shape
-    if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
-        return
-    if not _textures_fit(vl, planes.shape[1] - 2, ntex, tu, tf, texels):
-        return
-    rgba = np.empty(7 if separate else 4)
-    spec = SPEC_LIT if separate else SPEC_NONE
-    textured = ntex > 0 or separate
-    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
-    need_lod = _need_lod(ntex, tu)
-    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
-    for py in range(max(rect[1], 0), min(rect[3], h)):
-        if (py >> BAND_BITS) % nbands != band:
-            continue
-        wy = py + 0.5
-        for px in range(max(rect[0], 0), min(rect[2], w)):
-            t = ids[py, px]
-            if t < 0 or t >= planes.shape[0]:
+def _make_shade_visible(TEXTURED):
+    """shade_visible, or with TEXTURED its variant that textures: TEXTURED is a constant of the
+    kernel, so the variant without texturing never compiles the texture code (seconds of the
+    first run).  The drivers launch the textured one only for draws that texture."""
+    @kernel
+    def shade_visible(color, ids, rect, planes, back, vl, lights, nlights, material, model, fs,
+                      ntex, tu, tf, texels, separate, band, nbands):
+        """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
+        that won its depth test, texture it as draw_triangles does, and write it (no blending,
+        stencil, alpha test or fog on this path)."""
+        h, w = ids.shape
+        if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
+            return
+        if not _textures_fit(vl, planes.shape[1] - 2, ntex, tu, tf, texels):
+            return
+        rgba = np.empty(7 if separate else 4)
+        spec = SPEC_LIT if separate else SPEC_NONE
+        textured = ntex > 0 or separate
+        tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+        need_lod = _need_lod(ntex, tu)
+        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        for py in range(max(rect[1], 0), min(rect[3], h)):
+            if (py >> BAND_BITS) % nbands != band:
                 continue
-            wx = px + 0.5
-            pl = planes[t]
-            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-            inv = 1.0 / oow if oow != 0.0 else 0.0
-            _lit(pl, vl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
-            if textured:
-                texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, h, spec, 2,
-                             inv, rgba)
-            for c in range(4):
-                if fs[FS.MASK + c] != 0:
-                    color[py, px, c] = unorm8(rgba[c])
+            wy = py + 0.5
+            for px in range(max(rect[0], 0), min(rect[2], w)):
+                t = ids[py, px]
+                if t < 0 or t >= planes.shape[0]:
+                    continue
+                wx = px + 0.5
+                pl = planes[t]
+                oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                inv = 1.0 / oow if oow != 0.0 else 0.0
+                _lit(pl, vl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+                if TEXTURED and textured:
+                    texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, h,
+                                 spec, 2, inv, rgba)
+                for c in range(4):
+                    if fs[FS.MASK + c] != 0:
+                        color[py, px, c] = unorm8(rgba[c])
+    return shade_visible
+
+
+shade_visible = _make_shade_visible(False)
+shade_visible_textured = _make_shade_visible(True)
 
 
 def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf):
@@ -434,61 +460,70 @@ def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf
     draw_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf, 0, *NO_TEXTURES)
 
 
-@kernel
-def draw_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf, ntex, tu, tf,
-                texels):
-    """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2], carrying the
-    varyings vary[i] (columns as ``vl`` names them): an odd size is centred on the pixel
-    holding the point, an even one on the nearest pixel corner, i.e. the pixels
-    floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
-    (x0, y0, x1, y1).  A point's varyings are constant: its planes have no slope (so its
-    texture coordinates are the same at every pixel of its quads: no minification).  Textures
-    and the colour sum as draw_triangles applies them."""
-    h, w = depth.shape
-    if not _layout_fits(vl, vary.shape[1], COLOR, fs[FS.FOG]) or vary.shape[0] < xyz.shape[0]:
-        return
-    if not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
-        return
-    spec = SPEC_PLANE if vl[VARY.SPEC] >= 0 else SPEC_NONE
-    textured = ntex > 0 or spec != SPEC_NONE
-    tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
-    spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
-    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
-    rx0 = max(clip_rect[0], 0)
-    ry0 = max(clip_rect[1], 0)
-    rx1 = min(clip_rect[2], w)
-    ry1 = min(clip_rect[3], h)
-    lead = (size - 1) * 0.5
-    pl = np.zeros((2 + vary.shape[1], 3))
-    pl[0, 0] = 1.0                                    # 1/w: the varyings are taken as they are
-    rgba = np.empty(4)
-    fog = fs[FS.FOG]
-    colour = 2 + vl[VARY.COLOR]
-    fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
-    for i in range(xyz.shape[0]):
-        x = xyz[i, 0]
-        y = xyz[i, 1]
-        if not (np.isfinite(x) and np.isfinite(y)):
-            continue
-        sx = np.floor(x - lead)
-        sy = np.floor(y - lead)
-        px0 = max(sx, rx0)
-        px1 = min(sx + size, rx1)
-        py0 = max(sy, ry0)
-        py1 = min(sy + size, ry1)
-        z24 = _z24(xyz[i, 2])
-        for c in range(vary.shape[1]):
-            pl[2 + c, 0] = vary[i, c]
-        for py in range(int(py0), int(py1)):
-            for px in range(int(px0), int(px1)):
-                for c in range(4):
-                    rgba[c] = vary[i, colour - 2 + c]
-                if textured:
-                    texture_call(pl, tex_row, ntex, False, tu, tf, texels, tc, px, py, h, spec,
-                                 spec_row, 1.0, rgba)
-                fragment_color(pl, fog_row, fog, px + 0.5, py + 0.5, 1.0, fsf, rgba)
-                fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
-                         color, depth, stencil, fs, fsf)
+def _make_draw_points(TEXTURED):
+    """draw_points, or with TEXTURED its variant that textures: TEXTURED is a constant of the
+    kernel, so the variant without texturing never compiles the texture code (seconds of the
+    first run).  The drivers launch the textured one only for draws that texture."""
+    @kernel
+    def draw_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf, ntex, tu, tf,
+                    texels):
+        """Aliased square points (3.4) of integer side ``size`` at window xyz[i, :2], carrying the
+        varyings vary[i] (columns as ``vl`` names them): an odd size is centred on the pixel
+        holding the point, an even one on the nearest pixel corner, i.e. the pixels
+        floor(x - (size - 1) / 2) + [0, size) in x and likewise in y; clipped to clip_rect
+        (x0, y0, x1, y1).  A point's varyings are constant: its planes have no slope (so its
+        texture coordinates are the same at every pixel of its quads: no minification).  Textures
+        and the colour sum as draw_triangles applies them."""
+        h, w = depth.shape
+        if not _layout_fits(vl, vary.shape[1], COLOR, fs[FS.FOG]) or vary.shape[0] < xyz.shape[0]:
+            return
+        if not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
+            return
+        spec = SPEC_PLANE if vl[VARY.SPEC] >= 0 else SPEC_NONE
+        textured = ntex > 0 or spec != SPEC_NONE
+        tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
+        spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
+        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        rx0 = max(clip_rect[0], 0)
+        ry0 = max(clip_rect[1], 0)
+        rx1 = min(clip_rect[2], w)
+        ry1 = min(clip_rect[3], h)
+        lead = (size - 1) * 0.5
+        pl = np.zeros((2 + vary.shape[1], 3))
+        pl[0, 0] = 1.0                                    # 1/w: the varyings are taken as they are
+        rgba = np.empty(4)
+        fog = fs[FS.FOG]
+        colour = 2 + vl[VARY.COLOR]
+        fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
+        for i in range(xyz.shape[0]):
+            x = xyz[i, 0]
+            y = xyz[i, 1]
+            if not (np.isfinite(x) and np.isfinite(y)):
+                continue
+            sx = np.floor(x - lead)
+            sy = np.floor(y - lead)
+            px0 = max(sx, rx0)
+            px1 = min(sx + size, rx1)
+            py0 = max(sy, ry0)
+            py1 = min(sy + size, ry1)
+            z24 = _z24(xyz[i, 2])
+            for c in range(vary.shape[1]):
+                pl[2 + c, 0] = vary[i, c]
+            for py in range(int(py0), int(py1)):
+                for px in range(int(px0), int(px1)):
+                    for c in range(4):
+                        rgba[c] = vary[i, colour - 2 + c]
+                    if TEXTURED and textured:
+                        texture_call(pl, tex_row, ntex, False, tu, tf, texels, tc, px, py, h, spec,
+                                     spec_row, 1.0, rgba)
+                    fragment_color(pl, fog_row, fog, px + 0.5, py + 0.5, 1.0, fsf, rgba)
+                    fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                             color, depth, stencil, fs, fsf)
+    return draw_points
+
+
+draw_points = _make_draw_points(False)
+draw_points_textured = _make_draw_points(True)
 
 
 @kernel

@@ -12,6 +12,9 @@ def draw(ctx, d, prims):
     xyz = np.ascontiguousarray(verts.win[idx, :3])
     vary = np.ascontiguousarray(np.broadcast_to(verts.vary, (len(verts.win), verts.vary.shape[1]))[idx],
                                 np.float64)
-    announce_compile(_kernels.draw_points)
-    _kernels.draw_points(fb.color, fb.depth, fb.stencil, xyz, vary, verts.vl, d.point_size,
-                         d.rect, d.fs, d.fsf, *_kernels.texture_args(d))
+    textures = _kernels.texture_args(d)
+    kernel = _kernels.draw_points_textured if _kernels.textures_or_sum(d, textures) else \
+        _kernels.draw_points
+    announce_compile(kernel)
+    kernel(fb.color, fb.depth, fb.stencil, xyz, vary, verts.vl, d.point_size, d.rect, d.fs,
+           d.fsf, *textures)

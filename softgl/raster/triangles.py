@@ -27,7 +27,9 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
     vary_back = vary if verts.vary_back is None else np.ascontiguousarray(verts.vary_back)
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
-    launch(_kernels.draw_triangles,
+    kernel = _kernels.draw_triangles_textured if _kernels.textures_or_sum(d, textures) else \
+        _kernels.draw_triangles
+    launch(kernel,
            (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,
             d.fsf, mode, ids, planes, back, *lighting,
@@ -61,7 +63,9 @@ def draw(ctx, d, prims, lighting=None):
     planes, back = run_kernel(fb, d, verts, prims.index, prims.provoking, box, d.fs,
                               _kernels.VISIBILITY, False, d.two_side, prims.polygon, lighting,
                               ids, len(prims.index))
-    launch(_kernels.shade_visible,
+    kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
+        _kernels.shade_visible
+    launch(kernel,
            (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
             bool(getattr(d, "separate_specular", False))),
            parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))

@@ -345,6 +345,13 @@ def _evaluate(geo, g, xs, ys, t):
         cols = np.where(back[:, None, None], back_cols[tr], front_cols[tr])
         corner_sums = cols.reshape(len(t), 3, nterms, 3).sum(axis=2)
     ok = (corner_sums <= 1.0).all(axis=(1, 2))
+    if g.kind == "line":
+        # a line's corners carry its endpoints' values extrapolated along it, and the kernel
+        # interpolates the endpoints' clamped colours: exact only where neither end saturates
+        seg = t // 2                                   # two triangles per segment
+        for ends in (g.ca, g.cb):
+            sums = ends[seg, k:k + nterms * 3].reshape(len(t), nterms, 3).sum(axis=1)
+            ok &= (sums <= 1.0).all(axis=1)
     return v.reshape(-1, nterms, 3), ok
 
 

@@ -112,15 +112,18 @@ def main():
         render_commit(args.new, b)
         ha = json.load(open(os.path.join(a, "hashes.json")))
         hb = json.load(open(os.path.join(b, "hashes.json")))
-    differ = sorted(n for n in ha if hb.get(n) != ha[n])
-    missing = sorted(set(ha) ^ set(hb))
+    common = sorted(set(ha) & set(hb))
+    differ = [n for n in common if ha[n] != hb[n]]
     print(f"{len(ha)} images at {args.old}, {len(hb)} at {args.new or 'the working tree'}: "
-          f"{len(set(ha) & set(hb)) - len(set(differ) - set(missing))} byte-identical")
+          f"{len(common) - len(differ)} of the {len(common)} both render are byte-identical")
     for n in differ:
         print(f"  differs: {n}")
-    for n in missing:
-        print(f"  only at one side: {n}")
-    sys.exit(1 if differ or missing else 0)
+    for n in sorted(set(ha) - set(hb)):
+        print(f"  only at {args.old}: {n}")
+    new_only = sorted(set(hb) - set(ha))
+    if new_only:
+        print(f"  {len(new_only)} only at {args.new or 'the working tree'} (new scenes)")
+    sys.exit(1 if differ or set(ha) - set(hb) else 0)
 
 
 if __name__ == "__main__":

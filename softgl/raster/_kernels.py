@@ -45,7 +45,7 @@ def textures_or_sum(d, textures):
     """Does the draw need the kernels' textured variant: texture units to sample (``textures``
     as texture_args gives them), or GL_SEPARATE_SPECULAR_COLOR's colour sum?"""
     return (textures is not None and textures[0] > 0) or \
-        bool(getattr(d, "separate_specular", False))
+        bool(d.separate_specular)
 
 
 # What draw_triangles does with a covered pixel.

@@ -33,7 +33,7 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
            (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,
             d.fsf, mode, ids, planes, back, *lighting,
-            *(textures or _NO_TEXTURES), bool(getattr(d, "separate_specular", False))),
+            *(textures or _NO_TEXTURES), bool(d.separate_specular)),
            parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
                      (PHONG_PIXEL_NS if mode == _kernels.PHONG else PIXEL_NS)))
     return planes, back
@@ -67,7 +67,7 @@ def draw(ctx, d, prims, lighting=None):
         _kernels.shade_visible
     launch(kernel,
            (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
-            bool(getattr(d, "separate_specular", False))),
+            bool(d.separate_specular)),
            parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))
 
 

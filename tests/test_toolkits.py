@@ -167,7 +167,7 @@ def test_glfw_program_that_ignores_should_close_ends_after_its_frames(tmp_path):
         "while True:\n    glClear(GL_COLOR_BUFFER_BIT)\n    glfw.swap_buffers(w)\n"
         "    glfw.poll_events()\n"
         "    print('t', round(glfw.get_time(), 3), glfw.window_should_close(w), flush=True)\n")
-    r = softgl("--frames", "2", "--fps", "10", str(prog))
+    r = softgl("--frames", "2", "--fps", "10", "--output", str(tmp_path / "g.png"), str(prog))
     assert r.returncode == 0, r.stderr
     assert r.lines == ["depth True (64, 48)", "t 0.1 0", "t 0.2 1"]
 

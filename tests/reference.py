@@ -249,3 +249,18 @@ def fixed_function(gl):
         gl.glShadeModel(gl.GL_SMOOTH)
     else:
         gl.glUseProgram(0)
+
+
+def check_scene(name, fn, out_dir):
+    """Render scene ``fn`` on Mesa and softgl and fail the test, with the diff images saved in
+    ``out_dir``, unless they match by the project's criterion; a blank reference fails too."""
+    import pytest
+    w, h = fn.size
+    ref = render_mesa(fn, w, h)
+    out = render_softgl(fn, w, h)
+    ok, frac, mean = compare(ref, out)
+    if not ok:
+        paths = save_diff(os.path.join(out_dir, name), ref, out)
+        pytest.fail(f"{name}: {frac:.3%} of pixels differ by more than 2/255 (limit 0.5%), mean "
+                    f"difference {mean:.3f}/255 (limit 0.5); images: {', '.join(paths)}")
+    assert (ref[..., :3] != ref[0, 0, :3]).any(), f"{name}: the reference image is blank"

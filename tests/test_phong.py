@@ -57,7 +57,8 @@ def test_fragment_equation_matches_the_vertex_equation(seed):
         mats.append(arr)
     front, back = reference.light_vertices(pos, normal, mats[0], mats[1], lights)
 
-    packed, count, material, model = lighting_pack.pack(lights, (lm.front, lm.back))
+    packed, count, model = lighting_pack.pack(lights)
+    material = lighting_pack.packed_materials(lm.front, lm.back)
     if cm is not None:
         model = lighting_pack.with_color_material(model, lm)
     out = np.empty(4)

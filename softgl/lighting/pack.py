@@ -37,10 +37,10 @@ class PackedLights:
         self.phong = lighting.specular_model == C.GL_PHONG_SOFTGL
 
 
-def pack(lights, materials):
-    """-> (lights (MAX_LIGHTS, LIGHT.SIZE), count, material (2, MATERIAL.SIZE),
-    model (MODEL.SIZE,)) for the PackedLights ``lights`` and the (front, back) Materials
-    ``materials`` in force.  The colour-material bits are left 0 (see color_material_bits)."""
+def pack(lights):
+    """-> (lights (MAX_LIGHTS, LIGHT.SIZE), count, model (MODEL.SIZE,)) for the PackedLights
+    ``lights``.  The colour-material bits are left 0 (see with_color_material); the materials
+    are packed by packed_materials."""
     packed = np.zeros((MAX_LIGHTS, LIGHT.SIZE))
     n = lights.count
     packed[:n, LIGHT.POSITION:LIGHT.POSITION + 3] = np.where(lights.positional[:, None],
@@ -54,18 +54,11 @@ def pack(lights, materials):
     packed[:n, LIGHT.AMBIENT:LIGHT.AMBIENT + 4] = lights.ambient
     packed[:n, LIGHT.DIFFUSE:LIGHT.DIFFUSE + 4] = lights.diffuse
     packed[:n, LIGHT.SPECULAR:LIGHT.SPECULAR + 4] = lights.specular
-    material = np.zeros((2, MATERIAL.SIZE))
-    for f, m in enumerate(materials):
-        material[f, MATERIAL.AMBIENT:MATERIAL.AMBIENT + 4] = m.ambient
-        material[f, MATERIAL.DIFFUSE:MATERIAL.DIFFUSE + 4] = m.diffuse
-        material[f, MATERIAL.SPECULAR:MATERIAL.SPECULAR + 4] = m.specular
-        material[f, MATERIAL.EMISSION:MATERIAL.EMISSION + 4] = m.emission
-        material[f, MATERIAL.SHININESS] = m.shininess
     model = np.zeros(MODEL.SIZE)
     model[MODEL.AMBIENT:MODEL.AMBIENT + 4] = lights.model_ambient
     model[MODEL.LOCAL_VIEWER] = lights.local_viewer
     model[MODEL.PHONG] = lights.phong
-    return packed, n, material, model
+    return packed, n, model
 
 
 _CM_BITS = {"ambient": CM_AMBIENT, "diffuse": CM_DIFFUSE, "specular": CM_SPECULAR,
@@ -117,7 +110,7 @@ def packed_lights(lighting, enabled):
     hit = _LIGHTS.get(key)
     if hit is None:
         lights = PackedLights(lighting, enabled)
-        packed, n, _, model = pack(lights, ())
+        packed, n, model = pack(lights)
         hit = (lights, packed, n, model)
         if len(_LIGHTS) >= _CACHE_SIZE:
             _LIGHTS.clear()

@@ -1,7 +1,7 @@
 """softgl explain (issue 14): the story of a pixel is true, the terms add up, bad input gets one
 clear message.
 
-For every differential scene (tests/scenes), at 50 pixels a seeded sampler picks among those
+For every differential scene (tests/scenes, the texture scenes included), at 50 pixels a seeded sampler picks among those
 the scene drew on: the story's colour is glReadPixels', the last written fragment's result is
 the pixel, each lighting point's sum is its terms' sum and its clamped value the clamp of it,
 the vertices' clamped colours mixed by the story's weights (or the fragment's own, per fragment)
@@ -21,6 +21,7 @@ from softgl import gl, glu
 from softgl.explain import ExplainError, record
 from softgl.explain.cli import dumps
 from tests.scenes import SCENES
+from tests.scenes.texture import TEXTURE_SCENES
 
 PIXELS = 50
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -68,21 +69,49 @@ def check_story(story, read, where):
         for p in L["points"]:
             check_point(p, where)
         color = f["fog"]["before"] if "fog" in f else f["color"]
+        if "texture" in f:
+            color = f["texture"]["primary"]
+        key = "primary" if "secondary" in f.get("texture", {}) else "clamped"
         if L["where"] == "fragment":
             assert f["shading"] == "phong"
-            mixed = L["points"][0]["clamped"]
+            mixed = L["points"][0][key]
         else:
             assert len(L["weights"]) == len(L["points"])
-            mixed = np.einsum("k,kc->c", L["weights"], [p["clamped"] for p in L["points"]])
+            mixed = np.einsum("k,kc->c", L["weights"], [p[key] for p in L["points"]])
         np.testing.assert_allclose(mixed, color, atol=1 / 255, err_msg=f"{where}:\n{story}")
+    for f in s["fragments"]:
+        if "texture" in f:
+            check_texture(f, f"{where}:\n{story}")
     json.dumps(s)                       # JSON-able as it is
     assert str(story).startswith(f"Pixel ({story.x}, {story.y})")
     return s
 
 
-@pytest.mark.parametrize("name", sorted(SCENES))
+def check_texture(f, where):
+    """The texture account adds up: each unit takes the colour the one before left, the last
+    one's result (plus the secondary colour) is the fragment's colour before fog, and MODULATE
+    and REPLACE of a colour texture do what they say with the texel the story names."""
+    T = f["texture"]
+    color = f["fog"]["before"] if "fog" in f else f["color"]
+    prev = T["primary"]
+    for u in T["units"]:
+        np.testing.assert_allclose(u["before"], prev, atol=1e-6, err_msg=where)
+        if u["base_format"] in ("GL_RGB", "GL_RGBA") and u["env"] == "GL_MODULATE":
+            want = np.multiply(u["before"][:3], u["texel"][:3])
+            np.testing.assert_allclose(u["after"][:3], want, atol=1e-6, err_msg=where)
+        if u["base_format"] == "GL_RGBA" and u["env"] == "GL_REPLACE":
+            assert u["after"] == u["texel"], where
+        assert sum(lv[3] for lv in u["levels"]) == pytest.approx(1.0), where
+        assert all(0 <= lv[0] and lv[1] >= 1 for lv in u["levels"]), where
+        prev = u["after"]
+    after = list(prev[:3] + np.asarray(T.get("secondary", [0, 0, 0]), np.float32)) + [prev[3]]
+    np.testing.assert_allclose(after, T["after"], atol=1e-6, err_msg=where)
+    np.testing.assert_allclose(T["after"], color, atol=1e-12, err_msg=where)
+
+
+@pytest.mark.parametrize("name", sorted({**SCENES, **TEXTURE_SCENES}))
 def test_the_story_of_sampled_pixels_is_true(name):
-    fn = SCENES[name]
+    fn = SCENES.get(name) or TEXTURE_SCENES[name]
     w, h = fn.size
     ctx = render(fn, w, h)
     data = gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
@@ -314,3 +343,65 @@ def test_softgl_demo_explain():
     assert "glDrawElements at" in r.stdout and "demo.py" in r.stdout
     r = softgl_cli("demo", "--explain", "1280,0")
     assert r.returncode == 2 and "outside the 1280x720 window" in r.stderr
+
+
+def _mip_texture():
+    """A 4x4 RGBA texture whose levels are red (4x4), green (2x2) and blue (1x1), sampled
+    GL_NEAREST_MIPMAP_NEAREST / GL_NEAREST under GL_REPLACE."""
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    for level, (n, rgba) in enumerate(((4, (255, 0, 0, 255)), (2, (0, 255, 0, 255)),
+                                       (1, (0, 0, 255, 255)))):
+        img = np.tile(np.array(rgba, np.uint8), (n, n, 1))
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, n, n, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, img)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST_MIPMAP_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    return name
+
+
+def _textured_square(x0, y0, x1, y1):
+    gl.glBegin(gl.GL_QUADS)
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x0 + s * (x1 - x0), y0 + t * (y1 - y0))
+    gl.glEnd()
+
+
+def test_the_texture_term_exactly():
+    """A 4x4-texel square drawn 2 pixels wide: 2 texels per pixel, rho^2 = 4, level of detail
+    1: the 2x2 level (green).  Drawn 8 pixels wide: half a texel per pixel, magnified, the base
+    level (red).  A glTexSubImage2D afterwards changes neither the story nor the pixel's
+    consistency: the record holds the texels as they were at the draw."""
+    ctx = softgl.Context(16, 16, record=True)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 16, 0, 16, -1, 1)
+    tex = _mip_texture()
+    _textured_square(0, 0, 2, 2)
+    _textured_square(4, 4, 12, 12)
+    blue = np.tile(np.array((0, 0, 255, 255), np.uint8), (4, 4, 1))
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, blue)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 1, 0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, blue)
+    _textured_square(13, 13, 15, 15)     # the texture as it is now: level 1 is blue
+    gl.glFinish()
+    small, big, late = ctx.explain(1, 1), ctx.explain(8, 8), ctx.explain(14, 14)
+    assert small.color == [0, 255, 0, 255] and big.color == [255, 0, 0, 255]
+    assert late.color == [0, 0, 255, 255]
+    assert small.consistent and big.consistent and late.consistent
+    u = small.to_dict()["fragments"][-1]["texture"]["units"][0]
+    assert (u["lod"], u["minified"], u["filter"]) == (1.0, True, "GL_NEAREST_MIPMAP_NEAREST")
+    assert u["levels"] == [[1, 2, 2, 1.0]] and u["texel"] == [0.0, 1.0, 0.0, 1.0]
+    assert u["env"] == "GL_REPLACE" and u["after"] == [0.0, 1.0, 0.0, 1.0]
+    u = big.to_dict()["fragments"][-1]["texture"]["units"][0]
+    assert (u["lod"], u["minified"], u["filter"]) == (-1.0, False, "GL_NEAREST")
+    assert u["levels"] == [[0, 4, 4, 1.0]] and u["texel"] == [1.0, 0.0, 0.0, 1.0]
+    assert u["st"] == [0.5625, 0.5625]                 # pixel centre 8.5 of the span 4..12
+    text = str(big)
+    assert "magnified; GL_NEAREST in level 0 (4x4) gives the texel" in text
+    assert "(255, 0, 0, 255)/255" in text and "GL_REPLACE" in text
+    gl.glDeleteTextures([tex])
+    assert ctx.explain(8, 8).color == [255, 0, 0, 255] and ctx.explain(8, 8).consistent

@@ -41,7 +41,7 @@ def add_parser(sub, positive, size):
     e = sub.add_parser("explain", help="why one pixel of a GLUT program's frame has its colour",
                        description="Run a PyOpenGL/GLUT program as softgl run does, recording its"
                        " draws, and tell the story of one pixel of frame N: every fragment that"
-                       " reached it, its tests, and the lighting equation term by term.")
+                       " reached it, its tests, the lighting equation term by term and its texturing.")
     e.add_argument("--pixel", type=pixel, required=True, metavar="X,Y",
                    help="window coordinates, origin bottom-left (as glReadPixels)")
     e.add_argument("--frames", type=positive, default=1, metavar="N",

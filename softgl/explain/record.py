@@ -11,7 +11,9 @@ The hooks (each one attribute test when nothing records):
 
 A Draw is immutable once derived, and a batch's arrays are fresh copies the api made (client
 arrays are gathered, immediate-mode arrays handed over), so the log keeps references; only the
-live lighting object a Draw points to is snapshotted (its colour-material settings).
+live lighting object a Draw points to is snapshotted (its colour-material settings), and the
+texels of a textured draw (glTexSubImage writes a texture's texels in place): one copy per
+texture content, shared by the draws that sample it unchanged.
 
 A frame starts at a glClear of the colour buffer over the whole window: the buffers as that
 clear left them become the frame's base, and the log restarts.  Memory stays bounded: when the
@@ -26,6 +28,7 @@ import weakref
 import numpy as np
 
 from .. import constants as C
+from ..fragment.texture import PackedTextures
 from . import replay, terms
 
 _SOFTGL_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -122,6 +125,30 @@ class Recorder:
         self.dropped = self.dropped + len(self.entries) if bounded else 0
         self.entries = []
         self.nbytes = 0
+        self._texels = {}            # id(live texels) -> (live array, its copy at the last draw)
+
+    def _snapshot(self, d):
+        """d, or with textures a copy of it whose textures hold copies of the texels as they
+        are now; and the bytes newly copied."""
+        t = d.textures
+        if t is None:
+            return d, 0
+        copies, nbytes = [], 0
+        for k, live in enumerate(t.texels):
+            if k >= t.n:
+                copies.append(live)                  # unused slots: the shared dummy
+                continue
+            seen = self._texels.get(id(live))
+            if seen is not None and seen[0] is live and np.array_equal(seen[1], live):
+                copies.append(seen[1])
+                continue
+            snap = live.copy()
+            self._texels[id(live)] = (live, snap)
+            copies.append(snap)
+            nbytes += snap.nbytes
+        d = copy.copy(d)
+        d.textures = PackedTextures(list(t.units), t.tu.copy(), t.tf.copy(), tuple(copies))
+        return d, nbytes
 
     def _add(self, entry, nbytes=0):
         if self.ctx.framebuffer is not self._fb:         # resized: new buffers, new story
@@ -163,6 +190,11 @@ class Recorder:
         b = copy.copy(batch)           # its inputs (the stages set fields on the original)
         nbytes = sum(a.nbytes for a in (batch.pos_obj, batch.color, batch.normal,
                                         batch.elements) if a is not None)
+        nbytes += sum(a.nbytes for a in (batch.texcoord or ()) if a is not None)
+        if self.ctx.framebuffer is not self._fb:         # (as _add: texels copied after)
+            self._rebase()
+        d, texel_bytes = self._snapshot(d)
+        nbytes += texel_bytes
         self._add(Entry("draw", call=call, through=through, source=source, stack=stack, d=d, batch=b,
                         lighting=lighting, lights=lights), nbytes)
 

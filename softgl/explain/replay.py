@@ -12,6 +12,11 @@ row in the batch, which tells the lit vertices a fragment came from.  Then, for 
 - the fragment operations (alpha, stencil, depth, blending or logic op, masks) in Python against
   a replayed copy of the pixel's colour, depth and stencil, starting from the frame's base.
 
+Texturing and GL_SEPARATE_SPECULAR_COLOR's colour sum run through the kernels' own function
+(softgl.fragment._kernels.texture_call) with the recorded textures; the story's account of each
+unit (coordinates, level of detail, the level(s) and filter, the texel, the environment) comes
+from the sampler's own helpers (softgl.fragment._texture), called one fragment at a time.
+
 Clears, pixel rectangles and glAccum's GL_RETURN are replayed from the log as well.
 """
 import copy
@@ -20,14 +25,16 @@ import numpy as np
 
 from .. import constants as C
 from ..fragment import _kernels as F
-from ..fragment._kernels import lit_call
+from ..fragment import _texture as K
+from ..fragment._kernels import SPEC_LIT, SPEC_NONE, SPEC_PLANE, lit_call, needs_lod, texture_call
 from ..framebuffer import DEPTH_MAX, Framebuffer
 from ..lighting import reference
 from ..primitive import assembly, clip
 from ..primitive.primitives import LINES, POINTS
 from ..raster import setup
-from ..raster._kernels import COLOR, PHONG, _z24
+from ..raster._kernels import COLOR, NO_TEXTURES, PHONG, _z24
 from ..state import enums
+from ..state import texture as texture_state
 from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FOG_EXP, FOG_LINEAR, FS, \
     FSF, VARY
 from ..vertex import stage as vertex
@@ -51,6 +58,17 @@ BLEND_EQUATIONS = ("GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT"
 assert tuple(getattr(C, n) for n in STENCIL_OPS) == enums.STENCIL_OPS
 assert tuple(getattr(C, n) for n in BLEND_FACTORS) == enums.BLEND_FACTORS
 assert tuple(getattr(C, n) for n in BLEND_EQUATIONS) == enums.BLEND_EQUATIONS
+MIN_FILTERS = ("GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST",
+               "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR")
+WRAPS = ("GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_MIRRORED_REPEAT", "GL_CLAMP_TO_BORDER")
+ENV_MODES = ("GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD")
+BASE_FORMATS = ("GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_RGB",
+                "GL_RGBA")                            # by softgl.fragment._texture's BASE_* codes
+assert tuple(getattr(C, n) for n in MIN_FILTERS) == texture_state.MIN_FILTERS
+assert tuple(getattr(C, n) for n in WRAPS) == texture_state.WRAPS
+assert tuple(getattr(C, n) for n in ENV_MODES) == texture_state.ENV_MODES
+assert (K.BASE_ALPHA, K.BASE_LUMINANCE, K.BASE_LUMINANCE_ALPHA, K.BASE_INTENSITY, K.BASE_RGB,
+        K.BASE_RGBA) == tuple(range(6))
 
 
 class ExplainError(ValueError):
@@ -195,6 +213,131 @@ def _fog(rgba, coord, fs, fsf):
     for i in range(3):
         rgba[i] = f * rgba[i] + (1.0 - f) * fsf[FSF.FOG_COLOR + i]
     return {"factor": f, "coordinate": c, "before": before}
+
+
+# --- texturing and the colour sum at one fragment ----------------------------------------------
+
+def texture_step(d, vl, mode, pl, x, y, height, inv, rgba, point=False):
+    """Texture the fragment at pixel (x, y) as the raster kernels do (texture_call, with the
+    same arguments): ``pl`` its plane equations, ``inv`` 1/(1/w) there (1 for a point), ``mode``
+    COLOR or PHONG, ``rgba`` its primary colour (4), or under GL_PHONG_WIN with a separate
+    specular colour the 7 values the lit call gave; ``point``: a point's fragment (no level of
+    detail: the point kernel's flat planes).  Returns (the colour, the story's account:
+    None when the draw neither textures nor adds a secondary colour)."""
+    t = d.textures
+    ntex = t.n if t is not None else 0
+    spec = SPEC_NONE
+    if mode == PHONG and d.separate_specular:
+        spec = SPEC_LIT
+    elif mode == COLOR and vl[VARY.SPEC] >= 0:
+        spec = SPEC_PLANE
+    if ntex == 0 and spec == SPEC_NONE:
+        return [float(v) for v in rgba[:4]], None
+    tu, tf, texels = (t.tu, t.tf, t.texels) if ntex else NO_TEXTURES
+    tex_row = 2 + int(vl[VARY.TEX]) if ntex else 2
+    spec_row = 2 + int(vl[VARY.SPEC]) if spec == SPEC_PLANE else 2
+    need_lod = bool(needs_lod(ntex, tu)) and not point
+    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+    buf = np.zeros(7)
+    buf[:len(rgba)] = rgba
+    primary = [float(v) for v in buf[:4]]
+    texture_call(np.ascontiguousarray(pl, np.float64), tex_row, ntex, need_lod, tu, tf, texels,
+                 tc, int(x), int(y), int(height), spec, spec_row, float(inv), buf)
+    out = [float(v) for v in buf[:4]]
+    info = {"primary": primary, "units": []}
+    if spec == SPEC_PLANE:
+        info["secondary"] = [float(at(pl[spec_row + c], x + 0.5, y + 0.5) * inv) for c in range(3)]
+    elif spec == SPEC_LIT:
+        info["secondary"] = [float(v) for v in rgba[4:7]]
+    r, g, b, a = (np.float32(v) for v in primary)
+    for k in range(ntex):
+        unit = _unit(t, k, tc)
+        unit["before"] = [float(r), float(g), float(b), float(a)]
+        tr, tg, tb, ta = unit.pop("_texel")
+        r, g, b, a = K.tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta)
+        unit["after"] = [float(r), float(g), float(b), float(a)]
+        info["units"].append(unit)
+    info["after"] = out
+    return out, info
+
+
+def _unit(t, k, tc):
+    """What packed unit k did at the fragment: its coordinates, level of detail, level(s) and
+    filter, and its texel (the sampler's own helpers, with texture_call's coordinates)."""
+    tu, tf = t.tu, t.tf
+    s, tt = K._project(tc[k, 0])
+    rho = np.float32(0.0)
+    lod_on = tu[k, K.TU_NEED_LOD] == 1              # (as apply_textures: a point's quad is tc's 0s)
+    if lod_on:
+        s0, t0 = K._project(tc[k, 1])
+        s1, t1 = K._project(tc[k, 2])
+        s2, t2 = K._project(tc[k, 3])
+        rho = K._rho(tu, k, s0, t0, s1, t1, s2, t2)
+    texel = K.sample_unit(tu, tf, t.texels[k], k, s, tt, rho)
+    dims = int(tu[k, K.TU_DIMS])
+    unit = {"unit": int(t.units[k]), "target": "GL_TEXTURE_2D" if dims == 2 else "GL_TEXTURE_1D",
+            "coords": [float(v) for v in tc[k, 0]],
+            "st": [float(s), float(tt)] if dims == 2 else [float(s)],
+            "base_format": BASE_FORMATS[tu[k, K.TU_BASE]],
+            "wrap": [WRAPS[tu[k, K.TU_WRAP_S]]] + ([WRAPS[tu[k, K.TU_WRAP_T]]] if dims == 2 else []),
+            "env": ENV_MODES[tu[k, K.TU_ENV]],
+            "texel": [float(v) for v in texel], "_texel": texel}
+    unit.update(_levels(tu, tf, k, rho if lod_on else None))
+    if unit["env"] == "GL_BLEND":
+        unit["env_color"] = [float(v) for v in tf[k, K.TF_ENV_COLOR:K.TF_ENV_COLOR + 4]]
+    return unit
+
+
+def _levels(tu, tf, k, rho):
+    """Which level(s) and filter sample_unit takes for a quad of ``rho`` (None: no level of
+    detail computed): {"lod", "minified", "filter", "levels": [[level, width, height,
+    weight]...]}, following sample_unit's choices (lp_build_lod_selector)."""
+    f32 = np.float32
+    last = int(tu[k, K.TU_LAST])
+    minf = int(tu[k, K.TU_MIN])
+    mag = "GL_LINEAR" if tu[k, K.TU_MAG] == 1 else "GL_NEAREST"
+    dims = int(tu[k, K.TU_DIMS])
+
+    def size(level):
+        return [int(level), int(tu[k, K.TU_LEVELS + 3 * level + 1]),
+                int(tu[k, K.TU_LEVELS + 3 * level + 2])]
+    if rho is None:
+        return {"lod": None, "minified": None, "filter": MIN_FILTERS[minf] if minf == tu[k, K.TU_MAG]
+                else mag, "levels": [size(0) + [1.0]]}
+    rho2 = rho if dims == 2 else f32(rho * rho)
+    adjust = tu[k, K.TU_LOD_ADJUST] == 1
+    lod = f32(K._fast_log2(rho2) * f32(0.5))
+    if adjust:
+        lod = f32(lod + tf[k, K.TF_LOD_BIAS])
+        lod = min(max(lod, tf[k, K.TF_MIN_LOD]), tf[k, K.TF_MAX_LOD])
+        minify = bool(lod > 0)
+    else:
+        minify = bool(rho2 > 1) if dims == 2 else bool(rho > 1)
+    out = {"lod": float(lod), "minified": minify}
+    if not minify:
+        out.update(filter=mag, levels=[size(0) + [1.0]])
+        return out
+    out["filter"] = MIN_FILTERS[minf]
+    if minf <= K.MIN_LINEAR:
+        out["levels"] = [size(0) + [1.0]]
+    elif minf in (K.MIN_NEAREST_MIPMAP_NEAREST, K.MIN_LINEAR_MIPMAP_NEAREST):
+        if adjust:
+            level = int(np.floor(f32(lod + f32(0.5))))
+        elif dims == 2:
+            level = (int(K._exponent_bits(rho)) - 126) >> 1
+        else:
+            level = int(K._exponent_bits(f32(rho * f32(1.4142135)))) - 127
+        out["levels"] = [size(min(max(level, 0), last)) + [1.0]]
+    else:
+        fl = f32(np.floor(lod))
+        l0, frac = int(fl), f32(lod - fl)
+        if l0 < 0:
+            l0, frac = 0, f32(0.0)
+        elif l0 >= last:
+            l0, frac = last, f32(0.0)
+        out["levels"] = [size(l0) + [float(1 - frac)]] + \
+            ([size(l0 + 1) + [float(frac)]] if frac > 0 else [])
+    return out
 
 
 # --- the geometry of a recorded draw, as the stages make it -----------------------------------
@@ -364,6 +507,7 @@ def geometry(frame, entry):
     geo = frame.cache.get(entry.number)
     if geo is None:
         geo = frame.cache[entry.number] = build(entry)
+        geo.height = frame.height
     return geo
 
 
@@ -644,7 +788,7 @@ def _triangle_fragment(geo, g, t, front, x, y, px, story, inside, two_pass=None)
     oow = at(pl[0], wx, wy)
     inv = 1.0 / oow if oow != 0.0 else 0.0
     weights = at(wpl, wx, wy) * inv
-    rgba = np.empty(4)
+    rgba = np.empty(7 if g.mode == PHONG and d.separate_specular else 4)
     c0 = int(vl[VARY.COLOR])
     if g.mode == PHONG:
         lit_call(pl, vl, wx, wy, inv, back, *g.lighting, rgba)
@@ -654,7 +798,7 @@ def _triangle_fragment(geo, g, t, front, x, y, px, story, inside, two_pass=None)
     else:
         k = 2 + c0
         rgba[:] = (pl[k:k + 4, 0] + pl[k:k + 4, 1] * wx + pl[k:k + 4, 2] * wy) * inv
-    rgba = [float(v) for v in rgba]
+    rgba, fr.texture = texture_step(d, vl, g.mode, pl, x, y, geo.height, inv, rgba)
     if fs[FS.FOG] != 0:
         fr.fog = _fog(rgba, at(pl[2 + int(vl[VARY.FOG])], wx, wy) * inv, fs, fsf)
     fr.color = list(rgba)
@@ -727,6 +871,12 @@ def _point_fragments(geo, g, x, y, px, story, inside):
         else:
             c0 = int(g.vl[VARY.COLOR])
             rgba = [float(v) for v in g.vary[i, c0:c0 + 4]]
+            if geo.d.textures is not None or g.vl[VARY.SPEC] >= 0:
+                pl = np.zeros((2 + g.vary.shape[1], 3))    # as the point kernel: flat planes
+                pl[0, 0] = 1.0
+                pl[2:, 0] = g.vary[i]
+                rgba, fr.texture = texture_step(geo.d, g.vl, COLOR, pl, x, y, geo.height, 1.0,
+                                                np.array(rgba), point=True)
             if g.fs[FS.FOG] != 0:
                 fr.fog = _fog(rgba, float(g.vary[i, int(g.vl[VARY.FOG])]), g.fs, g.fsf)
             fr.color = list(rgba)
@@ -862,5 +1012,11 @@ def _lighting_dict(geo, where, weights, terms_list, rows):
                        "lights": ls, "sum": [float(v) for v in t.sum[p]],
                        "clamped": [float(v) for v in t.clamped[p]],
                        "_vertex": rows[p] if where == "vertices" else None})
+        if geo.d.separate_specular:
+            # GL_SEPARATE_SPECULAR_COLOR: the specular terms are a second colour, each clamped
+            spec = ((t.attenuation[p] * t.spot[p])[:, None] * t.specular[p]).sum(axis=0)
+            points[-1]["primary"] = [float(v) for v in np.clip(t.sum[p, :3] - spec, 0, 1)] + \
+                [float(t.clamped[p, 3])]
+            points[-1]["secondary"] = [float(v) for v in np.clip(spec, 0, 1)]
     return {"where": where, "weights": [float(w) for w in weights], "points": points,
             "_vertices": rows}

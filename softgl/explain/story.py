@@ -51,6 +51,7 @@ class Fragment:
         self.after = None
         self.lighting = None
         self.fog = None
+        self.texture = None          # texturing and the colour sum (replay.texture_step)
         self.blend = None
         self.clear = None
         self.visible = None
@@ -66,6 +67,8 @@ class Fragment:
                "lighting": _public(self.lighting)}
         if "stipple" in self.tests:
             out["tests"]["stipple"] = self.tests["stipple"]
+        if self.texture is not None:
+            out["texture"] = _public(self.texture)
         if self.fog is not None:
             out["fog"] = {"factor": self.fog["factor"], "coordinate": float(self.fog["coordinate"]),
                           "before": [float(c) for c in self.fog["before"]]}
@@ -180,6 +183,8 @@ def _event(i, f):
                     f"distance {f.fog['coordinate']:.3f})" if f.fog else "") + ".")
     if f.lighting is not None:
         out.extend(_lighting(f.lighting, pad, f.primitive))
+    if f.texture is not None:
+        out.extend(_texture(f.texture, pad))
     out.extend(_tests(f, pad))
     return out
 
@@ -255,6 +260,48 @@ def _lighting(L, pad, kind):
         clipped = any(abs(a - b) > 1e-12 for a, b in zip(s, c))
         out.append(pad + f"    sum {_vec(s[:3])}" + (f" -> clamped to {_vec(c[:3])}" if clipped
                                                      else "") + f", alpha {s[3]:.3f} (the diffuse alpha)")
+        if "primary" in p:
+            out.append(pad + f"    GL_SEPARATE_SPECULAR_COLOR keeps the specular part apart: "
+                       f"primary {_vec(p['primary'][:3])}, secondary {_vec(p['secondary'])} "
+                       "(added after texturing)")
+    return out
+
+
+def _texture(T, pad):
+    units = T["units"]
+    out = []
+    if units:
+        out.append(pad + f"Textured: its colour before texturing "
+                   f"{_vec(T['primary'])}, then unit by unit:")
+    for u in units:
+        st = ", ".join(_f(v, 4) for v in u["st"])
+        c = u["coords"]
+        head = (f"  unit {u['unit']} ({u['target']}, {u['base_format']}, wrap "
+                f"{'/'.join(w[3:] for w in u['wrap'])}): coordinates (s, t, r, q) {_vec(c, 4)}"
+                + (f" -> ({st}) after dividing by q" if c[3] != 1.0 else ""))
+        out.append(pad + head)
+        if u["lod"] is None:
+            how = "no level of detail (one filter for both)"
+        elif u["minified"]:
+            how = f"level of detail {u['lod']:.3f}: minified"
+        else:
+            how = f"level of detail {u['lod']:.3f}: magnified"
+        levels = u["levels"]
+        if len(levels) == 2:
+            (l0, w0, h0, a), (l1, w1, h1, b) = levels
+            where = (f"levels {l0} ({w0}x{h0}) and {l1} ({w1}x{h1}) mixed {a:.3f} / {b:.3f}")
+        else:
+            lv, w, h, _ = levels[0]
+            where = f"level {lv} ({w}x{h})"
+        out.append(pad + f"    {how}; {u['filter']} in {where} gives the texel "
+                   f"{_vec(u['texel'])} = {_bytes(round(v * 255) for v in u['texel'])}/255")
+        env = u["env"] + (f" with GL_TEXTURE_ENV_COLOR {_vec(u['env_color'])}"
+                          if "env_color" in u else "")
+        out.append(pad + f"    {env}: {_vec(u['before'])} -> {_vec(u['after'])}")
+    if "secondary" in T:
+        out.append(pad + ("Then" if units else f"To its primary colour {_vec(T['primary'])}")
+                   + f" the secondary (specular) colour {_vec(T['secondary'])} is added "
+                   f"(GL_SEPARATE_SPECULAR_COLOR): {_vec(T['after'])}.")
     return out
 
 

@@ -3,7 +3,7 @@ emission, global ambient, and each enabled light's ambient, diffuse and specular
 multiplied by its attenuation and spot factor) - and ``ctx.save_terms(path)``, the labelled sheet.
 
 How: the frame is re-drawn into scratch buffers from its base, every recorded entry in order,
-with blending, logic ops and fog off.  Clears, pixel rectangles and glAccum's writes happen as
+with blending, logic ops, fog and texturing off.  Clears, pixel rectangles and glAccum's writes happen as
 recorded; unlit draws (the lecture's shadows and light markers) take no part.  Each lit draw
 is drawn by the real triangle / line / point kernels with its recorded Draw, its geometry
 re-run through the stages (softgl.explain.replay.build), once as it is (the "lit image": the
@@ -93,7 +93,8 @@ def vertex_terms(d, batch, back):
 
 
 def _no_blend(d):
-    """A Draw copy whose fragment state has blending, logic op and fog off."""
+    """A Draw copy whose fragment state has blending, logic op, fog and texturing off (the
+    terms are the lighting's: a texture would scale their sum)."""
     d2 = copy.copy(d)
     fs = d.fs.copy()
     fs[FS.BLEND] = 0
@@ -102,6 +103,7 @@ def _no_blend(d):
     fs[FS.PLAIN] = int(fs[FS.EARLY_Z] and fs[FS.DEPTH_MASK] and all(fs[FS.MASK:FS.MASK + 4]))
     d2.fs = fs
     d2.fog = False
+    d2.textures = d2.tex_units = None
     return d2
 
 

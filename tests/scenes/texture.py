@@ -12,8 +12,8 @@ from .lighting import _material
 
 
 TEXTURE_SCENES = {}
-"""These scenes, by name.  (Kept apart from tests.scenes.SCENES until softgl explain, which
-replays every registered scene, knows textures: tests/test_texture_scenes.py runs them.)"""
+"""These scenes, by name, apart from tests.scenes.SCENES: tests/test_texture_scenes.py compares
+them with Mesa, tests/test_explain.py explains them as it does the registered scenes."""
 
 
 def scene(name, width=160, height=120):

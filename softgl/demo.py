@@ -2,7 +2,9 @@
 
 Objects with specular materials on a ground plane, a positional light and a spot light, the
 light positions drawn as points, planar shadows stencilled (no pixel darkened twice), blended
-and kept off the ground by polygon offset, and per-fragment Phong shading by default.
+and kept off the ground by polygon offset, and per-fragment Phong shading by default.  The
+ground is tiled with a mipmapped texture (trilinear filtering and GL_MODULATE by default; the
+filter and environment mode are options, and ``softgl demo --compare`` shows them side by side).
 
 The scene is written against the GL namespace it is given (softgl's or PyOpenGL's), so the tests
 render it on Mesa too; ``per_fragment`` and ``specular_model`` are the two softgl extensions it
@@ -16,6 +18,10 @@ from .geometry.shadow import plane_from_point_normal, shadow_matrix
 SHADINGS = ("flat", "gouraud", "phong")
 SPECULARS = ("blinn", "phong")
 TERMS = ("all", "ambient", "diffuse", "specular")
+FILTERS = ("trilinear", "linear", "nearest", "none")    # the ground's texture ("none": untextured)
+ENVS = ("modulate", "decal", "replace")
+TEXTURE_SIZE = 64                                   # texels; levels 64x64 down to 1x1
+TEXTURE_REPEAT = 3.0                                # world units per repeat of the texture
 
 LIGHT0 = (2.4, 3.3, 0.6, 1.0)                       # positional, casts the shadows
 LIGHT1 = (-2.3, 2.9, 1.6, 1.0)                      # spot light
@@ -23,6 +29,55 @@ SPOT_TARGET = (-0.9, 0.0, 0.9)
 GROUND_Y = 0.0
 
 _MESHES = {}
+
+
+def ground_levels(size=TEXTURE_SIZE):
+    """The ground's texture, every mipmap level: a list of (n, n, 4) uint8 RGBA images from
+    size x size down to 1x1.  Level 0 is 4 x 4 stone tiles with a fine grain, the grout between
+    them alpha 0.25 (GL_DECAL shows the lit ground there); each further level the 2 x 2 box
+    average of the one above, rounded."""
+    n = size // 4                                    # texels per tile
+    rng = np.random.default_rng(7)
+    shade = rng.uniform(0.75, 1.0, (4, 4))           # one shade per tile
+    ij = np.arange(size)
+    tile = shade[(ij // n)[:, None], (ij // n)[None, :]]
+    grain = rng.uniform(0.85, 1.0, (size, size))
+    base = np.array([225.0, 205.0, 170.0])           # sandstone
+    rgb = base * (tile * grain)[..., None]
+    grout = ((ij % n) < 2)[:, None] | ((ij % n) < 2)[None, :]
+    rgb[grout] = (70.0, 66.0, 62.0)
+    alpha = np.where(grout, 64.0, 255.0)[..., None]
+    img = np.rint(np.concatenate([rgb, alpha], -1)).astype(np.uint8)
+    levels = [img]
+    while img.shape[0] > 1:
+        s16 = img.astype(np.uint16)
+        img = ((s16[0::2, 0::2] + s16[1::2, 0::2] + s16[0::2, 1::2] + s16[1::2, 1::2] + 2)
+               // 4).astype(np.uint8)
+        levels.append(img)
+    return levels
+
+
+def ground_texture(gl, texture_filter="trilinear", env="modulate"):
+    """A new texture object with the ground's levels (ground_levels), bound and enabled, its
+    filters by ``texture_filter`` (FILTERS) and the environment mode ``env`` (ENVS).  Returns
+    its name."""
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for level, img in enumerate(ground_levels()):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, img.shape[1], img.shape[0], 0,
+                        gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    min_filter, mag_filter = {"trilinear": (gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR),
+                              "linear": (gl.GL_LINEAR, gl.GL_LINEAR),
+                              "nearest": (gl.GL_NEAREST, gl.GL_NEAREST)}[texture_filter]
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, min_filter)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mag_filter)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_REPEAT)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE,
+                 {"modulate": gl.GL_MODULATE, "decal": gl.GL_DECAL, "replace": gl.GL_REPLACE}[env])
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    return name
 
 
 def _mesh(name):
@@ -60,13 +115,26 @@ def _draw_mesh(gl, name):
     draw_arrays(gl, *_mesh(name))
 
 
-def draw_arrays(gl, p, n, idx):
-    """Draw indexed triangles from float32 positions and normals with client arrays."""
+def _ground_texcoords():
+    if "ground_st" not in _MESHES:
+        p = _mesh("ground")[0]
+        _MESHES["ground_st"] = np.ascontiguousarray(p[:, [0, 2]] / np.float32(TEXTURE_REPEAT))
+    return _MESHES["ground_st"]
+
+
+def draw_arrays(gl, p, n, idx, st=None):
+    """Draw indexed triangles from float32 positions and normals (and texture coordinates
+    ``st``, (N, 2) float32) with client arrays."""
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
     gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
     gl.glVertexPointer(3, gl.GL_FLOAT, 0, p)
     gl.glNormalPointer(gl.GL_FLOAT, 0, n)
+    if st is not None:
+        gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, st)
     gl.glDrawElements(gl.GL_TRIANGLES, len(idx), gl.GL_UNSIGNED_INT, idx)
+    if st is not None:
+        gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
     gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
@@ -92,11 +160,18 @@ def _objects(gl, lit, terms="all", shininess=None):
 
 
 def lecture_scene(gl, glu, width, height, shading="phong", specular="blinn", terms="all",
-                  shininess=None, per_fragment=default_per_fragment,
+                  shininess=None, texture_filter="trilinear", texture_env="modulate",
+                  per_fragment=default_per_fragment,
                   specular_model=default_specular_model, fixed_function=default_fixed_function):
-    """Render the lecture scene into the current context (viewport = the whole window)."""
+    """Render the lecture scene into the current context (viewport = the whole window).
+
+    ``texture_filter`` (FILTERS) and ``texture_env`` (ENVS): the ground's texture.
+    ``per_fragment`` is called again once the ground's texture is on and once it is off (a
+    hook that lights per fragment in a shader program can follow it)."""
     if shading not in SHADINGS or specular not in SPECULARS or terms not in TERMS:
         raise ValueError(f"shading must be one of {SHADINGS}, specular one of {SPECULARS}")
+    if texture_filter not in FILTERS or texture_env not in ENVS:
+        raise ValueError(f"texture_filter must be one of {FILTERS}, texture_env one of {ENVS}")
     gl.glViewport(0, 0, width, height)
     gl.glClearColor(0.06, 0.07, 0.10, 1.0)
     gl.glClearStencil(0)
@@ -139,12 +214,27 @@ def lecture_scene(gl, glu, width, height, shading="phong", specular="blinn", ter
     if shading != "phong":
         specular_model(gl, specular == "phong")
 
-    # 1. the ground, marking its pixels with stencil 1
+    # 1. the ground, marking its pixels with stencil 1; textured, the texture's alpha (the
+    #    grout) kept out of the framebuffer's
     gl.glEnable(gl.GL_STENCIL_TEST)
     gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
     gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
-    _material(gl, (0.55, 0.58, 0.62, 1.0), (0.25, 0.25, 0.25, 1.0), 8.0, terms)
-    _draw_mesh(gl, "ground")
+    p, n, idx = _mesh("ground")
+    if texture_filter == "none":
+        _material(gl, (0.55, 0.58, 0.62, 1.0), (0.25, 0.25, 0.25, 1.0), 8.0, terms)
+        draw_arrays(gl, p, n, idx)
+    else:
+        texture = ground_texture(gl, texture_filter, texture_env)
+        if shading == "phong":
+            per_fragment(gl)
+        _material(gl, (0.85, 0.85, 0.85, 1.0), (0.25, 0.25, 0.25, 1.0), 8.0, terms)
+        gl.glColorMask(True, True, True, False)
+        draw_arrays(gl, p, n, idx, _ground_texcoords())
+        gl.glColorMask(True, True, True, True)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glDeleteTextures([texture])
+        if shading == "phong":
+            per_fragment(gl)
     gl.glDisable(gl.GL_STENCIL_TEST)
 
     # 2. the objects
@@ -184,20 +274,30 @@ def lecture_scene(gl, glu, width, height, shading="phong", specular="blinn", ter
     gl.glShadeModel(gl.GL_SMOOTH)
 
 
-def comparison_sheet(width=1280, height=720):
-    """One labelled image of ``width`` x ``height`` with the lecture's comparisons: flat /
-    Gouraud / Phong shading; Blinn and Phong highlights at several shininess values; the ambient,
-    diffuse and specular terms alone.  Returns an (H, W, 4) uint8 array."""
-    from PIL import Image, ImageDraw, ImageFont
-
-    from . import Context, gl, glu
-
-    rows = [
+def comparison_rows():
+    """The comparison sheet's rows: lists of (label, lecture_scene options)."""
+    return [
         [(f"{s} shading", dict(shading=s)) for s in SHADINGS],
         [(f"{m.capitalize()} n={n:g}", dict(specular=m, shininess=n))
          for n in (5, 20, 80) for m in SPECULARS],
         [(f"{t} only" if t != "all" else "all terms", dict(terms=t)) for t in TERMS],
+        [("trilinear (mipmaps)" if f == "trilinear" else f"{f} filter", dict(texture_filter=f))
+         for f in ("nearest", "linear", "trilinear")] +
+        [(f"{e} env", dict(texture_env=e)) for e in ENVS],
     ]
+
+
+def comparison_sheet(width=1280, height=720):
+    """One labelled image of ``width`` x ``height`` with the lecture's comparisons: flat /
+    Gouraud / Phong shading; Blinn and Phong highlights at several shininess values; the ambient,
+    diffuse and specular terms alone; the ground's texture filtered nearest, linear and
+    trilinear (mipmapped), and its environment modes modulate, decal and replace.  Returns an
+    (H, W, 4) uint8 array."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    from . import Context, gl, glu
+
+    rows = comparison_rows()
     cols = max(len(r) for r in rows)
     label_h = max(14, height // 40)
     tile_w = max(16, width // cols)

@@ -34,6 +34,35 @@ def test_demo_options(tmp_path, options):
         assert im.size == (240, 150)
 
 
+def test_the_comparison_sheet_has_a_texture_row():
+    """Its last row: the ground's texture nearest, linear, trilinear (mipmapped), then
+    modulate, decal, replace; each tile of it a different image of the lecture scene."""
+    import softgl
+    from softgl import gl, glu
+    from softgl.demo import comparison_rows, ground_levels, lecture_scene
+    row = comparison_rows()[-1]
+    assert [label for label, _ in row] == ["nearest filter", "linear filter",
+                                           "trilinear (mipmaps)", "modulate env", "decal env",
+                                           "replace env"]
+    images = []
+    for _, options in row:
+        ctx = softgl.Context(160, 90)
+        lecture_scene(gl, glu, 160, 90, **options)
+        images.append(ctx.image()[..., :3].astype(int))
+    ctx = softgl.Context(160, 90)
+    lecture_scene(gl, glu, 160, 90, texture_filter="none")
+    untextured = ctx.image()[..., :3].astype(int)
+    for i in range(len(images)):
+        assert (np.abs(images[i] - untextured).max(axis=-1) > 8).mean() > 0.2   # the ground
+        for j in range(i):
+            if row[i][1] != {"texture_env": "modulate"} or row[j][1] != {"texture_filter": "trilinear"}:
+                assert (images[i] != images[j]).any(axis=-1).mean() > 0.01, (row[i][0], row[j][0])
+    assert (images[2] == images[3]).all()      # trilinear and modulate are the default both
+    levels = ground_levels()
+    assert [lv.shape for lv in levels] == [(64 >> k, 64 >> k, 4) for k in range(7)]
+    assert (levels[1][0, 0].astype(int) * 4 - levels[0][:2, :2].reshape(4, 4).sum(0)).max() <= 2
+
+
 def test_console_script_is_installed(tmp_path):
     import shutil
     exe = shutil.which("softgl") or os.path.join(os.path.dirname(sys.executable), "softgl")

@@ -564,12 +564,25 @@ def smooth_sphere_perspective(gl, glu, w, h):
     gl.glEnd()
 
 
-def _lecture(shading, specular="blinn"):
+def _lecture_per_fragment(gl):
+    """The lecture's per-fragment hook: GL_PHONG_WIN on softgl; on Mesa the tests' Phong
+    program, with the texture multiplied in while GL_TEXTURE_2D is on (the textured ground)."""
+    from tests.reference import _is_softgl, per_fragment, use_program
+    from tests.scenes.texture import TEXTURED_PHONG_FRAGMENT, TEXTURED_PHONG_VERTEX
+    if not _is_softgl(gl):
+        gl.glUseProgram(0)
+        if gl.glIsEnabled(gl.GL_TEXTURE_2D):
+            prog = use_program(gl, TEXTURED_PHONG_VERTEX, TEXTURED_PHONG_FRAGMENT)
+            gl.glUniform1i(gl.glGetUniformLocation(prog, "u_texture"), 0)
+    per_fragment(gl)
+
+
+def _lecture(shading, specular="blinn", **texture):
     def render(gl, glu, w, h):
         from softgl.demo import lecture_scene
-        from tests.reference import fixed_function, per_fragment, specular_model
-        lecture_scene(gl, glu, w, h, shading=shading, specular=specular,
-                      per_fragment=per_fragment, specular_model=specular_model,
+        from tests.reference import fixed_function, specular_model
+        lecture_scene(gl, glu, w, h, shading=shading, specular=specular, **texture,
+                      per_fragment=_lecture_per_fragment, specular_model=specular_model,
                       fixed_function=fixed_function)
     return render
 
@@ -577,3 +590,8 @@ def _lecture(shading, specular="blinn"):
 for _shading in ("flat", "gouraud", "phong"):
     scene(f"lecture_{_shading}", 320, 180)(_lecture(_shading))
 scene("lecture_phong_specular_phong", 320, 180)(_lecture("phong", "phong"))
+# the ground's other filters and environment modes (the comparison sheet's texture row)
+scene("lecture_gouraud_nearest_decal", 320, 180)(
+    _lecture("gouraud", texture_filter="nearest", texture_env="decal"))
+scene("lecture_phong_linear", 320, 180)(_lecture("phong", texture_filter="linear"))
+scene("lecture_flat_replace", 320, 180)(_lecture("flat", texture_env="replace"))

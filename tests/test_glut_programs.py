@@ -25,6 +25,8 @@ CASES = [
     ("features.py", "n,n,n,n", 5),            # line stipple on strips, loops and lines
     ("features.py", "n,n,n,n,n", 6),          # raster position, glBitmap, glDrawPixels, zoom
     ("features.py", "n,n,n,n,n,n", 7),        # nested lists, glCallLists, glPushAttrib
+    ("textured_teapot.py", "", 1),            # glutSolidTeapot's texture coordinates, mipmapped
+    ("textured_teapot.py", "d,SPACE", 3),     # GL_DECAL, turned
 ]
 
 

@@ -7,13 +7,18 @@ from .. import gl
 f32 = np.float32
 
 
-def draw_arrays(vertices, normals, mode, parts=None, count=None):
+def draw_arrays(vertices, normals, mode, parts=None, count=None, texcoords=None):
     """Draw ``vertices``/``normals`` (float32 (N, 3)) from client arrays, as freeglut does:
-    glDrawArrays over everything (parts None), or glDrawElements of each row of ``parts``."""
+    glDrawArrays over everything (parts None), or glDrawElements of each row of ``parts``;
+    with ``texcoords`` ((N, 2)) a texture-coordinate array too, on the client-active unit
+    (fghDrawGeometrySolid11, for the teapot)."""
     gl.glEnableClientState(C.GL_VERTEX_ARRAY)
     gl.glEnableClientState(C.GL_NORMAL_ARRAY)
     gl.glVertexPointer(3, C.GL_FLOAT, 0, np.ascontiguousarray(vertices, f32))
     gl.glNormalPointer(C.GL_FLOAT, 0, np.ascontiguousarray(normals, f32))
+    if texcoords is not None:
+        gl.glEnableClientState(C.GL_TEXTURE_COORD_ARRAY)
+        gl.glTexCoordPointer(2, C.GL_FLOAT, 0, np.ascontiguousarray(texcoords, f32))
     try:
         if parts is None:
             if count is None:
@@ -27,3 +32,5 @@ def draw_arrays(vertices, normals, mode, parts=None, count=None):
     finally:
         gl.glDisableClientState(C.GL_VERTEX_ARRAY)
         gl.glDisableClientState(C.GL_NORMAL_ARRAY)
+        if texcoords is not None:
+            gl.glDisableClientState(C.GL_TEXTURE_COORD_ARRAY)

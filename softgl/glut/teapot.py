@@ -4,7 +4,9 @@ The control points are Martin Newell's teapot (1975) as freeglut arranges them (
 MIT licence): the 10 input patches are the rim, body, lid and bottom, each rotated into the four
 quadrants, and the handle and spout, each reflected across the x-y plane: 32 patches.  Each is
 evaluated on an n x n grid of the bicubic Bezier patch (8 for solid, 10 for wire) with normals
-from the cross product of the two tangents, in single precision.
+from the cross product of the two tangents, in single precision.  The solid teapot also has
+texture coordinates: every patch's grid point (row u, column v) gets (u, v) / (n - 1), the same
+for each copy of a patch (freeglut copies the first patch's); the wire one has none.
 """
 import numpy as np
 
@@ -131,6 +133,14 @@ def _wire_indices(n, patches):
     return np.vstack([along_u, along_v])
 
 
+def texcoords(n, patches):
+    """(patches n^2, 2) float32: (u, v) = (row, column) / (n - 1) at each patch's grid points."""
+    step = (np.arange(n, dtype=f32) / f32(n - 1)).astype(f32)
+    u, v = np.meshgrid(step, step, indexing="ij")
+    one = np.stack([u.reshape(-1), v.reshape(-1)], axis=1)
+    return np.tile(one, (patches, 1))
+
+
 def draw_teapot(size, wire):
     n = WIRE_DIVISIONS if wire else SOLID_DIVISIONS
     verts, norms = tessellate(size, n)
@@ -138,4 +148,5 @@ def draw_teapot(size, wire):
     if wire:
         _draw(verts, norms, C.GL_LINE_STRIP, parts=_wire_indices(n, patches))
     else:
-        _draw(verts, norms, C.GL_TRIANGLES, parts=_solid_indices(n, patches))
+        _draw(verts, norms, C.GL_TRIANGLES, parts=_solid_indices(n, patches),
+              texcoords=texcoords(n, patches))

@@ -46,3 +46,43 @@ def test_program_matches_mesa_and_freeglut(name, keys, frames, xdisplay, tmp_pat
         reference.save_diff(str(tmp_path / "diff"), b[::-1], a[::-1])
     assert ok, f"{name} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean {mean:.3f}/255" \
                f" (images in {tmp_path})"
+
+
+# The textured NeHe lessons of the PyOpenGL-Demo package (a test dependency), unchanged, through
+# tests/programs/pyopengl_demo.py: frame 3 as the lesson draws it, or after keys.
+NEHE_TEXTURED = [
+    ("NeHe/lesson6.py", "", 3),               # a textured cube
+    ("NeHe/lesson6-multi.py", "", 3),         # two units (ARB multitexture)
+    ("NeHe/lesson16.py", "", 3),              # with linear fog
+    ("NeHe/lesson18.py", "", 3),              # quadrics, GL_NEAREST
+    ("NeHe/lesson18.py", "t,t,l", 4),         # gluBuild2DMipmaps, lit
+    ("NeHe/lesson18.py", "o,o,t,t,l", 6),     # a lit mipmapped disk
+    ("NeHe/lesson19.py", "", 3),              # blended textured particles (random, seeded)
+    ("NeHe/lesson23.py", "", 3),              # sphere mapping (glTexGen)
+    ("NeHe/lesson26.py", "", 3),              # a stencilled reflection
+    ("NeHe/lesson45.py", "", 3),              # a textured height map from vertex arrays
+]
+
+
+@pytest.mark.parametrize("lesson,keys,frames", NEHE_TEXTURED,
+                         ids=[f"{n[5:-3]}-{k or 'nokeys'}-{f}" for n, k, f in NEHE_TEXTURED])
+def test_textured_nehe_lesson_matches_mesa_and_freeglut(lesson, keys, frames, xdisplay, tmp_path,
+                                                        monkeypatch):
+    try:
+        import OpenGL_Demo  # noqa: F401
+    except ImportError:
+        pytest.fail("the PyOpenGL-Demo package is not installed: pip install -e '.[test]'")
+    monkeypatch.setenv("PYOPENGL_DEMO_PROGRAM", lesson)
+    ours, theirs = str(tmp_path / "softgl.png"), str(tmp_path / "mesa.png")
+    r = run_softgl(program("pyopengl_demo.py"), ours, keys, frames)
+    assert r.returncode == 0, r.stderr
+    m = run_mesa(program("pyopengl_demo.py"), theirs, xdisplay, keys, frames)
+    assert m.returncode == 0, m.stderr
+    a, b = load(ours), load(theirs)
+    assert a.shape == b.shape
+    assert (b.reshape(-1, 3).std(axis=0) > 0).any(), "the reference frame is blank"
+    ok, frac, mean = reference.compare(b, a)
+    if not ok:
+        reference.save_diff(str(tmp_path / "diff"), b[::-1], a[::-1])
+    assert ok, f"{lesson} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean " \
+               f"{mean:.3f}/255 (images in {tmp_path})"

@@ -249,12 +249,13 @@ def texture_step(d, vl, mode, pl, x, y, height, inv, rgba, point=False):
         info["secondary"] = [float(at(pl[spec_row + c], x + 0.5, y + 0.5) * inv) for c in range(3)]
     elif spec == SPEC_LIT:
         info["secondary"] = [float(v) for v in rgba[4:7]]
-    r, g, b, a = (np.float32(v) for v in primary)
+    f32 = np.float32                # (the helpers' argument types as the kernels give them, so
+    r, g, b, a = (f32(v) for v in primary)          # their compiled code comes from the cache)
     for k in range(ntex):
         unit = _unit(t, k, tc)
         unit["before"] = [float(r), float(g), float(b), float(a)]
-        tr, tg, tb, ta = unit.pop("_texel")
-        r, g, b, a = K.tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta)
+        tr, tg, tb, ta = (f32(v) for v in unit.pop("_texel"))
+        r, g, b, a = (f32(v) for v in K.tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta))
         unit["after"] = [float(r), float(g), float(b), float(a)]
         info["units"].append(unit)
     info["after"] = out
@@ -265,14 +266,18 @@ def _unit(t, k, tc):
     """What packed unit k did at the fragment: its coordinates, level of detail, level(s) and
     filter, and its texel (the sampler's own helpers, with texture_call's coordinates)."""
     tu, tf = t.tu, t.tf
-    s, tt = K._project(tc[k, 0])
-    rho = np.float32(0.0)
+    f32 = np.float32
+
+    def project(c):
+        return tuple(f32(v) for v in K._project(c))
+    s, tt = project(tc[k, 0])
+    rho = f32(0.0)
     lod_on = tu[k, K.TU_NEED_LOD] == 1              # (as apply_textures: a point's quad is tc's 0s)
     if lod_on:
-        s0, t0 = K._project(tc[k, 1])
-        s1, t1 = K._project(tc[k, 2])
-        s2, t2 = K._project(tc[k, 3])
-        rho = K._rho(tu, k, s0, t0, s1, t1, s2, t2)
+        s0, t0 = project(tc[k, 1])
+        s1, t1 = project(tc[k, 2])
+        s2, t2 = project(tc[k, 3])
+        rho = f32(K._rho(tu, k, s0, t0, s1, t1, s2, t2))
     texel = K.sample_unit(tu, tf, t.texels[k], k, s, tt, rho)
     dims = int(tu[k, K.TU_DIMS])
     unit = {"unit": int(t.units[k]), "target": "GL_TEXTURE_2D" if dims == 2 else "GL_TEXTURE_1D",
@@ -306,7 +311,7 @@ def _levels(tu, tf, k, rho):
                 else mag, "levels": [size(0) + [1.0]]}
     rho2 = rho if dims == 2 else f32(rho * rho)
     adjust = tu[k, K.TU_LOD_ADJUST] == 1
-    lod = f32(K._fast_log2(rho2) * f32(0.5))
+    lod = f32(f32(K._fast_log2(rho2)) * f32(0.5))
     if adjust:
         lod = f32(lod + tf[k, K.TF_LOD_BIAS])
         lod = min(max(lod, tf[k, K.TF_MIN_LOD]), tf[k, K.TF_MAX_LOD])

@@ -11,8 +11,9 @@ import numpy as np
 
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
-from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
-                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
+from ..fragment import _spans
+from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, fragment, fragment_color,
+                                 lit_call, texture_call, unorm8)
 from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
@@ -96,6 +97,14 @@ def _textures_fit(vl, ncol, ntex, tu, tf, texels):
     if ntex > 0 and not (0 <= vl[VARY.TEX] and vl[VARY.TEX] + 4 * ntex <= ncol):
         return False
     return vl[VARY.SPEC] < 0 or vl[VARY.SPEC] + 3 <= ncol
+
+
+@helper
+def _buffers_fit(color, depth, stencil):
+    """Are the colour (H, W, 4), depth and stencil (H, W) buffers of one shape?"""
+    h, w = depth.shape
+    return color.shape[0] == h and color.shape[1] == w and color.shape[2] == 4 and \
+        stencil.shape[0] == h and stencil.shape[1] == w
 
 
 @helper
@@ -192,6 +201,9 @@ def _make_draw_triangles(TEXTURED):
         k = 2 + vary.shape[1]
         if not _layout_fits(vl, vary.shape[1], mode, fs[FS.FOG]):
             return
+        if not _buffers_fit(color, depth, stencil) or \
+                (mode == VISIBILITY and (ids.shape[0] != height or ids.shape[1] != width)):
+            return
         if two_side and mode == COLOR and vary_back.shape[1] < vary.shape[1]:
             return
         if mode != VISIBILITY and not _textures_fit(vl, vary.shape[1], ntex, tu, tf, texels):
@@ -201,7 +213,11 @@ def _make_draw_triangles(TEXTURED):
         rgba = np.empty(7 if lit and separate else 4)
         flat = np.empty(4)
         store = out_planes.shape[0] == tris.shape[0] and band == 0
-        stipple = fs[FS.STIPPLE]
+        # the span's scratch (softgl.fragment._spans) and the RGBA8 pixels as 32-bit words
+        mk = np.empty(width, np.bool_)
+        zs = np.empty(width, np.int32)
+        cs = np.empty((_spans.CS_ROWS, width))
+        color32 = color.view(np.uint32).reshape(height, width)
         # texturing and the colour sum (once per call: the untextured pixel loop stays as it was)
         spec = SPEC_NONE
         if mode == PHONG and separate:
@@ -213,10 +229,9 @@ def _make_draw_triangles(TEXTURED):
         spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
         need_lod = _need_lod(ntex, tu)
         tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
-        # the depth test may come first (it then decides without the colour), and may leave only
-        # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
+        # the depth test may come first (it then decides without the colour: decided once per
+        # draw, softgl.fragment.ops)
         early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
-        direct = early_z and fs[FS.PLAIN] != 0
         # the rows of the planes the fragment colour reads, and the fog mode (once per call)
         colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
         fog = fs[FS.FOG] if mode != VISIBILITY else 0
@@ -349,45 +364,42 @@ def _make_draw_triangles(TEXTURED):
                     ready = True
                 if not mine:
                     continue              # (band 0 storing the planes of another band's triangle)
-                # --- the fragments of the span
+                # --- the fragments of the span, stage by stage over the whole span
+                # (softgl.fragment._spans: masks and selects the compiler vectorises)
                 wy = py + 0.5
-                for px in range(xs, xe):
-                    if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
-                        if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+                n = xe - xs
+                _spans.coverage(mk, xs, n, py, fs)
+                _spans.depths(pl, xs, n, wy, zs)
+                if mode == VISIBILITY:
+                    _spans.visibility(zs, depth, ids, py, xs, n, mk, fs[FS.DEPTH_FUNC], t)
+                    continue
+                if early_z:                            # hidden pixels: nothing to colour
+                    _spans.depth_test(fs[FS.DEPTH_FUNC], zs, depth, py, xs, n, mk)
+                # the primary colour: flat or interpolated (lit per fragment below) ...
+                _spans.colors(pl, colour, xs, n, wy, flat, use_flat and not lit,
+                              lit or not use_flat or fog != 0 or textured, cs)
+                # ... then, per fragment, lighting, texturing and the colour sum, and fog
+                if lit or fog != 0 or (TEXTURED and textured):
+                    for i in range(n):
+                        if not mk[i]:
                             continue
-                    wx = px + 0.5
-                    z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
-                    if mode == VISIBILITY:
-                        if compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                            depth[py, px] = np.uint32(z24)
-                            ids[py, px] = t
-                        continue
-                    if early_z and not compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
-                        continue                       # hidden: nothing to interpolate or light
-                    inv = 0.0
-                    if lit or not use_flat or fog != 0 or textured:    # (flat colours need no 1/w)
-                        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-                        inv = 1.0 / oow if oow != 0.0 else 0.0
-                    # the primary colour: lit per fragment, flat, or interpolated ...
-                    if lit:
-                        lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, rgba)
-                    elif use_flat:
+                        px = xs + i
+                        wx = px + 0.5
+                        inv = cs[_spans.INV, i]
+                        if lit:
+                            lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model,
+                                     rgba)
+                        else:
+                            for c in range(4):
+                                rgba[c] = cs[c, i]
+                        if TEXTURED and textured:
+                            texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
+                                         height, spec, spec_row, inv, rgba)
+                        fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                         for c in range(4):
-                            rgba[c] = flat[c]
-                    else:
-                        for c in range(4):
-                            row = colour + c
-                            rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
-                    # ... then texturing and the colour sum, then the fragment colour
-                    if TEXTURED and textured:
-                        texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
-                                     height, spec, spec_row, inv, rgba)
-                    fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
-                    if direct:                 # the depth test passed above: write, as fragment()
-                        write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
-                    else:
-                        fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
-                                 color, depth, stencil, fs, fsf)
+                            cs[c, i] = rgba[c]
+                _spans.operations(zs, cs, color, color32, depth, stencil, py, xs, n, mk, fs, fsf,
+                                  early_z)
     return draw_triangles
 
 

@@ -1,0 +1,305 @@
+"""The fragment stage over a span: the covered pixels [x0, x0 + n) of one row of a triangle,
+as loops the compiler vectorises (8 pixels per instruction with AVX2, 16 with AVX-512).
+
+Each stage is its own loop over the span, with no call, no early exit and no branch that
+varies per pixel: coverage and the tests are a mask (``mk``), the values arrays of the span
+(``zs`` the 24-bit depths, ``cs`` the colour rows r, g, b, a and 1/(1/w)), and every write is a
+select between the new and the old value.  A state code (compare function, stencil op, blend
+factor) is the same for the whole span: it selects among values computed for every pixel, or
+picks one of several loops, never a branch per pixel.
+
+The arithmetic is the per-fragment arithmetic of softgl.fragment._kernels, operation for
+operation (same expressions, same order, same roundings), so a span gives the bytes the
+per-fragment functions give.  Framebuffer pixels are addressed with unsigned indices
+(x0 + i): a signed index carries Numba's negative-index wraparound, which stops LLVM from
+vectorising.  Callers keep 0 <= x0 and x0 + n <= the row length, and n <= the scratch length.
+"""
+import numpy as np
+
+from .._jit import helper
+from ..framebuffer import DEPTH_MAX
+from ..state.layout import FS, FSF
+from ._kernels import _factor4, _logic, unorm8
+
+_DEPTH_MAX_F = float(DEPTH_MAX)
+_ROUND = 6755399441055744.0      # as unorm8: adding then subtracting it rounds half to even
+
+# the rows of a span's colour scratch ``cs``
+R, G, B, A, INV = 0, 1, 2, 3, 4
+CS_ROWS = 5
+
+
+@helper
+def _u(i):
+    return np.uint64(i)
+
+
+@helper
+def test(func, a, b):
+    """compare(func, a, b) (softgl.fragment._kernels.compare) without a branch: the GL compare
+    functions GL_NEVER + i have bit 0 = less, bit 1 = equal, bit 2 = greater (NOTEQUAL and
+    ALWAYS are also true for NaN, as compare's != and True are)."""
+    lt = ((func & 1) != 0) & (a < b)
+    eq = ((func & 2) != 0) & (a == b)
+    gt = ((func & 4) != 0) & (a > b)
+    ne = (func == 5) & (not (a == b))
+    return lt | eq | gt | ne | (func == 7)
+
+
+@helper
+def _to8(c):
+    """unorm8 of a colour already clamped to [0, 1] (or NaN), as an int32, branch-free."""
+    t = np.float32(np.float32(c) * np.float32(0.99609375))
+    v = (np.float64(t) * 256.0 + _ROUND) - _ROUND
+    v = v if c > 0.0 else 0.0
+    return np.int32(v)
+
+
+@helper
+def _clamp01(c):
+    return min(max(c, 0.0), 1.0)
+
+
+@helper
+def coverage(mk, x0, n, py, fs):
+    """mk[0:n] = the span's pixels that polygon stipple (3.6.2) keeps (all of them when off)."""
+    if fs[FS.STIPPLE] != 0:
+        bits = fs[FS.STIPPLE_ROWS + (py & 31)]
+        for i in range(n):
+            mk[i] = ((bits >> (31 - ((x0 + i) & 31))) & 1) != 0
+    else:
+        for i in range(n):
+            mk[i] = True
+
+
+@helper
+def depths(pl, x0, n, wy, zs):
+    """zs[0:n] = the 24-bit window depth of each pixel from the depth plane pl[1] (as _z24:
+    0 for z <= 0 or NaN, DEPTH_MAX for z >= 1, else rounded)."""
+    a = pl[1, 0]
+    b = pl[1, 1]
+    c = pl[1, 2]
+    for i in range(n):
+        wx = (x0 + i) + 0.5
+        z = a + b * wx + c * wy
+        t = z * _DEPTH_MAX_F + 0.5
+        t = t if z < 1.0 else _DEPTH_MAX_F
+        t = t if z > 0.0 else 0.0
+        zs[i] = np.int32(t)
+
+
+@helper
+def depth_test(func, zs, depth, py, x0, n, mk):
+    """mk &= the depth test of each pixel against the buffer."""
+    for i in range(n):
+        d = np.int32(depth[py, _u(x0 + i)])
+        mk[i] = mk[i] & test(func, zs[i], d)
+
+
+@helper
+def visibility(zs, depth, ids, py, x0, n, mk, func, t):
+    """The visibility pass: the depth test, then depth and the triangle ``t`` written where it
+    passes."""
+    for i in range(n):
+        j = _u(x0 + i)
+        d = depth[py, j]
+        ok = mk[i] & test(func, zs[i], np.int32(d))
+        depth[py, j] = np.uint32(zs[i]) if ok else d
+        ids[py, j] = np.int32(t) if ok else ids[py, j]
+
+
+@helper
+def colors(pl, row, x0, n, wy, flat, use_flat, need_inv, cs):
+    """cs[R:A+1, 0:n] = the primary colour (flat, or the colour planes from ``row`` times 1/(1/w),
+    perspective-correct); cs[INV] = 1/(1/w) when ``need_inv`` (else 0)."""
+    o0 = pl[0, 0]
+    o1 = pl[0, 1]
+    o2 = pl[0, 2]
+    if need_inv:
+        for i in range(n):
+            wx = (x0 + i) + 0.5
+            oow = o0 + o1 * wx + o2 * wy
+            cs[INV, i] = 1.0 / oow if oow != 0.0 else 0.0
+    else:
+        for i in range(n):
+            cs[INV, i] = 0.0
+    if use_flat:
+        for c in range(4):
+            v = flat[c]
+            for i in range(n):
+                cs[c, i] = v
+        return
+    for c in range(4):
+        p0 = pl[row + c, 0]
+        p1 = pl[row + c, 1]
+        p2 = pl[row + c, 2]
+        for i in range(n):
+            wx = (x0 + i) + 0.5
+            cs[c, i] = (p0 + p1 * wx + p2 * wy) * cs[INV, i]
+
+
+@helper
+def _stencil_op(op, s, ref):
+    """softgl.fragment._kernels._stencil_op as selects (op: an index into STENCIL_OPS)."""
+    v = s
+    v = 0 if op == 1 else v
+    v = ref if op == 2 else v
+    v = min(s + 1, 255) if op == 3 else v
+    v = max(s - 1, 0) if op == 4 else v
+    v = (~s) & 0xFF if op == 5 else v
+    v = (s + 1) & 0xFF if op == 6 else v
+    v = (s - 1) & 0xFF if op == 7 else v
+    return v
+
+
+@helper
+def _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs):
+    """The stencil test and the depth test (4.1.5-4.1.6) with the stencil updates: mk keeps the
+    pixels that pass both; depth is written where they pass (when the depth test is on and
+    writes)."""
+    ref = fs[FS.STENCIL_REF]
+    m = fs[FS.STENCIL_MASK]
+    wm = fs[FS.STENCIL_WRITEMASK]
+    sfunc = fs[FS.STENCIL_FUNC]
+    sfail = fs[FS.STENCIL_SFAIL]
+    dpfail = fs[FS.STENCIL_DPFAIL]
+    dppass = fs[FS.STENCIL_DPPASS]
+    dtest = fs[FS.DEPTH_TEST] != 0
+    dfunc = fs[FS.DEPTH_FUNC]
+    dwrite = dtest and fs[FS.DEPTH_MASK] != 0
+    refm = np.int32(ref & m)
+    for i in range(n):
+        j = _u(x0 + i)
+        s = np.int32(stencil[py, j])
+        d = depth[py, j]
+        spass = test(sfunc, refm, s & np.int32(m))
+        zpass = test(dfunc, zs[i], np.int32(d)) | (not dtest)
+        ns_fail = _stencil_op(sfail, s, np.int32(ref))
+        ns_zfail = _stencil_op(dpfail, s, np.int32(ref))
+        ns_pass = _stencil_op(dppass, s, np.int32(ref))
+        ns = ns_pass if zpass else ns_zfail
+        ns = ns if spass else ns_fail
+        covered = mk[i]
+        stencil[py, j] = np.uint8((s & np.int32(~wm)) | (ns & np.int32(wm))) if covered else \
+            np.uint8(s)
+        ok = covered & spass & zpass
+        mk[i] = ok
+        if dwrite:
+            depth[py, j] = np.uint32(zs[i]) if ok else d
+
+
+@helper
+def _depth_write(zs, depth, py, x0, n, mk):
+    for i in range(n):
+        j = _u(x0 + i)
+        d = depth[py, j]
+        depth[py, j] = np.uint32(zs[i]) if mk[i] else d
+
+
+@helper
+def _alpha_test(func, ref, cs, n, mk):
+    for i in range(n):
+        mk[i] = mk[i] & test(func, cs[A, i], ref)
+
+
+@helper
+def _color_mask(fs):
+    """The colour write mask as the bits of an RGBA8 pixel (little-endian uint32)."""
+    cm = np.uint32(0)
+    for c in range(4):
+        if fs[FS.MASK + c] != 0:
+            cm |= np.uint32(0xFF) << np.uint32(8 * c)
+    return cm
+
+
+@helper
+def _write(cs, color32, py, x0, n, mk, cm):
+    """Colours clamped, converted as unorm8 and written through the mask (no blending)."""
+    keep = ~cm
+    for i in range(n):
+        j = _u(x0 + i)
+        old = color32[py, j]
+        p = np.uint32(_to8(_clamp01(cs[R, i]))) | \
+            (np.uint32(_to8(_clamp01(cs[G, i]))) << np.uint32(8)) | \
+            (np.uint32(_to8(_clamp01(cs[B, i]))) << np.uint32(16)) | \
+            (np.uint32(_to8(_clamp01(cs[A, i]))) << np.uint32(24))
+        color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
+
+
+@helper
+def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
+    """Blending (4.1.8: the factors and equation of the draw, with the colour read back from
+    the pixel as /255.0), then the write through the mask."""
+    keep = ~cm
+    for i in range(n):
+        j = _u(x0 + i)
+        old = color32[py, j]
+        r = _clamp01(cs[R, i])
+        g = _clamp01(cs[G, i])
+        b = _clamp01(cs[B, i])
+        a = _clamp01(cs[A, i])
+        dr = np.float64(old & np.uint32(0xFF)) / 255.0
+        dg = np.float64((old >> np.uint32(8)) & np.uint32(0xFF)) / 255.0
+        db = np.float64((old >> np.uint32(16)) & np.uint32(0xFF)) / 255.0
+        da = np.float64(old >> np.uint32(24)) / 255.0
+        s0, s1, s2, s3 = _factor4(src, r, g, b, a, dr, dg, db, da, fsf)
+        d0, d1, d2, d3 = _factor4(dst, r, g, b, a, dr, dg, db, da, fsf)
+        r = _equation(eq, r, dr, s0, d0)
+        g = _equation(eq, g, dg, s1, d1)
+        b = _equation(eq, b, db, s2, d2)
+        a = _equation(eq, a, da, s3, d3)
+        p = np.uint32(_to8(r)) | (np.uint32(_to8(g)) << np.uint32(8)) | \
+            (np.uint32(_to8(b)) << np.uint32(16)) | (np.uint32(_to8(a)) << np.uint32(24))
+        color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
+
+
+@helper
+def _equation(eq, s, d, fs_, fd):
+    """softgl.fragment._kernels._equation as selects."""
+    add = s * fs_ + d * fd
+    v = add
+    v = s * fs_ - d * fd if eq == 1 else v
+    v = d * fd - s * fs_ if eq == 2 else v
+    v = min(s, d) if eq == 3 else v
+    v = max(s, d) if eq == 4 else v
+    return min(max(v, 0.0), 1.0)
+
+
+@helper
+def _logic_write(cs, color, py, x0, n, mk, fs):
+    """The logic op (4.1.10), instead of blending: per pixel (rare; not vectorised)."""
+    op = fs[FS.LOGIC_OP]
+    for i in range(n):
+        if not mk[i]:
+            continue
+        x = x0 + i
+        for c in range(4):
+            if fs[FS.MASK + c] != 0:
+                s8 = np.int64(unorm8(_clamp01(cs[c, i])))
+                color[py, x, c] = _logic(op, s8, np.int64(color[py, x, c]))
+
+
+@helper
+def operations(zs, cs, color, color32, depth, stencil, py, x0, n, mk, fs, fsf, early):
+    """The fragment operations (4.1) over the span, in spec order, as fragment() runs them per
+    fragment: alpha test -> stencil test -> depth test -> blending or logic op -> colour mask ->
+    write.  ``early``: the depth test already ran (mk holds its result; early_z draws have no
+    alpha or stencil test)."""
+    if fs[FS.ALPHA_TEST] != 0:
+        _alpha_test(fs[FS.ALPHA_FUNC], fsf[FSF.ALPHA_REF], cs, n, mk)
+    if fs[FS.STENCIL_TEST] != 0:
+        _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs)
+    elif fs[FS.DEPTH_TEST] != 0:
+        if not early:
+            depth_test(fs[FS.DEPTH_FUNC], zs, depth, py, x0, n, mk)
+        if fs[FS.DEPTH_MASK] != 0:
+            _depth_write(zs, depth, py, x0, n, mk)
+    if fs[FS.LOGIC_OP] >= 0:
+        _logic_write(cs, color, py, x0, n, mk, fs)
+        return
+    cm = _color_mask(fs)
+    if fs[FS.BLEND] != 0:
+        _blend_write(cs, color32, py, x0, n, mk, cm, fs[FS.BLEND_SRC], fs[FS.BLEND_DST],
+                     fs[FS.BLEND_EQUATION], fsf)
+    else:
+        _write(cs, color32, py, x0, n, mk, cm)

@@ -70,6 +70,12 @@ helper = _cached(forceinline=True)
 """Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a
 call that passes arrays costs more than the work of a small helper."""
 
+span_helper = _cached(forceinline=True, _nrt=False)
+"""Decorator for the inlined helpers that take arrays and run per span or per fragment
+(softgl.fragment._spans): without Numba's reference counting, which otherwise costs an atomic
+increment and decrement of every array argument at every call - more than the work of a short
+span.  They may not allocate, slice or return arrays."""
+
 
 def _cache_is_cold(dispatcher):
     """True when the dispatcher has no compiled or cached signature yet."""

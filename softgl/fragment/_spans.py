@@ -16,7 +16,7 @@ vectorising.  Callers keep 0 <= x0 and x0 + n <= the row length, and n <= the sc
 """
 import numpy as np
 
-from .._jit import helper
+from .._jit import helper, span_helper
 from ..framebuffer import DEPTH_MAX
 from ..state.layout import FS, FSF
 from ._kernels import _factor4, _logic, unorm8
@@ -60,7 +60,7 @@ def _clamp01(c):
     return min(max(c, 0.0), 1.0)
 
 
-@helper
+@span_helper
 def coverage(mk, x0, n, py, fs):
     """mk[0:n] = the span's pixels that polygon stipple (3.6.2) keeps (all of them when off)."""
     if fs[FS.STIPPLE] != 0:
@@ -72,7 +72,7 @@ def coverage(mk, x0, n, py, fs):
             mk[i] = True
 
 
-@helper
+@span_helper
 def depths(pl, x0, n, wy, zs):
     """zs[0:n] = the 24-bit window depth of each pixel from the depth plane pl[1] (as _z24:
     0 for z <= 0 or NaN, DEPTH_MAX for z >= 1, else rounded)."""
@@ -88,7 +88,7 @@ def depths(pl, x0, n, wy, zs):
         zs[i] = np.int32(t)
 
 
-@helper
+@span_helper
 def depth_test(func, zs, depth, py, x0, n, mk):
     """mk &= the depth test of each pixel against the buffer."""
     for i in range(n):
@@ -96,7 +96,7 @@ def depth_test(func, zs, depth, py, x0, n, mk):
         mk[i] = mk[i] & test(func, zs[i], d)
 
 
-@helper
+@span_helper
 def visibility(zs, depth, ids, py, x0, n, mk, func, t):
     """The visibility pass: the depth test, then depth and the triangle ``t`` written where it
     passes."""
@@ -108,7 +108,7 @@ def visibility(zs, depth, ids, py, x0, n, mk, func, t):
         ids[py, j] = np.int32(t) if ok else ids[py, j]
 
 
-@helper
+@span_helper
 def colors(pl, row, x0, n, wy, flat, use_flat, need_inv, cs):
     """cs[R:A+1, 0:n] = the primary colour (flat, or the colour planes from ``row`` times 1/(1/w),
     perspective-correct); cs[INV] = 1/(1/w) when ``need_inv`` (else 0)."""
@@ -152,7 +152,7 @@ def _stencil_op(op, s, ref):
     return v
 
 
-@helper
+@span_helper
 def _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs):
     """The stencil test and the depth test (4.1.5-4.1.6) with the stencil updates: mk keeps the
     pixels that pass both; depth is written where they pass (when the depth test is on and
@@ -188,7 +188,7 @@ def _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs):
             depth[py, j] = np.uint32(zs[i]) if ok else d
 
 
-@helper
+@span_helper
 def _depth_write(zs, depth, py, x0, n, mk):
     for i in range(n):
         j = _u(x0 + i)
@@ -196,13 +196,13 @@ def _depth_write(zs, depth, py, x0, n, mk):
         depth[py, j] = np.uint32(zs[i]) if mk[i] else d
 
 
-@helper
+@span_helper
 def _alpha_test(func, ref, cs, n, mk):
     for i in range(n):
         mk[i] = mk[i] & test(func, cs[A, i], ref)
 
 
-@helper
+@span_helper
 def _color_mask(fs):
     """The colour write mask as the bits of an RGBA8 pixel (little-endian uint32)."""
     cm = np.uint32(0)
@@ -212,7 +212,7 @@ def _color_mask(fs):
     return cm
 
 
-@helper
+@span_helper
 def _write(cs, color32, py, x0, n, mk, cm):
     """Colours clamped, converted as unorm8 and written through the mask (no blending)."""
     keep = ~cm
@@ -226,7 +226,7 @@ def _write(cs, color32, py, x0, n, mk, cm):
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
 
 
-@helper
+@span_helper
 def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
     """Blending (4.1.8: the factors and equation of the draw, with the colour read back from
     the pixel as /255.0), then the write through the mask."""
@@ -265,7 +265,7 @@ def _equation(eq, s, d, fs_, fd):
     return min(max(v, 0.0), 1.0)
 
 
-@helper
+@span_helper
 def _logic_write(cs, color, py, x0, n, mk, fs):
     """The logic op (4.1.10), instead of blending: per pixel (rare; not vectorised)."""
     op = fs[FS.LOGIC_OP]
@@ -279,7 +279,7 @@ def _logic_write(cs, color, py, x0, n, mk, fs):
                 color[py, x, c] = _logic(op, s8, np.int64(color[py, x, c]))
 
 
-@helper
+@span_helper
 def operations(zs, cs, color, color32, depth, stencil, py, x0, n, mk, fs, fsf, early):
     """The fragment operations (4.1) over the span, in spec order, as fragment() runs them per
     fragment: alpha test -> stencil test -> depth test -> blending or logic op -> colour mask ->

@@ -12,8 +12,8 @@ import numpy as np
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment import _spans
-from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, fragment, fragment_color,
-                                 lit_call, texture_call, unorm8)
+from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
+                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
 from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
@@ -56,6 +56,7 @@ COLOR, PHONG, VISIBILITY = 0, 1, 2
 BAND_BITS = 4
 BAND_ROWS = 1 << BAND_BITS  # rows are dealt to threads in interleaved bands of this many
 NARROW_SPAN = 8             # spans this wide or less are found by stepping, not dividing
+PIXEL_SPAN = 8              # spans this wide or less are shaded pixel by pixel
 
 
 @helper
@@ -193,10 +194,12 @@ def _make_draw_triangles(TEXTURED):
         ``separate`` in PHONG mode): fragment._kernels.texture_call, decided once per call.
 
         The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
-        the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
-        fragment colour, fragment operations.  It is written out in this one function with inlined
-        helpers: called per triangle, a function taking this many arrays cost more than the pixels
-        of a small triangle."""
+        the tie rule) -> plane setup at the first covered row -> per span: stipple, [early] depth,
+        fragment colour, fragment operations - pixel by pixel in a span of up to PIXEL_SPAN
+        pixels, stage by stage over a longer one (softgl.fragment._spans: the same arithmetic as
+        loops the compiler vectorises; a stage costs more per span than a pixel of a short one).
+        It is written out in this one function with inlined helpers: called per triangle, a
+        function taking this many arrays cost more than the pixels of a small triangle."""
         height, width = depth.shape
         k = 2 + vary.shape[1]
         if not _layout_fits(vl, vary.shape[1], mode, fs[FS.FOG]):
@@ -232,6 +235,8 @@ def _make_draw_triangles(TEXTURED):
         # the depth test may come first (it then decides without the colour: decided once per
         # draw, softgl.fragment.ops)
         early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
+        direct = early_z and fs[FS.PLAIN] != 0
+        stipple = fs[FS.STIPPLE]
         # the rows of the planes the fragment colour reads, and the fog mode (once per call)
         colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
         fog = fs[FS.FOG] if mode != VISIBILITY else 0
@@ -364,10 +369,52 @@ def _make_draw_triangles(TEXTURED):
                     ready = True
                 if not mine:
                     continue              # (band 0 storing the planes of another band's triangle)
-                # --- the fragments of the span, stage by stage over the whole span
-                # (softgl.fragment._spans: masks and selects the compiler vectorises)
+                # --- the fragments of the span: a few pixels one by one ...
                 wy = py + 0.5
                 n = xe - xs
+                if n <= PIXEL_SPAN:
+                    for px in range(xs, xe):
+                        if stipple != 0:           # polygon stipple (3.6.2): window x, y mod 32
+                            if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
+                                continue
+                        wx = px + 0.5
+                        z24 = _z24(pl[1, 0] + pl[1, 1] * wx + pl[1, 2] * wy)
+                        if mode == VISIBILITY:
+                            if compare(fs[FS.DEPTH_FUNC], z24, np.int64(depth[py, px])):
+                                depth[py, px] = np.uint32(z24)
+                                ids[py, px] = t
+                            continue
+                        if early_z and not compare(fs[FS.DEPTH_FUNC], z24,
+                                                   np.int64(depth[py, px])):
+                            continue                  # hidden: nothing to interpolate or light
+                        inv = 0.0
+                        if lit or not use_flat or fog != 0 or textured:   # (flat: no 1/w)
+                            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                            inv = 1.0 / oow if oow != 0.0 else 0.0
+                        # the primary colour: lit per fragment, flat, or interpolated ...
+                        if lit:
+                            lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material,
+                                     model, rgba)
+                        elif use_flat:
+                            for c in range(4):
+                                rgba[c] = flat[c]
+                        else:
+                            for c in range(4):
+                                row = colour + c
+                                rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
+                        # ... then texturing and the colour sum, then the fragment colour
+                        if TEXTURED and textured:
+                            texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px,
+                                         py, height, spec, spec_row, inv, rgba)
+                        fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
+                        if direct:            # the depth test passed above: write, as fragment()
+                            write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color,
+                                        depth)
+                        else:
+                            fragment(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3],
+                                     color, depth, stencil, fs, fsf)
+                    continue
+                # ... a longer span stage by stage, every stage a loop over the whole span
                 _spans.coverage(mk, xs, n, py, fs)
                 _spans.depths(pl, xs, n, wy, zs)
                 if mode == VISIBILITY:

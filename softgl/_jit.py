@@ -76,6 +76,10 @@ span_helper = _cached(forceinline=True, _nrt=False)
 increment and decrement of every array argument at every call - more than the work of a short
 span.  They may not allocate, slice or return arrays."""
 
+span_call = _cached(_nrt=False)
+"""The same for the span stages called (not inlined) by the raster kernels: one compiled copy
+serves them all."""
+
 
 def _cache_is_cold(dispatcher):
     """True when the dispatcher has no compiled or cached signature yet."""

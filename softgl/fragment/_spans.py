@@ -16,13 +16,17 @@ vectorising.  Callers keep 0 <= x0 and x0 + n <= the row length, and n <= the sc
 """
 import numpy as np
 
-from .._jit import helper, span_helper
+from .. import constants as C
+from .._jit import helper, span_call, span_helper
 from ..framebuffer import DEPTH_MAX
 from ..state.layout import FS, FSF
-from ._kernels import _factor4, _logic, unorm8
+from ..state.enums import BLEND_FACTORS
+from ._kernels import _logic, unorm8
 
 _DEPTH_MAX_F = float(DEPTH_MAX)
 _ROUND = 6755399441055744.0      # as unorm8: adding then subtracting it rounds half to even
+
+_SATURATE = BLEND_FACTORS.index(C.GL_SRC_ALPHA_SATURATE)
 
 # the rows of a span's colour scratch ``cs``
 R, G, B, A, INV = 0, 1, 2, 3, 4
@@ -96,10 +100,13 @@ def depth_test(func, zs, depth, py, x0, n, mk):
         mk[i] = mk[i] & test(func, zs[i], d)
 
 
-@span_helper
-def visibility(zs, depth, ids, py, x0, n, mk, func, t):
-    """The visibility pass: the depth test, then depth and the triangle ``t`` written where it
-    passes."""
+@span_call
+def visibility(pl, x0, n, py, wy, depth, ids, fs, t, mk, zs):
+    """The visibility pass over the span: coverage, the depth test, then depth and the triangle
+    ``t`` written where it passes.  A call, as ``prepare``."""
+    coverage(mk, x0, n, py, fs)
+    depths(pl, x0, n, wy, zs)
+    func = fs[FS.DEPTH_FUNC]
     for i in range(n):
         j = _u(x0 + i)
         d = depth[py, j]
@@ -138,18 +145,47 @@ def colors(pl, row, x0, n, wy, flat, use_flat, need_inv, cs):
             cs[c, i] = (p0 + p1 * wx + p2 * wy) * cs[INV, i]
 
 
+@span_call
+def prepare(pl, row, x0, n, py, wy, flat, use_flat, need_inv, depth, fs, mk, zs, cs):
+    """The stages before the fragment's colour is final: coverage (stipple), the depths, the
+    depth test when no stencil test follows it (then it decides as well before the colour, and
+    the alpha test: a fragment is kept when both pass, in either order), the primary colour
+    (``colors``).  A call, not inlined: one compiled copy serves every raster kernel (seconds
+    of the first run)."""
+    coverage(mk, x0, n, py, fs)
+    depths(pl, x0, n, wy, zs)
+    if fs[FS.DEPTH_TEST] != 0 and fs[FS.STENCIL_TEST] == 0:
+        depth_test(fs[FS.DEPTH_FUNC], zs, depth, py, x0, n, mk)
+    colors(pl, row, x0, n, wy, flat, use_flat, need_inv, cs)
+
+
 @helper
-def _stencil_op(op, s, ref):
-    """softgl.fragment._kernels._stencil_op as selects (op: an index into STENCIL_OPS)."""
-    v = s
-    v = 0 if op == 1 else v
-    v = ref if op == 2 else v
-    v = min(s + 1, 255) if op == 3 else v
-    v = max(s - 1, 0) if op == 4 else v
-    v = (~s) & 0xFF if op == 5 else v
-    v = (s + 1) & 0xFF if op == 6 else v
-    v = (s - 1) & 0xFF if op == 7 else v
-    return v
+def _stencil_affine(op, ref):
+    """Stencil op ``op`` (an index into STENCIL_OPS) as (a, b, m): the new value is
+    (a s + b) & m clamped to [0, 255] - KEEP 1, 0; ZERO 0, 0; REPLACE 0, ref; INCR 1, 1 and DECR
+    1, -1 (clamped); INVERT -1, 255; INCR_WRAP 1, 1 and DECR_WRAP 1, -1 with m = 0xFF."""
+    a = 1
+    b = 0
+    m = -1
+    if op == 1:
+        a = 0
+    elif op == 2:
+        a = 0
+        b = ref
+    elif op == 3:
+        b = 1
+    elif op == 4:
+        b = -1
+    elif op == 5:
+        a = -1
+        b = 255
+    elif op == 6:
+        b = 1
+        m = 0xFF
+    elif op == 7:
+        b = -1
+        m = 0xFF
+    return np.int32(a), np.int32(b), np.int32(m)
 
 
 @span_helper
@@ -158,30 +194,34 @@ def _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs):
     pixels that pass both; depth is written where they pass (when the depth test is on and
     writes)."""
     ref = fs[FS.STENCIL_REF]
-    m = fs[FS.STENCIL_MASK]
-    wm = fs[FS.STENCIL_WRITEMASK]
+    m = np.int32(fs[FS.STENCIL_MASK])
+    wm = np.int32(fs[FS.STENCIL_WRITEMASK])
+    keep = np.int32(~fs[FS.STENCIL_WRITEMASK])
     sfunc = fs[FS.STENCIL_FUNC]
-    sfail = fs[FS.STENCIL_SFAIL]
-    dpfail = fs[FS.STENCIL_DPFAIL]
-    dppass = fs[FS.STENCIL_DPPASS]
+    fa, fb, fm = _stencil_affine(fs[FS.STENCIL_SFAIL], ref)
+    za, zb, zm = _stencil_affine(fs[FS.STENCIL_DPFAIL], ref)
+    pa, pb, pm = _stencil_affine(fs[FS.STENCIL_DPPASS], ref)
     dtest = fs[FS.DEPTH_TEST] != 0
     dfunc = fs[FS.DEPTH_FUNC]
     dwrite = dtest and fs[FS.DEPTH_MASK] != 0
-    refm = np.int32(ref & m)
+    refm = np.int32(ref) & m
+    zero = np.int32(0)
+    full = np.int32(255)
     for i in range(n):
         j = _u(x0 + i)
         s = np.int32(stencil[py, j])
         d = depth[py, j]
-        spass = test(sfunc, refm, s & np.int32(m))
+        spass = test(sfunc, refm, s & m)
         zpass = test(dfunc, zs[i], np.int32(d)) | (not dtest)
-        ns_fail = _stencil_op(sfail, s, np.int32(ref))
-        ns_zfail = _stencil_op(dpfail, s, np.int32(ref))
-        ns_pass = _stencil_op(dppass, s, np.int32(ref))
-        ns = ns_pass if zpass else ns_zfail
-        ns = ns if spass else ns_fail
+        a = pa if zpass else za
+        b = pb if zpass else zb
+        k = pm if zpass else zm
+        a = a if spass else fa
+        b = b if spass else fb
+        k = k if spass else fm
+        ns = min(max((a * s + b) & k, zero), full)
         covered = mk[i]
-        stencil[py, j] = np.uint8((s & np.int32(~wm)) | (ns & np.int32(wm))) if covered else \
-            np.uint8(s)
+        stencil[py, j] = np.uint8((s & keep) | (ns & wm)) if covered else np.uint8(s)
         ok = covered & spass & zpass
         mk[i] = ok
         if dwrite:
@@ -226,11 +266,33 @@ def _write(cs, color32, py, x0, n, mk, cm):
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
 
 
+@helper
+def _term(k, x):
+    """k x for a coefficient k of 0, 1 or -1, and exactly 0 for k = 0 (whatever x is)."""
+    return k * x if k != 0.0 else 0.0
+
+
+@helper
+def _factor(k0, k1, k2, k3, k4, s, d, sa, da):
+    """A blend factor from its affine coefficients (layout FSF.BLEND_SRC_K): k0 plus its one
+    other term, as _factor4 computes it."""
+    return k0 + _term(k1, s) + _term(k2, d) + _term(k3, sa) + _term(k4, da)
+
+
 @span_helper
 def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
     """Blending (4.1.8: the factors and equation of the draw, with the colour read back from
-    the pixel as /255.0), then the write through the mask."""
+    the pixel as /255.0), then the write through the mask.  The factors are affine in the
+    colours (FSF.BLEND_SRC_K / BLEND_DST_K), GL_SRC_ALPHA_SATURATE's rgb aside."""
     keep = ~cm
+    S = FSF.BLEND_SRC_K
+    D = FSF.BLEND_DST_K
+    s0r, s0g, s0b, s0a = fsf[S], fsf[S + 1], fsf[S + 2], fsf[S + 3]
+    s1, s2, s3, s4 = fsf[S + 4], fsf[S + 5], fsf[S + 6], fsf[S + 7]
+    d0r, d0g, d0b, d0a = fsf[D], fsf[D + 1], fsf[D + 2], fsf[D + 3]
+    d1, d2, d3, d4 = fsf[D + 4], fsf[D + 5], fsf[D + 6], fsf[D + 7]
+    src_sat = src == _SATURATE
+    dst_sat = dst == _SATURATE
     for i in range(n):
         j = _u(x0 + i)
         old = color32[py, j]
@@ -242,12 +304,25 @@ def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
         dg = np.float64((old >> np.uint32(8)) & np.uint32(0xFF)) / 255.0
         db = np.float64((old >> np.uint32(16)) & np.uint32(0xFF)) / 255.0
         da = np.float64(old >> np.uint32(24)) / 255.0
-        s0, s1, s2, s3 = _factor4(src, r, g, b, a, dr, dg, db, da, fsf)
-        d0, d1, d2, d3 = _factor4(dst, r, g, b, a, dr, dg, db, da, fsf)
-        r = _equation(eq, r, dr, s0, d0)
-        g = _equation(eq, g, dg, s1, d1)
-        b = _equation(eq, b, db, s2, d2)
-        a = _equation(eq, a, da, s3, d3)
+        sat = min(a, 1.0 - da)
+        fr = _factor(s0r, s1, s2, s3, s4, r, dr, a, da)
+        fg = _factor(s0g, s1, s2, s3, s4, g, dg, a, da)
+        fb = _factor(s0b, s1, s2, s3, s4, b, db, a, da)
+        fa = _factor(s0a, s1, s2, s3, s4, a, da, a, da)
+        fr = sat if src_sat else fr
+        fg = sat if src_sat else fg
+        fb = sat if src_sat else fb
+        er = _factor(d0r, d1, d2, d3, d4, r, dr, a, da)
+        eg = _factor(d0g, d1, d2, d3, d4, g, dg, a, da)
+        eb = _factor(d0b, d1, d2, d3, d4, b, db, a, da)
+        ea = _factor(d0a, d1, d2, d3, d4, a, da, a, da)
+        er = sat if dst_sat else er
+        eg = sat if dst_sat else eg
+        eb = sat if dst_sat else eb
+        r = _equation(eq, r, dr, fr, er)
+        g = _equation(eq, g, dg, fg, eg)
+        b = _equation(eq, b, db, fb, eb)
+        a = _equation(eq, a, da, fa, ea)
         p = np.uint32(_to8(r)) | (np.uint32(_to8(g)) << np.uint32(8)) | \
             (np.uint32(_to8(b)) << np.uint32(16)) | (np.uint32(_to8(a)) << np.uint32(24))
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
@@ -256,8 +331,7 @@ def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
 @helper
 def _equation(eq, s, d, fs_, fd):
     """softgl.fragment._kernels._equation as selects."""
-    add = s * fs_ + d * fd
-    v = add
+    v = s * fs_ + d * fd
     v = s * fs_ - d * fd if eq == 1 else v
     v = d * fd - s * fs_ if eq == 2 else v
     v = min(s, d) if eq == 3 else v
@@ -279,21 +353,18 @@ def _logic_write(cs, color, py, x0, n, mk, fs):
                 color[py, x, c] = _logic(op, s8, np.int64(color[py, x, c]))
 
 
-@span_helper
-def operations(zs, cs, color, color32, depth, stencil, py, x0, n, mk, fs, fsf, early):
+@span_call
+def operations(zs, cs, color, color32, depth, stencil, py, x0, n, mk, fs, fsf):
     """The fragment operations (4.1) over the span, in spec order, as fragment() runs them per
     fragment: alpha test -> stencil test -> depth test -> blending or logic op -> colour mask ->
-    write.  ``early``: the depth test already ran (mk holds its result; early_z draws have no
-    alpha or stencil test)."""
+    write.  Without a stencil test the depth test already ran (``prepare``): mk holds its
+    result.  A call, not inlined, as ``prepare``."""
     if fs[FS.ALPHA_TEST] != 0:
         _alpha_test(fs[FS.ALPHA_FUNC], fsf[FSF.ALPHA_REF], cs, n, mk)
     if fs[FS.STENCIL_TEST] != 0:
         _stencil_depth(zs, depth, stencil, py, x0, n, mk, fs)
-    elif fs[FS.DEPTH_TEST] != 0:
-        if not early:
-            depth_test(fs[FS.DEPTH_FUNC], zs, depth, py, x0, n, mk)
-        if fs[FS.DEPTH_MASK] != 0:
-            _depth_write(zs, depth, py, x0, n, mk)
+    elif fs[FS.DEPTH_TEST] != 0 and fs[FS.DEPTH_MASK] != 0:
+        _depth_write(zs, depth, py, x0, n, mk)
     if fs[FS.LOGIC_OP] >= 0:
         _logic_write(cs, color, py, x0, n, mk, fs)
         return

@@ -64,6 +64,8 @@ def _pack(st, fb):
     fs[FS.ALPHA_TEST] = en[C.GL_ALPHA_TEST]
     fs[FS.ALPHA_FUNC] = st.alpha_func[0] - C.GL_NEVER
     fsf[FSF.BLEND_COLOR:FSF.BLEND_COLOR + 4] = st.blend_color
+    fsf[FSF.BLEND_SRC_K:FSF.BLEND_SRC_K + 8] = _affine(fs[FS.BLEND_SRC], st.blend_color)
+    fsf[FSF.BLEND_DST_K:FSF.BLEND_DST_K + 8] = _affine(fs[FS.BLEND_DST], st.blend_color)
     fsf[FSF.ALPHA_REF] = st.alpha_func[1]
     if en[C.GL_POLYGON_STIPPLE]:
         fs[FS.STIPPLE] = 1
@@ -84,3 +86,35 @@ def _pack(st, fb):
     fs[FS.PLAIN] = fs[FS.EARLY_Z] and fs[FS.DEPTH_MASK] and not fs[FS.BLEND] and \
         fs[FS.LOGIC_OP] < 0 and all(fs[FS.MASK:FS.MASK + 4])
     return fs, fsf
+
+
+def _affine(factor, constant):
+    """Blend factor ``factor`` (an index into BLEND_FACTORS) as the coefficients k0 (r, g, b, a),
+    k1, k2, k3, k4 of k0[c] + k1 s_c + k2 d_c + k3 s_a + k4 d_a (layout FSF.BLEND_SRC_K).  Each
+    factor has one term besides k0, of coefficient 1 or -1, so the sum is the factor to the bit
+    (1 - x as 1 + (-x)); the constant ones are k0 alone, computed as _factor4 computes them."""
+    k0 = [0.0] * 4
+    k = [0.0] * 4                                    # k1 .. k4
+    name = BLEND_FACTORS[factor]
+    ones = {C.GL_ONE, C.GL_ONE_MINUS_SRC_COLOR, C.GL_ONE_MINUS_DST_COLOR,
+            C.GL_ONE_MINUS_SRC_ALPHA, C.GL_ONE_MINUS_DST_ALPHA}
+    if name in ones:
+        k0 = [1.0] * 4
+    term = {C.GL_SRC_COLOR: (0, 1.0), C.GL_ONE_MINUS_SRC_COLOR: (0, -1.0),
+            C.GL_DST_COLOR: (1, 1.0), C.GL_ONE_MINUS_DST_COLOR: (1, -1.0),
+            C.GL_SRC_ALPHA: (2, 1.0), C.GL_ONE_MINUS_SRC_ALPHA: (2, -1.0),
+            C.GL_DST_ALPHA: (3, 1.0), C.GL_ONE_MINUS_DST_ALPHA: (3, -1.0)}.get(name)
+    if term is not None:
+        k[term[0]] = term[1]
+    c = [float(v) for v in constant]
+    if name == C.GL_CONSTANT_COLOR:
+        k0 = c
+    elif name == C.GL_ONE_MINUS_CONSTANT_COLOR:
+        k0 = [1.0 - v for v in c]
+    elif name == C.GL_CONSTANT_ALPHA:
+        k0 = [c[3]] * 4
+    elif name == C.GL_ONE_MINUS_CONSTANT_ALPHA:
+        k0 = [1.0 - c[3]] * 4
+    elif name == C.GL_SRC_ALPHA_SATURATE:
+        k0 = [0.0, 0.0, 0.0, 1.0]                    # (rgb: min(s_a, 1 - d_a), in the kernel)
+    return k0 + k

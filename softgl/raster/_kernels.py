@@ -415,16 +415,13 @@ def _make_draw_triangles(TEXTURED):
                                      color, depth, stencil, fs, fsf)
                     continue
                 # ... a longer span stage by stage, every stage a loop over the whole span
-                _spans.coverage(mk, xs, n, py, fs)
-                _spans.depths(pl, xs, n, wy, zs)
                 if mode == VISIBILITY:
-                    _spans.visibility(zs, depth, ids, py, xs, n, mk, fs[FS.DEPTH_FUNC], t)
+                    _spans.visibility(pl, xs, n, py, wy, depth, ids, fs, t, mk, zs)
                     continue
-                if early_z:                            # hidden pixels: nothing to colour
-                    _spans.depth_test(fs[FS.DEPTH_FUNC], zs, depth, py, xs, n, mk)
-                # the primary colour: flat or interpolated (lit per fragment below) ...
-                _spans.colors(pl, colour, xs, n, wy, flat, use_flat and not lit,
-                              lit or not use_flat or fog != 0 or textured, cs)
+                # coverage, depth, the depth test (hidden pixels: nothing to colour), the primary
+                # colour: flat or interpolated (lit per fragment below) ...
+                _spans.prepare(pl, colour, xs, n, py, wy, flat, use_flat and not lit,
+                               lit or not use_flat or fog != 0 or textured, depth, fs, mk, zs, cs)
                 # ... then, per fragment, lighting, texturing and the colour sum, and fog
                 if lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
@@ -445,8 +442,7 @@ def _make_draw_triangles(TEXTURED):
                         fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                         for c in range(4):
                             cs[c, i] = rgba[c]
-                _spans.operations(zs, cs, color, color32, depth, stencil, py, xs, n, mk, fs, fsf,
-                                  early_z)
+                _spans.operations(zs, cs, color, color32, depth, stencil, py, xs, n, mk, fs, fsf)
     return draw_triangles
 
 

@@ -32,7 +32,11 @@ positions in softgl.state.enums; logic_op -1 off, else GL_CLEAR + i; fog 0 off, 
 FOG_LINEAR / FOG_EXP / FOG_EXP2; stipple_rows: the 32 rows of the pattern, bit 31 = x 0, from
 y 0.  early_z: the depth test can run before the fragment's colour is known; plain: after an
 early depth test, the rest is "write depth and colour" (decided once per draw)."""
-FSF = layout("FSF", "blend_color:4 alpha_ref fog_color:4 fog_density fog_end fog_scale")
+FSF = layout("FSF", """blend_color:4 alpha_ref fog_color:4 fog_density fog_end fog_scale
+    blend_src_k:8 blend_dst_k:8""")
+"""blend_src_k / blend_dst_k: a blend factor as the affine function k0[c] + k1 s_c + k2 d_c +
+k3 s_a + k4 d_a of the source and destination colours (k0 for r, g, b, a, then k1 .. k4), for
+the span kernels (GL_SRC_ALPHA_SATURATE's rgb is not affine: they take it from the code)."""
 FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
 CULL_NONE, CULL_FRONT, CULL_BACK, CULL_BOTH = 0, 1, 2, 3     # the triangle kernel's cull codes
 

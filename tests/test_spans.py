@@ -42,6 +42,22 @@ def _per_span(x0, py, n, mk, zs, cs, color, depth, stencil, fs, fsf):
 
 
 @numba.njit(cache=False)
+def _colors_both(pl, x0, n, wy, flat, use_flat, cs):
+    _spans.colors(pl, 2, x0, n, wy, flat, use_flat, True, cs)
+    out = np.empty((5, n))
+    for i in range(n):
+        wx = (x0 + i) + 0.5
+        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+        inv = 1.0 / oow if oow != 0.0 else 0.0
+        out[4, i] = inv
+        for c in range(4):
+            row = 2 + c
+            out[c, i] = flat[c] if use_flat else (pl[row, 0] + pl[row, 1] * wx +
+                                                  pl[row, 2] * wy) * inv
+    return out
+
+
+@numba.njit(cache=False)
 def _z_both(pl, x0, n, wy, zs):
     _spans.depths(pl, x0, n, wy, zs)
     out = np.empty(n, np.int64)
@@ -164,3 +180,15 @@ def test_span_depths_are_z24():
         assert np.array_equal(zs[:W - 4].astype(np.int64), expect)
     pl[1] = (np.nan, 0, 0)
     assert not _z_both(pl, 0, 4, 0.5, zs).any() and not zs[:4].any()
+
+
+def test_span_colours_are_the_per_fragment_colours():
+    rng = np.random.default_rng(6)
+    for use_flat in (False, True):
+        for _ in range(20):
+            pl = rng.normal(0, 1, (6, 3)) * [1, 0.02, 0.02]
+            pl[0, 0] = rng.choice([1.0, 0.0, 2.5])
+            cs = np.empty((_spans.CS_ROWS, W))
+            flat = rng.random(4)
+            expect = _colors_both(pl, 5, W - 6, 3.5, flat, use_flat, cs)
+            assert np.array_equal(cs[:, :W - 6], expect, equal_nan=True)

@@ -118,31 +118,39 @@ def visibility(pl, x0, n, py, wy, depth, ids, fs, t, mk, zs):
 @span_helper
 def colors(pl, row, x0, n, wy, flat, use_flat, need_inv, cs):
     """cs[R:A+1, 0:n] = the primary colour (flat, or the colour planes from ``row`` times 1/(1/w),
-    perspective-correct); cs[INV] = 1/(1/w) when ``need_inv`` (else 0)."""
+    perspective-correct); cs[INV] = 1/(1/w) when ``need_inv`` (else 0).  (One loop writes all
+    five rows: a loop reading a row of cs that another writes is not vectorised.)"""
     o0 = pl[0, 0]
     o1 = pl[0, 1]
     o2 = pl[0, 2]
-    if need_inv:
+    if use_flat:
+        fr = flat[0]
+        fg = flat[1]
+        fb = flat[2]
+        fa = flat[3]
         for i in range(n):
             wx = (x0 + i) + 0.5
             oow = o0 + o1 * wx + o2 * wy
-            cs[INV, i] = 1.0 / oow if oow != 0.0 else 0.0
-    else:
-        for i in range(n):
-            cs[INV, i] = 0.0
-    if use_flat:
-        for c in range(4):
-            v = flat[c]
-            for i in range(n):
-                cs[c, i] = v
+            inv = 1.0 / oow if oow != 0.0 else 0.0
+            cs[INV, i] = inv if need_inv else 0.0
+            cs[R, i] = fr
+            cs[G, i] = fg
+            cs[B, i] = fb
+            cs[A, i] = fa
         return
-    for c in range(4):
-        p0 = pl[row + c, 0]
-        p1 = pl[row + c, 1]
-        p2 = pl[row + c, 2]
-        for i in range(n):
-            wx = (x0 + i) + 0.5
-            cs[c, i] = (p0 + p1 * wx + p2 * wy) * cs[INV, i]
+    r0, r1, r2 = pl[row, 0], pl[row, 1], pl[row, 2]
+    g0, g1, g2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
+    b0, b1, b2 = pl[row + 2, 0], pl[row + 2, 1], pl[row + 2, 2]
+    a0, a1, a2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
+    for i in range(n):
+        wx = (x0 + i) + 0.5
+        oow = o0 + o1 * wx + o2 * wy
+        inv = 1.0 / oow if oow != 0.0 else 0.0
+        cs[INV, i] = inv
+        cs[R, i] = (r0 + r1 * wx + r2 * wy) * inv
+        cs[G, i] = (g0 + g1 * wx + g2 * wy) * inv
+        cs[B, i] = (b0 + b1 * wx + b2 * wy) * inv
+        cs[A, i] = (a0 + a1 * wx + a2 * wy) * inv
 
 
 @span_call

@@ -24,7 +24,9 @@ from ..state.enums import BLEND_FACTORS
 from ._kernels import _logic, unorm8
 
 _DEPTH_MAX_F = float(DEPTH_MAX)
-_ROUND = 6755399441055744.0      # as unorm8: adding then subtracting it rounds half to even
+_ROUND32 = np.float32(12582912.0)    # 1.5 * 2**23: adding then subtracting it rounds half to even
+_F0 = np.float32(0.0)
+_F1 = np.float32(1.0)
 
 _SATURATE = BLEND_FACTORS.index(C.GL_SRC_ALPHA_SATURATE)
 
@@ -52,10 +54,14 @@ def test(func, a, b):
 
 @helper
 def _to8(c):
-    """unorm8 of a colour already clamped to [0, 1] (or NaN), as an int32, branch-free."""
-    t = np.float32(np.float32(c) * np.float32(0.99609375))
-    v = (np.float64(t) * 256.0 + _ROUND) - _ROUND
-    v = v if c > 0.0 else 0.0
+    """unorm8(min(max(c, 0), 1)) as an int32, branch-free and in float32 (8 or 16 lanes): the
+    clamp commutes with the rounding to float32 (0 and 1 are exact), and t * 256 of a float32 t
+    is exact, so rounding it half to even with 1.5 * 2**23 gives unorm8's value."""
+    x = np.float32(c)
+    x = min(max(x, _F0), _F1)
+    t = x * np.float32(0.99609375)
+    v = (t * np.float32(256.0) + _ROUND32) - _ROUND32
+    v = v if x > _F0 else _F0
     return np.int32(v)
 
 
@@ -267,10 +273,9 @@ def _write(cs, color32, py, x0, n, mk, cm):
     for i in range(n):
         j = _u(x0 + i)
         old = color32[py, j]
-        p = np.uint32(_to8(_clamp01(cs[R, i]))) | \
-            (np.uint32(_to8(_clamp01(cs[G, i]))) << np.uint32(8)) | \
-            (np.uint32(_to8(_clamp01(cs[B, i]))) << np.uint32(16)) | \
-            (np.uint32(_to8(_clamp01(cs[A, i]))) << np.uint32(24))
+        p = np.uint32(_to8(cs[R, i])) | (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
+            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
+            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
 
 

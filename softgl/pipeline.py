@@ -30,7 +30,7 @@ class Batch:
     """One draw's vertices as structure-of-arrays; the vertex stage adds fields as it goes."""
 
     def __init__(self, mode, pos_obj, color, normal, materials=None, elements=None,
-                 texcoord=None):
+                 texcoord=None, fogcoord=None):
         self.mode = mode
         # glDrawElements: the primitives' vertices, as indices into these arrays (else 0..N-1)
         self.elements = elements
@@ -42,6 +42,7 @@ class Batch:
         # texture coordinates per GL unit: None (every unit takes its current coordinates) or
         # a sequence indexed by unit of (N, 4) / (1, 4) arrays, or None for the current ones
         self.texcoord = texcoord
+        self.fogcoord = fogcoord        # (N,) glFogCoord values, or None for the current one
         # set by the vertex stage (softgl.vertex.stage.run)
         self.pos_clip = None            # (N, 4) clip space
         self.win = None                 # (N, 4) window x, y, z, 1/w

@@ -17,7 +17,7 @@ _EVAL_MAPS = tuple(range(C.GL_MAP1_COLOR_4, C.GL_MAP1_COLOR_4 + 9)) + \
 # bit -> (State fields, capabilities)
 GROUPS = {
     C.GL_CURRENT_BIT: (("color", "normal", "raster_pos", "raster_valid", "raster_color",
-                        "raster_distance", "edge_flag"), ()),
+                        "raster_distance", "edge_flag", "fog_coord"), ()),
     C.GL_POINT_BIT: (("point_size",), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
     C.GL_POLYGON_BIT: (("cull_face", "front_face", "polygon_mode", "polygon_offset"),
@@ -28,6 +28,7 @@ GROUPS = {
     C.GL_PIXEL_MODE_BIT: (("pixel_zoom", "read_buffer"), ()),
     C.GL_LIGHTING_BIT: (("lighting", "shade_model"),
                         (C.GL_LIGHTING, C.GL_COLOR_MATERIAL) + _LIGHTS),
+    # (not GL_FOG_COORD_SRC, though the spec lists it: Mesa 22's glPopAttrib leaves it as is)
     C.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color",
                     "fog_index"), (C.GL_FOG,)),
     C.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (C.GL_DEPTH_TEST,)),

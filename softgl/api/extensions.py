@@ -6,30 +6,55 @@ each module binds ``glFooARB`` / ``GL_FOO_ARB`` (the vendor's suffix) for the co
 ``GL_FOO`` softgl.gl has, and PyOpenGL's ``glInit<Name><VENDOR>()`` check (True).  Shader
 extensions are not listed: importing them stays softgl run's ImportError.
 
-EXT_fog_coord / GL 1.4: glFogCoord{f,d}[v] set the current fog coordinate, which the fixed
-pipeline uses only with GL_FOG_COORDINATE_SOURCE = GL_FOG_COORDINATE; softgl fogs by fragment
-depth only (GL_FRAGMENT_DEPTH, the default), and asking for GL_FOG_COORDINATE is an error that
-says so (softgl.api.state.glFog).
+EXT_fog_coord / GL 1.4: glFogCoord{f,d}[v] set the current fog coordinate (softgl.api.fogcoord),
+glFogCoordPointer gives an array of them (enabled with glEnableClientState(GL_FOG_COORD_ARRAY));
+with glFog(GL_FOG_COORD_SRC, GL_FOG_COORD) they, not the eye depth, are what fog uses
+(softgl.vertex.stage: |fog coordinate| per vertex, as Mesa's fixed-function vertex program).
 """
+import numpy as np
+
 from .. import constants as C
+from . import query
 from ._entry import as_float, entry
+from .fogcoord import set_fog_coord
+from .geometry import _pointer
 
-__all__ = ["glFogCoordf", "glFogCoordd", "glFogCoordfv", "glFogCoorddv"]
+__all__ = ["glFogCoordf", "glFogCoordd", "glFogCoordfv", "glFogCoorddv", "glFogCoordPointer"]
 
 
-@entry(in_begin=True)
+@entry(in_begin=True, compiled=False)     # recorded by set_fog_coord, which keeps the value
 def glFogCoordf(ctx, coord):
-    ctx.state.fog_coord = as_float(coord, "coord")
+    set_fog_coord(ctx, as_float(coord, "the fog coordinate"))
 
 
 glFogCoordd = glFogCoordf
 
 
 def glFogCoordfv(coord):
-    glFogCoordf(coord[0])
+    v = np.asarray(coord, np.float64).reshape(-1)
+    if v.size < 1:
+        raise ValueError("glFogCoordfv needs a value")
+    glFogCoordf(float(v[0]))
 
 
 glFogCoorddv = glFogCoordfv
+
+
+@entry(compiled=False)
+def glFogCoordPointer(ctx, type, stride, pointer):
+    """The fog coordinate array (GL 1.4): one GL_FLOAT or GL_DOUBLE per vertex."""
+    _pointer(ctx, C.GL_FOG_COORD_ARRAY, 1, type, stride, pointer, (1,),
+             (C.GL_FLOAT, C.GL_DOUBLE), "glFogCoordPointer")
+
+
+def _fog_array(field):
+    return lambda c: (getattr(c.state.arrays[C.GL_FOG_COORD_ARRAY], field),)
+
+
+query.register(C.GL_FOG_COORD_SRC, lambda c: (c.state.fog_coord_src,))
+query.register(C.GL_CURRENT_FOG_COORD, lambda c: (c.state.fog_coord,), "f")
+query.register(C.GL_FOG_COORD_ARRAY_TYPE, _fog_array("type"))
+query.register(C.GL_FOG_COORD_ARRAY_STRIDE, _fog_array("stride"))
 
 _BUFFER_CONSTANTS = ["ARRAY_BUFFER", "ELEMENT_ARRAY_BUFFER", "ARRAY_BUFFER_BINDING",
                      "ELEMENT_ARRAY_BUFFER_BINDING", "VERTEX_ARRAY_BUFFER_BINDING",
@@ -61,9 +86,10 @@ MODULES = {
     "ARB.texture_border_clamp": ([], ["CLAMP_TO_BORDER"]),
     "ARB.texture_non_power_of_two": ([], []),
     "EXT.fog_coord": (
-        ["FogCoordf", "FogCoordd", "FogCoordfv", "FogCoorddv"],
+        ["FogCoordf", "FogCoordd", "FogCoordfv", "FogCoorddv", "FogCoordPointer"],
         ["FOG_COORDINATE_SOURCE", "FOG_COORDINATE", "FRAGMENT_DEPTH",
-         "CURRENT_FOG_COORDINATE"]),
+         "CURRENT_FOG_COORDINATE", "FOG_COORDINATE_ARRAY_TYPE", "FOG_COORDINATE_ARRAY_STRIDE",
+         "FOG_COORDINATE_ARRAY_POINTER", "FOG_COORDINATE_ARRAY"]),
     "EXT.blend_color": (["BlendColor"], ["CONSTANT_COLOR", "ONE_MINUS_CONSTANT_COLOR",
                                          "CONSTANT_ALPHA", "ONE_MINUS_CONSTANT_ALPHA",
                                          "BLEND_COLOR"]),

@@ -13,6 +13,7 @@ from ..context import current
 from ..state import buffers
 from ..state.texture import MAX_TEXTURE_UNITS
 from ._entry import as_enum, as_int, entry, reject
+from .fogcoord import set_fog_coord
 from .state import glEnableClientState, glDisableClientState  # noqa: F401  (re-exported)
 
 _GL_DTYPES = {
@@ -233,6 +234,7 @@ def glBegin(ctx, mode):
     # (the other units' vertices take their current coordinates, one row for the draw)
     st.imm_tex = []
     st.imm_tex_units = {}
+    st.imm_fog = None                         # glFogCoord inside: per vertex (fogcoord.py)
     st.imm_color_start = st.color
     st.imm_color_called = False               # a glColor inside: the colour is per vertex
     st.material_pending = set()               # Mesa commits pending glMaterial calls here
@@ -249,6 +251,7 @@ def glEnd(ctx):
     changes = st.imm_materials
     materials = (st.imm_material_start, changes) if changes else None
     texcoord = _imm_texcoords(st)
+    fogcoord = None if st.imm_fog is None else np.frombuffer(st.imm_fog, np.float64)
     st.begin_mode = None
     st.imm_pos = st.imm_col = st.imm_nrm = st.imm_materials = None
     st.imm_tex, st.imm_tex_units = [], {}
@@ -257,7 +260,7 @@ def glEnd(ctx):
             batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
                                    np.frombuffer(col, np.float64).reshape(-1, 4),
                                    np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
-                                   texcoord=texcoord)
+                                   texcoord=texcoord, fogcoord=fogcoord)
             st.compiling.record_batch(st, batch, True, changes)
         return
     if st.color != st.imm_color_start:        # the material follows a changed colour
@@ -272,14 +275,14 @@ def glEnd(ctx):
         colors = colors[:1]
     batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
                            np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
-                           texcoord=texcoord)
+                           texcoord=texcoord, fogcoord=fogcoord)
     pipeline.draw(ctx, batch)
 
 
 def _imm_texcoords(st):
     """The batch's texcoord field for the vertices since glBegin: per unit given a glTexCoord
     inside, its coordinates per vertex; None for the others (and None when there are none)."""
-    if not st.imm_tex:
+    if not st.imm_tex_units:
         return None
     out = [None] * MAX_TEXTURE_UNITS
     for u, coords in st.imm_tex_units.items():
@@ -399,7 +402,8 @@ def glNormalPointerd(pointer):
 
 
 _ARRAY_NAMES = {C.GL_VERTEX_ARRAY: "vertex", C.GL_COLOR_ARRAY: "colour",
-                C.GL_NORMAL_ARRAY: "normal", C.GL_TEXTURE_COORD_ARRAY: "texture coordinate"}
+                C.GL_NORMAL_ARRAY: "normal", C.GL_TEXTURE_COORD_ARRAY: "texture coordinate",
+                C.GL_FOG_COORD_ARRAY: "fog coordinate"}
 _NOT_NORMALIZED = (C.GL_VERTEX_ARRAY, C.GL_TEXTURE_COORD_ARRAY)   # integers taken as they are
 
 
@@ -445,7 +449,8 @@ def _check_range(ctx, last):
     if not st.client_enabled[C.GL_VERTEX_ARRAY]:
         return
     arrays = [(which, st.arrays[which], st.client_enabled[which])
-              for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY)]
+              for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY,
+                            C.GL_FOG_COORD_ARRAY)]
     arrays += [(C.GL_TEXTURE_COORD_ARRAY, *st.texture.unit_array(st, u))
                for u in range(MAX_TEXTURE_UNITS)]
     for which, a, enabled in arrays:
@@ -518,7 +523,11 @@ def _draw_indices(ctx, mode, indices, elements=False):
             indices, order = np.unique(indices, return_inverse=True)
     pos, color, normal, texcoord = _gather(ctx, indices)
     st.material_pending = set()
-    submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order, texcoord=texcoord))
+    fog = st.arrays[C.GL_FOG_COORD_ARRAY]             # glFogCoordPointer (extensions.py)
+    fogcoord = _fetch(fog, indices, C.GL_FOG_COORD_ARRAY)[:, 0] \
+        if st.client_enabled[C.GL_FOG_COORD_ARRAY] and fog.data is not None else None
+    submit(ctx, pipeline.Batch(mode, pos, color, normal, elements=order, texcoord=texcoord,
+                               fogcoord=fogcoord))
 
 
 def _check_mode(mode):
@@ -630,6 +639,9 @@ def glArrayElement(ctx, i):
     for u, tc in enumerate(texcoord or ()):
         if tc is not None:
             set_texcoord(ctx, u, tuple(tc[0].tolist()))
+    fog = st.arrays[C.GL_FOG_COORD_ARRAY]
+    if st.client_enabled[C.GL_FOG_COORD_ARRAY] and fog.data is not None:
+        set_fog_coord(ctx, float(_fetch(fog, idx, C.GL_FOG_COORD_ARRAY)[0, 0]))
     if st.client_enabled[C.GL_VERTEX_ARRAY] and st.arrays[C.GL_VERTEX_ARRAY].data is not None:
         _vertex(*_fetch(st.arrays[C.GL_VERTEX_ARRAY], idx, C.GL_VERTEX_ARRAY)[0].tolist())
 

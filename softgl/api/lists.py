@@ -5,7 +5,7 @@ through the same entry point (so errors arise on execution, as the spec says), a
 vertices of a glBegin/glEnd pair or of a glDraw* call, gathered into arrays once when the list is
 compiled and drawn as one batch each time it is called — never re-interpreted vertex by vertex.
 
-The current colour, normal and texture coordinates are list-relative: a vertex recorded before
+The current colour, normal, texture and fog coordinates are list-relative: a vertex recorded before
 any glColor in the list takes the colour current when the list is *called*.  While compiling, the current colour and
 normal hold a NaN marker for "not set in this list"; vertices that carry it are filled in on
 replay.  GL_COMPILE_AND_EXECUTE compiles, then calls the list at glEndList.
@@ -23,6 +23,7 @@ from ._entry import as_enum, as_int, entry, raise_deferred, reject
 UNSET_COLOR = (float("nan"),) * 4
 UNSET_NORMAL = (float("nan"),) * 3
 UNSET_TEXCOORD = (float("nan"),) * 4
+UNSET_FOG_COORD = float("nan")
 
 
 def _same(a, b):
@@ -44,7 +45,7 @@ class RecordedBatch:
     """The arrays of one recorded draw, and what replaying it does to the current state."""
 
     def __init__(self, batch, end_of_begin, final_color, final_normal, material_changes,
-                 final_texcoords=None):
+                 final_texcoords=None, final_fogcoord=None):
         self.mode = batch.mode
         self.pos = np.ascontiguousarray(batch.pos_obj).copy()
         self.elements = None if batch.elements is None else batch.elements.copy()
@@ -54,6 +55,10 @@ class RecordedBatch:
         self.texcoord = None if batch.texcoord is None else [
             None if tc is None else self._split(tc) for tc in batch.texcoord]
         self.final_texcoords = final_texcoords    # {unit: (s, t, r, q)} set inside glBegin
+        # glFogCoord inside glBegin: (values, unset rows), and the value it leaves current
+        self.fogcoord = (None, None) if batch.fogcoord is None else \
+            self._split(np.reshape(batch.fogcoord, (-1, 1)))
+        self.final_fogcoord = final_fogcoord
         self.end_of_begin = end_of_begin          # glEnd's effects apply after drawing
         self.final_color = final_color
         self.final_normal = final_normal
@@ -88,12 +93,16 @@ class RecordedBatch:
             texcoord = [None if tc is None or tc[0] is None else
                         self._fill(tc[0], tc[1], units[u].texcoord)
                         for u, tc in enumerate(self.texcoord)]
+        fog, fog_unset = self.fogcoord
+        fogcoord = None if fog is None else self._fill(fog, fog_unset, st.fog_coord)[:, 0]
         batch = pipeline.Batch(self.mode, self.pos, self._fill(self.color, self.color_unset, st.color),
                                self._fill(self.normal, self.normal_unset, st.normal), materials,
-                               self.elements, texcoord)
+                               self.elements, texcoord, fogcoord)
         pipeline.draw(ctx, batch)
         if not self.end_of_begin:
             return
+        if self.final_fogcoord is not None:
+            st.fog_coord = self.final_fogcoord
         for u, tc in (self.final_texcoords or {}).items():
             st.texture.units[u].texcoord = tc
         for _, face, update in self.material_changes or ():
@@ -120,6 +129,7 @@ class Compiling:
         self.saved_texcoords = [unit.texcoord for unit in units]
         for unit in units:
             unit.texcoord = UNSET_TEXCOORD
+        self.saved_fog_coord, st.fog_coord = st.fog_coord, UNSET_FOG_COORD
         self.emitted_color, self.emitted_normal = UNSET_COLOR, UNSET_NORMAL
         self.begin_color = self.begin_normal = None
 
@@ -141,6 +151,7 @@ class Compiling:
         self.flush_current(st)
         self.begin_color, self.begin_normal = st.color, st.normal
         self.begin_texcoords = [unit.texcoord for unit in st.texture.units]
+        self.begin_fog_coord = st.fog_coord
 
     def record_batch(self, st, batch, end_of_begin=False, material_changes=None):
         if not end_of_begin:
@@ -151,8 +162,10 @@ class Compiling:
         final_normal = None if _same(st.normal, self.begin_normal) else st.normal
         final_texcoords = {u: unit.texcoord for u, unit in enumerate(st.texture.units)
                            if not _same(unit.texcoord, self.begin_texcoords[u])}
+        final_fogcoord = None if _same(st.fog_coord, self.begin_fog_coord) else st.fog_coord
         self.ops.append(("batch", RecordedBatch(batch, True, final_color, final_normal,
-                                                material_changes, final_texcoords)))
+                                                material_changes, final_texcoords,
+                                                final_fogcoord)))
         if final_color is not None:
             self.emitted_color = st.color
         if final_normal is not None:
@@ -164,6 +177,7 @@ class Compiling:
         st.color, st.normal, lm.front, lm.back = self.saved
         for unit, tc in zip(st.texture.units, self.saved_texcoords):
             unit.texcoord = tc
+        st.fog_coord = self.saved_fog_coord
         return self.ops
 
 

@@ -63,7 +63,9 @@ def _set_raster_pos(ctx, x, y, z, w):
         wx, wy, wz, oow = batch.win[0]
         st.raster_pos = (float(wx), float(wy), float(wz), float(batch.pos_clip[0, 3]))
         st.raster_color = tuple(float(c) for c in np.clip(batch.front[0], 0, 1))
-        st.raster_distance = float(abs(batch.pos_eye[0, 2]))
+        # the fog coordinate itself (signed) when it is the fog source, as Mesa sets it
+        st.raster_distance = st.fog_coord if st.fog_coord_src == C.GL_FOG_COORD else \
+            float(abs(batch.pos_eye[0, 2]))
 
 
 def _make_raster_pos():

@@ -368,11 +368,9 @@ def _fog(ctx, pname, values):
             raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
         st.fog_color = tuple(_clamp01(float(c)) for c in v[:4])
     elif pname == C.GL_FOG_COORD_SRC:
-        if int(v[0]) not in (C.GL_FRAGMENT_DEPTH, C.GL_FOG_COORD):
+        if v[0] not in (C.GL_FRAGMENT_DEPTH, C.GL_FOG_COORD):
             reject(C.GL_INVALID_ENUM)
-        if int(v[0]) == C.GL_FOG_COORD:
-            raise NotImplementedError("glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE): softgl"
-                                      " fogs by fragment depth only (GL_FRAGMENT_DEPTH)")
+        st.fog_coord_src = int(v[0])
     else:
         reject(C.GL_INVALID_ENUM)
 

@@ -44,7 +44,8 @@ PIXEL_STORE = {C.GL_PACK_ALIGNMENT: 4, C.GL_UNPACK_ALIGNMENT: 4, C.GL_PACK_ROW_L
                C.GL_PACK_LSB_FIRST: 0, C.GL_UNPACK_LSB_FIRST: 0}
 
 CLIENT_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY,
-                 C.GL_TEXTURE_COORD_ARRAY, C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
+                 C.GL_TEXTURE_COORD_ARRAY, C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY,
+                 C.GL_FOG_COORD_ARRAY)
 
 
 class MatrixStack:
@@ -86,6 +87,8 @@ class State:
         self.arrays = {a: ClientArray() for a in (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY,
                                                   C.GL_COLOR_ARRAY)}
         self.arrays[C.GL_NORMAL_ARRAY].size = 3
+        self.arrays[C.GL_FOG_COORD_ARRAY] = ClientArray()         # glFogCoordPointer (GL 1.4)
+        self.arrays[C.GL_FOG_COORD_ARRAY].size = 1
 
         # GL_VIEWPORT_BIT / GL_TRANSFORM_BIT
         self.viewport = (0, 0, width, height)
@@ -132,6 +135,7 @@ class State:
         self.fog_start, self.fog_end = 0.0, 1.0
         self.fog_color = (0.0, 0.0, 0.0, 0.0)
         self.fog_index = 0.0
+        self.fog_coord_src = C.GL_FRAGMENT_DEPTH     # GL 1.4 / EXT_fog_coord
 
         # GL_HINT_BIT
         self.hints = {}
@@ -156,6 +160,7 @@ class State:
         # GL_CURRENT_BIT
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
+        self.fog_coord = 0.0                         # glFogCoord
 
         self.lighting = Lighting()
 

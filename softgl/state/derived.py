@@ -42,7 +42,8 @@ class Draw:
                normalize; lit, two_side, phong (GL_PHONG_WIN with filled polygons);
                lights, nlights, material, model (the packed lighting state: LIGHT, MATERIAL,
                MODEL), packed_lights (the same for the NumPy path); clip_planes (P, 4) eye-space
-               user clip planes or None; fog (the fog coordinate is carried)
+               user clip planes or None; fog (the fog coordinate is carried), fog_coord
+               (the current glFogCoord when it is the fog source, else None)
     Primitive: cull (CULL_*), front_ccw, polygon_mode (front, back), flat, offset
                (factor, units in depth units, when GL_POLYGON_OFFSET_FILL), point_size,
                line_width (rounded), line_stipple (factor, pattern) or None
@@ -90,6 +91,8 @@ class Draw:
         planes = [p for i, p in enumerate(st.clip_planes) if en[C.GL_CLIP_PLANE0 + i]]
         self.clip_planes = np.array(planes, np.float64) if planes else None
         self.fog = en[C.GL_FOG]
+        # GL_FOG_COORD_SRC = GL_FOG_COORD: the current glFogCoord (None: the eye depth |z|)
+        self.fog_coord = st.fog_coord if self.fog and st.fog_coord_src == C.GL_FOG_COORD else None
         # --- primitive
         self.cull = _CULL[st.cull_face] if en[C.GL_CULL_FACE] else CULL_NONE
         self.front_ccw = st.front_face == C.GL_CCW

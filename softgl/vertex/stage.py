@@ -75,7 +75,11 @@ def run(d, batch, lit, want_eye):
         batch.codes = batch.codes | user_codes(batch.user)
     # Fog: the fog coordinate of each vertex, |z| in eye space (Mesa's default, eye plane
     # absolute), interpolated per fragment as one more varying.
-    batch.fog = np.abs(batch.pos_obj @ d.eye_from_object[2]) if d.fog else None
+    batch.fog = np.abs(batch.pos_obj @ d.eye_from_object[2]) if d.fog and d.fog_coord is None \
+        else None
+    if d.fog_coord is not None:         # GL_FOG_COORD source: |glFogCoord|, as Mesa 22 takes it
+        given = d.fog_coord if batch.fogcoord is None else batch.fogcoord
+        batch.fog = np.abs(np.broadcast_to(np.float32(given), (n,))).astype(np.float64)
 
 
 def clip_plane_distances(d, pos_obj):
@@ -134,6 +138,8 @@ def vertices(d, batch, per_fragment):
         vl[VARY.EYE], vl[VARY.NORMAL] = 4, 7
         if fog is not None:
             vl[VARY.FOG] = vl[VARY.EYE] + 2
+        if d.fog_coord is not None:     # the fog coordinates, not the eye z
+            vary, vl[VARY.FOG] = np.hstack([vary, fog[:, None]]), vary.shape[1]
         vary_back = None
     else:
         if fog is not None:

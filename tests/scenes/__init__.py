@@ -14,4 +14,4 @@ def scene(name, width=160, height=120):
     return register
 
 
-from . import accum, classic, core, evaluators, glu_tess_nurbs, lighting, nurbs, phong, pixel_rects, round2  # noqa: E402,F401  (register their scenes)
+from . import accum, classic, core, evaluators, fog_coord, glu_tess_nurbs, lighting, nurbs, phong, pixel_rects, round2  # noqa: E402,F401  (register their scenes)

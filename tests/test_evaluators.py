@@ -211,3 +211,57 @@ def test_wrong_argument_types_are_readable(ctx):
         glMap2f(GL_MAP2_VERTEX_3, 0, 1, [[[0, 0, 0]]])
     with pytest.raises(ValueError, match="needs 12 values"):
         glMap1f(GL_MAP1_COLOR_4, 0, 1, 4, 3, [0.0] * 8)
+
+
+def _mixed_strip(maps_on):
+    """A lit line strip mixing glVertex, glEvalCoord1f, glEvalPoint1, glMaterial and glTexCoord
+    calls, drawn with the 1D maps on or off."""
+    def draw():
+        glBegin(GL_LINE_STRIP)
+        glVertex3f(-0.9, -0.9, 0)
+        glEvalCoord1f(0.0)
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.2, 1.0, 0.3, 1.0))
+        glVertex3f(-0.5, 0.8, 0)
+        glEvalPoint1(2)
+        glTexCoord2f(0.5, 0.5)
+        glEvalCoord1f(1.0)
+        glVertex3f(0.9, -0.9, 0)
+        glEnd()
+    return draw
+
+
+@pytest.mark.parametrize("maps_on", [False, True])
+def test_eval_calls_in_a_list_draw_as_immediate_mode(ctx, maps_on):
+    """A glBegin/glEnd with glEvalCoord / glEvalPoint compiled into a list draws the pixels
+    the same calls draw in immediate mode, with the maps and grid enabled after compiling (or
+    none: the evaluations are dropped and the glMaterial change still lands on its vertex),
+    and leaves the same current colour, normal and texture coordinates."""
+    def frame(listed):
+        softgl.Context(48, 48)
+        glEnable(GL_LIGHTING)
+        glEnable(GL_LIGHT0)
+        glLineWidth(3)
+        draw = _mixed_strip(maps_on)
+        if listed:
+            lst = glGenLists(1)
+            glNewList(lst, GL_COMPILE)
+            draw()
+            glEndList()
+        glColor3f(0.3, 0.6, 0.9)
+        glNormal3f(0, 0.6, 0.8)
+        if maps_on:
+            glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, [[-0.8, 0.9, 0], [0, -2, 0], [0.8, 0.9, 0]])
+            glMap1f(GL_MAP1_NORMAL, 0.0, 1.0, [[1, 0, 0], [0, 0, 1]])
+            glEnable(GL_MAP1_VERTEX_3)
+            glEnable(GL_MAP1_NORMAL)
+            glMapGrid1f(4, 0.0, 1.0)
+        glCallList(lst) if listed else draw()
+        img = glReadPixels(0, 0, 48, 48, GL_RGBA, GL_UNSIGNED_BYTE)
+        return (np.frombuffer(img, np.uint8).copy(), tuple(glGetFloatv(GL_CURRENT_COLOR)),
+                tuple(glGetFloatv(GL_CURRENT_NORMAL)),
+                tuple(glGetFloatv(GL_CURRENT_TEXTURE_COORDS)))
+    immediate, listed = frame(False), frame(True)
+    assert (immediate[0] != immediate[0][:4].tolist() * (48 * 48)).any()     # not blank
+    np.testing.assert_array_equal(listed[0], immediate[0])
+    assert listed[1:] == immediate[1:]
+    ctx.make_current()

@@ -172,3 +172,42 @@ def test_shader_module_is_an_import_error(tmp_path):
     r = _run(str(prog), tmp_path)
     assert r.returncode == 1
     assert "softgl is the fixed-function pipeline" in r.stderr
+
+
+def _lit_quad(phong, fog_coord):
+    def scene(gl, glu, w, h):
+        gl.glClearColor(0, 0, 0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        if phong:
+            gl.glShadeModel(gl.GL_PHONG_WIN)
+        if fog_coord is not None:
+            gl.glEnable(gl.GL_FOG)
+            gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+            gl.glFogfv(gl.GL_FOG_COLOR, (0, 1, 0, 1))
+            gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+        gl.glBegin(gl.GL_QUADS)
+        for k, (x, y) in enumerate(((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8))):
+            if fog_coord is not None:
+                gl.glFogCoordf(fog_coord[k])
+            gl.glNormal3f(x, y, 1)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    return scene
+
+
+def test_fog_coordinate_with_per_fragment_lighting(ctx):
+    """GL_PHONG_WIN carries the fog coordinates as a varying of their own (not the eye z):
+    coordinate 0 leaves the lit colours as they are, 1 (the end) is all fog colour, and 0 to 1
+    across the quad blends as per-vertex lighting does."""
+    from tests import reference
+    plain = reference.render_softgl(_lit_quad(True, None), 16, 16)
+    assert plain[8, 8, 0] > 0
+    assert (reference.render_softgl(_lit_quad(True, (0, 0, 0, 0)), 16, 16) == plain).all()
+    fogged = reference.render_softgl(_lit_quad(True, (1, 1, 1, 1)), 16, 16)
+    covered = plain[..., 0] > 0
+    assert (fogged[covered][:, :3] == (0, 255, 0)).all()
+    ramp = reference.render_softgl(_lit_quad(True, (0, 1, 1, 0)), 16, 16)
+    assert ramp[8, 3, 1] < ramp[8, 8, 1] < ramp[8, 12, 1]      # more fog to the right
+    ctx.make_current()

@@ -206,10 +206,9 @@ def _listed_surface(gl, glu, w, h):
     gl.glPopMatrix()
 
 
-@pytest.mark.xfail(strict=True, reason="softgl's display lists run glEvalCoord at compile time "
-                   "(softgl/api/eval.py): the border fans GLU draws with glEvalCoord2f between "
-                   "glBegin and glEnd are lost when a path-length surface is compiled")
 def test_path_length_surface_in_display_list(mesa):
+    """The border fans GLU draws with glEvalCoord2f between glBegin and glEnd are evaluated when
+    the list is called, with the map GLU's glMap2f (recorded before them) then loads."""
     ref = reference.render_mesa(_listed_surface, 250, 250)
     out = reference.render_softgl(_listed_surface, 250, 250)
     ok, frac, mean = reference.compare(ref, out)

@@ -14,13 +14,15 @@ triangles, or one glDrawArrays per line strip); glEvalCoord / glEvalPoint inside
 issue glColor / glTexCoord / glNormal / glVertex.  As in Mesa (``vbo_exec_EvalCoord*``), the
 current colour, normal and texture coordinates are the same afterwards as before.
 
-Known difference: a glEvalCoord / glEvalPoint between glBegin and glEnd inside a display list is
-evaluated when the list is compiled (its vertex joins the list's batch); Mesa evaluates it when
-the list is called.  glEvalMesh in a list is evaluated when called, as in Mesa.
+In a display list, glEvalMesh is recorded as a call, and a glEvalCoord / glEvalPoint between
+glBegin and glEnd leaves a placeholder vertex in the list's batch (softgl.api.lists): both are
+evaluated when the list is called, with the maps, grid and GL_AUTO_NORMAL then in force, as in
+Mesa (whose lists loop such a glBegin/glEnd back through the immediate calls).
 """
 import numpy as np
 
 from .. import constants as C
+from .. import pipeline
 from ..context import current
 from .geometry import (glColor4f, glColorPointer, glDrawArrays, glDrawElements, glNormal3f,
                        glNormalPointer, glTexCoord1f, glTexCoord2f, glTexCoord3f, glTexCoord4f,
@@ -524,20 +526,103 @@ def glMapGrid2f(ctx, un, u1, u2, vn, v1, v2):
 glMapGrid1d, glMapGrid2d = glMapGrid1f, glMapGrid2f
 
 
-@entry(in_begin=True)
-def glEvalCoord1f(ctx, u):
+def _params(st, dims, point, args):
+    """The parameters (u, v: float32 (N,), v None for dims 1) of N evaluations: ``args`` (N,
+    dims) the glEvalCoord coordinates, or the glEvalPoint grid indices (``point``), which the
+    grid in force maps as Mesa does (i * du + u1, du = (u2 - u1) / n, in float)."""
+    a = np.asarray(args, np.float64).reshape(-1, dims)
+    if not point:
+        return a[:, 0].astype(f32), (a[:, 1].astype(f32) if dims == 2 else None)
+    g = _grid(st)
+    if dims == 1:
+        du = (g.u2_1 - g.u1_1) / f32(g.un1)
+        return a[:, 0].astype(f32) * du + g.u1_1, None
+    du = (g.u2_2 - g.u1_2) / f32(g.un2)
+    dv = (g.v2_2 - g.v1_2) / f32(g.vn2)
+    return a[:, 0].astype(f32) * du + g.u1_2, a[:, 1].astype(f32) * dv + g.v1_2
+
+
+def _eval_vertex(ctx, dims, point, args):
+    """glEvalCoord / glEvalPoint: between glBegin and glEnd, the evaluated vertex; while a
+    display list is compiled, a placeholder vertex that the list evaluates when it is called."""
     st = ctx.state
     if st.begin_mode is None:
         return                        # the vertex of an evaluation outside glBegin has no effect
-    _emit_one(st, _evaluate(st, 1, [as_float(u, "u")]))
+    if st.compiling is not None:
+        glVertex4f(*_PLACEHOLDER)
+        st.compiling.defer_eval(len(st.imm_pos) // 4 - 1, dims, point, args)
+        return
+    _emit_one(st, _evaluate(st, dims, *_params(st, dims, point, [args])))
+
+
+_PLACEHOLDER = (float("nan"),) * 4
+
+
+def evaluate_deferred(st, batch, evals):
+    """A display list's batch with its glEvalCoord / glEvalPoint placeholders evaluated now,
+    with the maps and grid in force.  ``evals``: (row, dims, point, args) per placeholder row
+    (softgl.api.lists).  An evaluated attribute replaces the row's, the others keep what the
+    vertex took (the current values, as immediate mode's _emit_one); rows of a dimension with
+    no vertex map enabled are dropped, as the call has no effect.  Returns a new batch."""
+    n = len(batch.pos_obj)
+    pos = np.array(batch.pos_obj, np.float64)
+    attrs = {"color": batch.color, "normal": batch.normal}
+    units = list(batch.texcoord) if batch.texcoord is not None else None
+    keep = np.ones(n, bool)
+    for dims in (1, 2):
+        sel = [e for e in evals if e[1] == dims]
+        if not sel:
+            continue
+        if "vertex" not in _active(st, dims):
+            keep[[e[0] for e in sel]] = False
+            continue
+        for point in (False, True):
+            part = [e for e in sel if e[2] == point]
+            if not part:
+                continue
+            r = np.array([e[0] for e in part], np.int64)
+            vals = _evaluate(st, dims, *_params(st, dims, point, [e[3] for e in part]))
+            p = vals["vertex"]
+            pos[r, :p.shape[1]] = p
+            pos[r, p.shape[1]:] = 1.0
+            for attr in ("color", "normal"):
+                if attr in vals:
+                    a = np.array(np.broadcast_to(attrs[attr], (n, attrs[attr].shape[1])))
+                    a[r] = vals[attr]
+                    attrs[attr] = a
+            if "texcoord" in vals:
+                if units is None:
+                    units = [None] * len(st.texture.units)
+                base = units[0] if units[0] is not None else st.texture.units[0].texcoord
+                tc = np.array(np.broadcast_to(np.asarray(base, np.float64), (n, 4)))
+                k = vals["texcoord"].shape[1]
+                tc[r, :k] = vals["texcoord"]
+                tc[r, k:] = (0.0, 0.0, 0.0, 1.0)[k:]
+                units[0] = tc
+    materials, fogcoord = batch.materials, batch.fogcoord
+    if not keep.all():
+        pos = pos[keep]
+        attrs = {k: (a[keep] if len(a) == n else a) for k, a in attrs.items()}
+        if units is not None:
+            units = [u if u is None or len(u) != n else u[keep] for u in units]
+        if fogcoord is not None:
+            fogcoord = np.asarray(fogcoord)[keep]
+        if materials:
+            before = np.concatenate([[0], np.cumsum(keep)])      # kept rows before each row
+            start, changes = materials
+            materials = (start, [(int(before[i]), face, update) for i, face, update in changes])
+    return pipeline.Batch(batch.mode, pos, attrs["color"], attrs["normal"], materials,
+                          batch.elements, units, fogcoord)
+
+
+@entry(in_begin=True)
+def glEvalCoord1f(ctx, u):
+    _eval_vertex(ctx, 1, False, (as_float(u, "u"),))
 
 
 @entry(in_begin=True)
 def glEvalCoord2f(ctx, u, v):
-    st = ctx.state
-    if st.begin_mode is None:
-        return
-    _emit_one(st, _evaluate(st, 2, [as_float(u, "u")], [as_float(v, "v")]))
+    _eval_vertex(ctx, 2, False, (as_float(u, "u"), as_float(v, "v")))
 
 
 glEvalCoord1d, glEvalCoord2d = glEvalCoord1f, glEvalCoord2f
@@ -556,25 +641,12 @@ glEvalCoord1dv, glEvalCoord2dv = glEvalCoord1fv, glEvalCoord2fv
 
 @entry(in_begin=True)
 def glEvalPoint1(ctx, i):
-    st = ctx.state
-    i = as_int(i, "i")
-    if st.begin_mode is None:
-        return
-    g = _grid(st)
-    du = (g.u2_1 - g.u1_1) / f32(g.un1)
-    _emit_one(st, _evaluate(st, 1, [f32(i) * du + g.u1_1]))
+    _eval_vertex(ctx, 1, True, (as_int(i, "i"),))
 
 
 @entry(in_begin=True)
 def glEvalPoint2(ctx, i, j):
-    st = ctx.state
-    i, j = as_int(i, "i"), as_int(j, "j")
-    if st.begin_mode is None:
-        return
-    g = _grid(st)
-    du = (g.u2_2 - g.u1_2) / f32(g.un2)
-    dv = (g.v2_2 - g.v1_2) / f32(g.vn2)
-    _emit_one(st, _evaluate(st, 2, [f32(i) * du + g.u1_2], [f32(j) * dv + g.v1_2]))
+    _eval_vertex(ctx, 2, True, (as_int(i, "i"), as_int(j, "j")))
 
 
 @entry

@@ -17,6 +17,7 @@ import numpy as np
 from .. import constants as C
 from .. import pipeline
 from ..state.limits import MAX_LIST_NESTING
+from .eval import evaluate_deferred
 from .geometry import glColor4f
 from ._entry import as_enum, as_int, entry, raise_deferred, reject
 
@@ -45,7 +46,7 @@ class RecordedBatch:
     """The arrays of one recorded draw, and what replaying it does to the current state."""
 
     def __init__(self, batch, end_of_begin, final_color, final_normal, material_changes,
-                 final_texcoords=None, final_fogcoord=None):
+                 final_texcoords=None, final_fogcoord=None, evals=None):
         self.mode = batch.mode
         self.pos = np.ascontiguousarray(batch.pos_obj).copy()
         self.elements = None if batch.elements is None else batch.elements.copy()
@@ -59,6 +60,9 @@ class RecordedBatch:
         self.fogcoord = (None, None) if batch.fogcoord is None else \
             self._split(np.reshape(batch.fogcoord, (-1, 1)))
         self.final_fogcoord = final_fogcoord
+        # glEvalCoord / glEvalPoint inside glBegin: (row, dims, point, args) of the placeholder
+        # vertices, evaluated when the list is called (softgl.api.eval.evaluate_deferred)
+        self.evals = evals
         self.end_of_begin = end_of_begin          # glEnd's effects apply after drawing
         self.final_color = final_color
         self.final_normal = final_normal
@@ -98,6 +102,8 @@ class RecordedBatch:
         batch = pipeline.Batch(self.mode, self.pos, self._fill(self.color, self.color_unset, st.color),
                                self._fill(self.normal, self.normal_unset, st.normal), materials,
                                self.elements, texcoord, fogcoord)
+        if self.evals:
+            batch = evaluate_deferred(st, batch, self.evals)
         pipeline.draw(ctx, batch)
         if not self.end_of_begin:
             return
@@ -132,6 +138,7 @@ class Compiling:
         self.saved_fog_coord, st.fog_coord = st.fog_coord, UNSET_FOG_COORD
         self.emitted_color, self.emitted_normal = UNSET_COLOR, UNSET_NORMAL
         self.begin_color = self.begin_normal = None
+        self.evals = []
 
     def flush_current(self, st):
         """Record the glColor / glNormal calls made since the last entry, as one of each."""
@@ -152,6 +159,12 @@ class Compiling:
         self.begin_color, self.begin_normal = st.color, st.normal
         self.begin_texcoords = [unit.texcoord for unit in st.texture.units]
         self.begin_fog_coord = st.fog_coord
+        self.evals = []
+
+    def defer_eval(self, row, dims, point, args):
+        """A glEvalCoord / glEvalPoint between glBegin and glEnd: vertex ``row`` of the batch
+        being compiled is a placeholder, evaluated when the list is called."""
+        self.evals.append((row, dims, point, tuple(args)))
 
     def record_batch(self, st, batch, end_of_begin=False, material_changes=None):
         if not end_of_begin:
@@ -165,7 +178,8 @@ class Compiling:
         final_fogcoord = None if _same(st.fog_coord, self.begin_fog_coord) else st.fog_coord
         self.ops.append(("batch", RecordedBatch(batch, True, final_color, final_normal,
                                                 material_changes, final_texcoords,
-                                                final_fogcoord)))
+                                                final_fogcoord, self.evals)))
+        self.evals = []
         if final_color is not None:
             self.emitted_color = st.color
         if final_normal is not None:

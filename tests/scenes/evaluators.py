@@ -254,3 +254,74 @@ def eval_lists_and_attrib(gl, glu, w, h):
     gl.glRotatef(20.0, 1.0, 0.0, 0.0)
     gl.glEvalMesh2(gl.GL_LINE, 0, 6, 0, 6)
     gl.glPopMatrix()
+
+
+@scene("eval_coords_in_lists", 200, 160)
+def eval_coords_in_lists(gl, glu, w, h):
+    """glEvalCoord / glEvalPoint between glBegin and glEnd inside display lists, evaluated when
+    the list is called: the map is loaded after the list is compiled and changed between calls
+    (a colour map on for one call, GL_AUTO_NORMAL lit for another, the grid changed for
+    glEvalPoint), plain glVertex calls mixed in, and a call with no vertex map enabled (its
+    evaluations draw nothing; the glVertex calls still do)."""
+    _clear(gl, (0, 0, 0, 1))
+    _ortho(gl, w, h, 4.0)
+    curve = gl.glGenLists(3)
+    strip, surf = curve + 1, curve + 2
+    gl.glNewList(curve, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    gl.glVertex3f(-4.0, -4.5, 0.0)                # a plain vertex first
+    for i in range(21):
+        gl.glEvalCoord1f(i / 20.0)
+    gl.glVertex3f(4.0, -4.5, 0.0)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glNewList(strip, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for i in range(0, 11):
+        gl.glEvalPoint1(i)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glNewList(surf, gl.GL_COMPILE)
+    for j in range(6):
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for i in range(7):
+            gl.glEvalCoord2f(i / 6.0, j / 6.0)
+            gl.glEvalCoord2f(i / 6.0, (j + 1) / 6.0)
+        gl.glEnd()
+    gl.glEndList()
+    gl.glLineWidth(2.0)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.0, 1.6, 0.0)
+    gl.glCallList(curve)                          # no map enabled yet: the two plain vertices
+    gl.glPopMatrix()
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glPushMatrix()
+    gl.glScalef(0.45, 0.45, 1.0)
+    gl.glTranslatef(-4.5, 3.5, 0.0)
+    gl.glCallList(curve)
+    gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]])
+    gl.glEnable(gl.GL_MAP1_COLOR_4)
+    gl.glTranslatef(9.0, 0.0, 0.0)
+    gl.glCallList(curve)                          # coloured by the map now
+    gl.glDisable(gl.GL_MAP1_COLOR_4)
+    gl.glMapGrid1f(10, 0.0, 1.0)
+    gl.glTranslatef(-9.0, -3.0, 0.0)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glCallList(strip)
+    gl.glMapGrid1f(20, 0.0, 1.0)                  # half the curve from the same indices
+    gl.glTranslatef(9.0, 0.0, 0.0)
+    gl.glCallList(strip)
+    gl.glPopMatrix()
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _bezmesh_lights(gl)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 0, 1, SURFACE)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.0, -1.6, 0.0)
+    gl.glScalef(0.6, 0.6, 0.6)
+    gl.glRotatef(85.0, 1.0, 1.0, 1.0)
+    gl.glCallList(surf)
+    gl.glPopMatrix()

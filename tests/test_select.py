@@ -260,8 +260,7 @@ def feedback(G, U, w, h):
         G.glColor3f(k / 5.0, 1.0 - k / 5.0, 0.5)
         G.glVertex3f(-1.0 + 0.4 * k, -0.5 + (k % 2), -0.3 * k)
     G.glEnd()
-    # (GL_POINT: the vertices of the polygon; GL_LINE's edges come in another order here
-    # than from Mesa's unfilled stage, which starts each triangle with its closing edge)
+    # GL_POINT: the vertices that start the polygon's edges
     G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_POINT)
     G.glBegin(G.GL_POLYGON)
     for k in range(5):
@@ -270,7 +269,38 @@ def feedback(G, U, w, h):
     G.glEnd()
     G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_FILL)
     out.append(_plain_feedback(G.glRenderMode(G.GL_RENDER)))
+    # GL_LINE: each mode's edges in the order of Mesa's unfilled stage (every triangle of the
+    # split from its closing edge; a GL_LINE_RESET_TOKEN at each triangle, but only at the first
+    # of a quad or a polygon), back faces in GL_LINE too, a clipped quad strip
+    G.glMatrixMode(G.GL_PROJECTION)
+    G.glLoadIdentity()
+    G.glOrtho(0.0, 100.0, 0.0, 100.0, -1.0, 1.0)
+    G.glMatrixMode(G.GL_MODELVIEW)
+    G.glLoadIdentity()
+    G.glFeedbackBuffer(4096, G.GL_3D_COLOR)
+    G.glRenderMode(G.GL_FEEDBACK)
+    G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_LINE)
+    for mode, verts in _LINE_MODE_PRIMITIVES:
+        G.glPassThrough(float(getattr(G, mode)))
+        G.glBegin(getattr(G, mode))
+        for k, (x, y) in enumerate(verts):
+            G.glColor3f(k / 8.0, 1.0 - k / 8.0, 0.5)
+            G.glVertex2f(x, y)
+        G.glEnd()
+    G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_FILL)
+    out.append(_plain_feedback(G.glRenderMode(G.GL_RENDER)))
     return out
+
+
+_LINE_MODE_PRIMITIVES = [
+    ("GL_TRIANGLES", [(10, 10), (20, 10), (15, 20), (30, 10), (35, 20), (40, 10)]),   # 2nd: back
+    ("GL_QUADS", [(10, 30), (20, 30), (20, 40), (10, 40), (30, 30), (30, 40), (40, 40), (40, 30)]),
+    ("GL_POLYGON", [(50, 50), (60, 50), (65, 58), (55, 65), (45, 58)]),
+    ("GL_TRIANGLE_STRIP", [(10, 70), (10, 80), (20, 70), (20, 80), (30, 70)]),
+    ("GL_TRIANGLE_FAN", [(70, 70), (80, 70), (80, 80), (70, 80)]),
+    ("GL_QUAD_STRIP", [(60, 10), (60, 20), (70, 10), (70, 20), (80, 10), (80, 20)]),
+    ("GL_QUAD_STRIP", [(85, 40), (85, 50), (95, 40), (95, 50), (110, 40), (110, 50)]),  # clipped
+]
 
 
 def _plain_feedback(records):

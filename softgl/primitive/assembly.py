@@ -7,6 +7,7 @@ split diagonal matches; each triangle keeps the provoking vertex of the primitiv
 import numpy as np
 
 from .. import constants as C
+from ..vertex.outcodes import NEEDS_CLIPPING, OUTSIDE_BITS
 from . import polygon_mode
 from .primitives import LINES, POINTS, TRIANGLES, Primitives
 
@@ -69,10 +70,15 @@ def triangles(mode, n, any_clipped=False):
         q = np.arange((n - 2) // 2) * 2
         if q.size == 0:
             return empty
-        # Quad k is v2k, v2k+1, v2k+3, v2k+2; Mesa: (v2k, v2k+1, v2k+3), (v2k, v2k+3, v2k+2).
+        # Quad k is v2k, v2k+1, v2k+3, v2k+2; Mesa: (v2k, v2k+1, v2k+3), (v2k, v2k+3, v2k+2);
+        # its clipping pipeline (v2k+2, v2k, v2k+3), (v2k, v2k+1, v2k+3): the same diagonal
         t = np.empty((2 * q.size, 3), np.int64)
-        t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
-        t[1::2] = np.stack([q, q + 3, q + 2], axis=1)
+        if any_clipped:
+            t[0::2] = np.stack([q + 2, q, q + 3], axis=1)
+            t[1::2] = np.stack([q, q + 1, q + 3], axis=1)
+        else:
+            t[0::2] = np.stack([q, q + 1, q + 3], axis=1)
+            t[1::2] = np.stack([q, q + 3, q + 2], axis=1)
         return t, np.repeat(q + 3, 2)
     if mode == C.GL_POLYGON:
         # A convex polygon as a fan; its provoking vertex is the *first* one.
@@ -89,13 +95,13 @@ def edge_flags(mode, n, any_clipped=False):
     tris, _ = triangles(mode, n, any_clipped)
     flags = np.ones(tris.shape, bool)
     if mode == C.GL_QUADS or mode == C.GL_QUAD_STRIP:
-        if mode == C.GL_QUADS and any_clipped:           # (v0, v1, v3), (v1, v2, v3)
+        if any_clipped:         # (v0, v1, v3), (v1, v2, v3); strips (v2, v0, v3), (v0, v1, v3)
             flags[0::2, 1] = False
             flags[1::2, 2] = False
         elif mode == C.GL_QUADS:                         # (v0, v1, v2), (v0, v2, v3)
             flags[0::2, 2] = False
             flags[1::2, 0] = False
-        else:                                            # (v0, v1, v3), (v0, v3, v2)
+        else:                                            # strips: (v0, v1, v3), (v0, v3, v2)
             flags[0::2, 2] = False
             flags[1::2, 0] = False
     elif mode == C.GL_POLYGON and len(tris):
@@ -136,5 +142,14 @@ def assemble(d, batch, verts, recording=False):
         if el is not None:
             tris, provoking = el[tris], el[provoking]
     if d.polygon_mode != (C.GL_FILL, C.GL_FILL):
-        return polygon_mode.split(d, tris, provoking, edge_flags(mode, n, any_clipped), verts)
+        # Mesa's decomposition restarts the line stipple at each triangle, but only at the
+        # first triangle of a quad or a polygon; and at each triangle its clipper cuts
+        starts = np.ones(len(tris), bool)
+        if mode in (C.GL_QUADS, C.GL_QUAD_STRIP):
+            starts[1::2] = False
+        elif mode == C.GL_POLYGON:
+            starts[1:] = False
+        starts |= (verts.codes[tris] & (OUTSIDE_BITS if recording else NEEDS_CLIPPING)).any(1)
+        return polygon_mode.split(d, tris, provoking, edge_flags(mode, n, any_clipped), verts,
+                                  starts)
     return [Primitives(TRIANGLES, tris, provoking, verts)]

@@ -100,7 +100,7 @@ def _lines(d, prims):
     keep = ((c0 & c1) == 0) & (c0 >= 0) & (c1 >= 0)
     segs, c0, c1 = segs[keep], c0[keep], c1[keep]
     resets = np.ones(len(keep), bool) if prims.resets is None else np.asarray(prims.resets, bool)
-    resets = resets[keep]
+    resets = _carry(resets, keep)
     a, b = clip[segs[:, 0]], clip[segs[:, 1]]
     ua, ub = user[segs[:, 0]], user[segs[:, 1]]
     mask = c0 | c1
@@ -124,7 +124,7 @@ def _lines(d, prims):
             t0 = np.where(out0, np.maximum(t0, dp0 / (dp0 - dp1)), t0).astype(f32)
     keep = t0 + t1 < f32(1)
     a, b, t0, t1, c0, c1, segs = a[keep], b[keep], t0[keep], t1[keep], c0[keep], c1[keep], segs[keep]
-    resets = resets[keep]
+    resets = _carry(resets, keep)
     ca, cb = color[segs[:, 0]], color[segs[:, 1]]
     # interp(v0 -> v1, t0) where v0 was outside, interp(v1 -> v0, t1) where v1 was
     na = np.where((c0 != 0)[:, None], a + t0[:, None] * (b - a), a)
@@ -136,6 +136,15 @@ def _lines(d, prims):
     col = np.empty((2 * len(a), 4), f32)
     col[0::2], col[1::2] = nca, ncb
     return _window(d, pos), col, resets
+
+
+def _carry(resets, keep):
+    """The stipple resets of the kept segments: a dropped segment's reset passes to the next
+    kept one (Mesa's unfilled stage resets the counter for whatever line comes next)."""
+    group = np.cumsum(keep) - keep                # kept segments before each segment
+    out = np.zeros(int(keep.sum()) + 1, bool)
+    np.logical_or.at(out, group, resets)
+    return out[:-1]
 
 
 def _points(d, prims):

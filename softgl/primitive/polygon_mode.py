@@ -10,9 +10,11 @@ from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, VARY
 from .primitives import LINES, POINTS, TRIANGLES, Primitives
 
 
-def split(d, tris, provoking, flags, verts):
+def split(d, tris, provoking, flags, verts, starts=None):
     """Triangles ``tris`` (T, 3) with their provoking vertices and edge flags (T, 3) -> the
-    primitives they become: a list of Primitives, front faces' first."""
+    primitives they become: a list of Primitives, front faces' first.  ``starts`` (T,): the
+    triangles at which the line stipple restarts (default: each).  Each triangle's edges come
+    as Mesa's unfilled stage emits them: v2 -> v0, v0 -> v1, v1 -> v2."""
     if len(tris) == 0:
         return []
     x, y = verts.win[tris, 0], verts.win[tris, 1]                   # (T, 3)
@@ -37,7 +39,8 @@ def split(d, tris, provoking, flags, verts):
             out.append(Primitives(POINTS, np.arange(len(v)), None, verts.take(v, vary[v]),
                                   polygon=False))
             continue
-        ends = np.stack([t, np.roll(t, -1, axis=1)], axis=2)[f]     # (E, 2) flagged edges
+        f = np.roll(f, 1, axis=1)                                   # edges 2, 0, 1
+        ends = np.roll(np.stack([t, np.roll(t, -1, axis=1)], axis=2), 1, axis=1)[f]
         v = ends.reshape(-1)
         edge_vary = vary[v].copy()
         c = verts.vl[VARY.COLOR]
@@ -45,9 +48,12 @@ def split(d, tris, provoking, flags, verts):
             prov = np.repeat(provoking[sel], f.sum(axis=1))
             edge_vary[:, c:c + 4] = np.repeat(vary[prov, c:c + 4], 2, axis=0)
         segs = np.arange(len(v)).reshape(-1, 2)
-        resets = np.zeros(len(segs), bool)                          # the stipple counter
-        resets[np.cumsum(f.sum(axis=1))[:-1]] = True                # restarts with each
-        resets[0] = True                                            # triangle
+        # the stipple counter restarts at the first edge drawn at or after a starting triangle
+        first = np.concatenate([[0], np.cumsum(f.sum(axis=1))[:-1]])
+        restart = first[np.ones(len(t), bool) if starts is None else starts[sel]]
+        resets = np.zeros(len(segs), bool)
+        resets[restart[restart < len(segs)]] = True
+        resets[0] = True
         out.append(Primitives(LINES, segs, segs[:, 1], verts.take(v, edge_vary), resets,
                               polygon=False))
     return out

@@ -303,6 +303,75 @@ _LINE_MODE_PRIMITIVES = [
 ]
 
 
+def pixel_rectangles(G, U, w, h):
+    """glDrawPixels, glCopyPixels and glBitmap in GL_FEEDBACK (their tokens with the raster
+    position, in three buffer types; a zero-width glDrawPixels and glBitmap still record, a
+    zero-width glCopyPixels does not; nothing for an invalid raster position; glWindowPos) and
+    in GL_SELECT (a valid raster position is a hit, the rectangles are not); nothing drawn."""
+    out = []
+    for typ in (G.GL_2D, G.GL_3D_COLOR_TEXTURE, G.GL_4D_COLOR_TEXTURE):
+        G.glMatrixMode(G.GL_PROJECTION)
+        G.glLoadIdentity()
+        G.glOrtho(0, 100, 0, 100, -1, 1)
+        G.glMatrixMode(G.GL_MODELVIEW)
+        G.glLoadIdentity()
+        G.glFeedbackBuffer(1024, typ)
+        G.glRenderMode(G.GL_FEEDBACK)
+        G.glColor3f(0.2, 0.4, 0.6)
+        G.glTexCoord4f(0.1, 0.2, 0.3, 0.4)
+        G.glRasterPos3f(10, 20, 0.5)
+        G.glPassThrough(1)
+        G.glDrawPixels(2, 2, G.GL_RGBA, G.GL_UNSIGNED_BYTE, b"\xff" * 16)
+        G.glPassThrough(2)
+        G.glDrawPixels(0, 0, G.GL_RGBA, G.GL_UNSIGNED_BYTE, b"")
+        G.glPassThrough(3)
+        G.glCopyPixels(0, 0, 4, 4, G.GL_COLOR)
+        G.glPassThrough(4)
+        G.glCopyPixels(0, 0, 0, 4, G.GL_COLOR)
+        G.glPassThrough(5)
+        G.glBitmap(8, 1, 0, 0, 5, 3, b"\xff")
+        G.glBitmap(0, 0, 0, 0, 5, 3, None)
+        G.glBitmap(8, 1, 0, 0, 5, 3, b"\xff")          # the raster position moved on
+        G.glPassThrough(6)
+        G.glColor3f(1, 0, 0)
+        G.glRasterPos3f(200, 20, 0.5)                     # invalid
+        G.glDrawPixels(2, 2, G.GL_RGBA, G.GL_UNSIGNED_BYTE, b"\xff" * 16)
+        G.glBitmap(8, 1, 0, 0, 5, 3, b"\xff")
+        G.glCopyPixels(0, 0, 4, 4, G.GL_COLOR)
+        G.glPassThrough(7)
+        G.glWindowPos2f(30, 40)
+        G.glDrawPixels(1, 1, G.GL_DEPTH_COMPONENT, G.GL_FLOAT, np.zeros(1, np.float32))
+        out.append(_plain_feedback(G.glRenderMode(G.GL_RENDER)))
+    G.glSelectBuffer(64)
+    G.glRenderMode(G.GL_SELECT)
+    G.glInitNames()
+    G.glPushName(1)
+    G.glRasterPos3f(10, 20, 0.5)
+    for name, call in ((2, lambda: G.glDrawPixels(2, 2, G.GL_RGBA, G.GL_UNSIGNED_BYTE,
+                                                  b"\xff" * 16)),
+                       (3, lambda: G.glBitmap(8, 1, 0, 0, 5, 3, b"\xff")),
+                       (4, lambda: G.glCopyPixels(0, 0, 4, 4, G.GL_COLOR)),
+                       (5, lambda: G.glRasterPos3f(200, 20, 0.5)),
+                       (6, lambda: G.glWindowPos3f(1, 2, 0.25)), (7, lambda: None)):
+        G.glLoadName(name)
+        call()
+    out.append(_hits(G.glRenderMode(G.GL_RENDER)))
+    img = G.glReadPixels(0, 0, w, h, G.GL_RGBA, G.GL_UNSIGNED_BYTE)
+    out.append(int(np.frombuffer(img, np.uint8).sum()))
+    return out
+
+
+def test_pixel_rectangles_feedback_and_selection_match_mesa(mesa):
+    ref = run_mesa(pixel_rectangles)
+    out = run_softgl(pixel_rectangles)
+    assert len(ref) == len(out) == 5
+    for a, b in zip(ref[:3], out[:3]):
+        assert sum(r[0] == sgl.GL_DRAW_PIXEL_TOKEN for r in a) == 3       # not an empty answer
+        _close(a, b, 0)
+    assert ref[3] == out[3] and len(ref[3]) == 2
+    assert ref[4] == out[4] == 0                       # nothing drawn
+
+
 def _plain_feedback(records):
     def v(x):
         return None if x is None else [float(c) for c in x]

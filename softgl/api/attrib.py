@@ -17,7 +17,7 @@ _EVAL_MAPS = tuple(range(C.GL_MAP1_COLOR_4, C.GL_MAP1_COLOR_4 + 9)) + \
 # bit -> (State fields, capabilities)
 GROUPS = {
     C.GL_CURRENT_BIT: (("color", "normal", "raster_pos", "raster_valid", "raster_color",
-                        "raster_distance", "edge_flag", "fog_coord"), ()),
+                        "raster_distance", "raster_texcoord", "edge_flag", "fog_coord"), ()),
     C.GL_POINT_BIT: (("point_size",), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
     C.GL_POLYGON_BIT: (("cull_face", "front_face", "polygon_mode", "polygon_offset"),

@@ -11,6 +11,7 @@ from .. import constants as C
 from .. import pipeline
 from ..framebuffer import DEPTH_MAX
 from ..pixels import transfer
+from ..primitive import feedback
 from ..raster import pixel_rects
 from ..state import PIXEL_STORE
 from ._entry import as_enum, as_float, as_int, entry, reject
@@ -63,9 +64,12 @@ def _set_raster_pos(ctx, x, y, z, w):
         wx, wy, wz, oow = batch.win[0]
         st.raster_pos = (float(wx), float(wy), float(wz), float(batch.pos_clip[0, 3]))
         st.raster_color = tuple(float(c) for c in np.clip(batch.front[0], 0, 1))
+        tex = st.texture.unit_stack(st, 0).top @ np.asarray(st.texture.units[0].texcoord)
+        st.raster_texcoord = tuple(float(c) for c in tex.astype(np.float32))   # (no texgen)
         # the fog coordinate itself (signed) when it is the fog source, as Mesa sets it
         st.raster_distance = st.fog_coord if st.fog_coord_src == C.GL_FOG_COORD else \
             float(abs(batch.pos_eye[0, 2]))
+        feedback.record_raster_pos(st)
 
 
 def _make_raster_pos():
@@ -113,6 +117,8 @@ def _window_pos_entry(ctx, x, y, z):
     st.raster_valid = True
     st.raster_color = tuple(min(max(c, 0.0), 1.0) for c in st.color)
     st.raster_distance = 0.0
+    st.raster_texcoord = tuple(st.texture.units[0].texcoord)
+    feedback.record_raster_pos(st)
 
 
 _raster_pos_entry.__name__ = "glRasterPos"
@@ -131,7 +137,9 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
     st = ctx.state
     if not st.raster_valid:
         return
-    if width and height and bitmap is not None:
+    if feedback.record_rectangle(st, C.GL_BITMAP_TOKEN):
+        pass                                           # GL_SELECT / GL_FEEDBACK: not drawn
+    elif width and height and bitmap is not None:
         bits = transfer.unpack_bitmap(bitmap, width, height, st.pixel_store, "glBitmap")
         j, i = np.nonzero(bits)                        # row j from the bottom, column i
         # Mesa (and SGI's GL) add a small epsilon before truncating, for the conformance tests
@@ -161,7 +169,8 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     if fmt not in transfer.FORMATS or gltype not in transfer.TYPES:
         reject(C.GL_INVALID_ENUM)
     st, fb = ctx.state, ctx.framebuffer
-    if not st.raster_valid or width == 0 or height == 0:
+    if not st.raster_valid or feedback.record_rectangle(st, C.GL_DRAW_PIXEL_TOKEN) or \
+            width == 0 or height == 0:
         return
     values = transfer.unpack(pixels, width, height, fmt, gltype, st.pixel_store, "glDrawPixels")
     frags = pixel_rects.zoomed(st, fb, width, height)
@@ -186,7 +195,8 @@ def glCopyPixels(ctx, x, y, width, height, type):
     if gltype not in (C.GL_COLOR, C.GL_DEPTH, C.GL_STENCIL):
         reject(C.GL_INVALID_ENUM)
     st, fb = ctx.state, ctx.framebuffer
-    if not st.raster_valid or width == 0 or height == 0:
+    if not st.raster_valid or width == 0 or height == 0 or \
+            feedback.record_rectangle(st, C.GL_COPY_PIXEL_TOKEN):
         return
     # the source: pixels outside the window read as undefined; softgl reads them as zero
     src = {C.GL_COLOR: fb.color, C.GL_DEPTH: fb.depth, C.GL_STENCIL: fb.stencil}[gltype]

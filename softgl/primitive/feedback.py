@@ -12,6 +12,10 @@ window-space determinant, and what survives is recorded:
   GL_POINT_TOKEN per point, each vertex as the buffer's type asks (window x, y, z, clip w;
   colour; texture coordinates).
 
+Pixel rectangles record through ``record_rectangle``: in feedback a GL_DRAW_PIXEL_TOKEN,
+GL_COPY_PIXEL_TOKEN or GL_BITMAP_TOKEN with the raster position as its vertex, in selection
+nothing (Mesa's drawpix.c); a valid raster position itself is a selection hit (rastpos.c).
+
 Window coordinates are Mesa's ``clip * (1 / w) * scale + translate`` in float32, unsnapped.
 """
 import numpy as np
@@ -164,6 +168,31 @@ def _vertex_values(rm, st, win, col):
         tex = np.asarray(st.texture.units[0].texcoord, f32)
         parts.append(np.broadcast_to(tex, (len(win), 4)))
     return np.hstack(parts).astype(f32)
+
+
+def record_rectangle(st, token):
+    """glDrawPixels / glCopyPixels / glBitmap (``token``) while GL_SELECT or GL_FEEDBACK is on:
+    nothing is drawn; feedback gets the token and the raster position (window x, y, z, clip w;
+    its colour and texture coordinates).  Returns False when rendering (draw it)."""
+    rm = recording(st)
+    if rm is None:
+        return False
+    if rm.mode == C.GL_FEEDBACK:
+        ncoord, with_color, with_tex = FEEDBACK_TYPES[rm.feedback_type]
+        values = [token, *st.raster_pos[:ncoord]]
+        if with_color:
+            values += st.raster_color
+        if with_tex:
+            values += st.raster_texcoord
+        rm.feedback(values)
+    return True
+
+
+def record_raster_pos(st):
+    """A valid raster position in GL_SELECT: a hit at its window depth, as Mesa records it."""
+    rm = recording(st)
+    if rm is not None and rm.mode == C.GL_SELECT:
+        rm.update_hit(st.raster_pos[2], st.raster_pos[2])
 
 
 def record(ctx, d, prims):

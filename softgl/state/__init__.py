@@ -145,6 +145,7 @@ class State:
         self.raster_valid = True
         self.raster_color = (1.0, 1.0, 1.0, 1.0)
         self.raster_distance = 0.0
+        self.raster_texcoord = (0.0, 0.0, 0.0, 1.0)
         self.edge_flag = True
 
         # GL_PIXEL_MODE_BIT and the client pixel store (4.3, 3.6.1)

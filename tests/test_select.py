@@ -287,6 +287,16 @@ def feedback(G, U, w, h):
             G.glColor3f(k / 8.0, 1.0 - k / 8.0, 0.5)
             G.glVertex2f(x, y)
         G.glEnd()
+    # front and back faces in different modes: triangle by triangle, as Mesa passes them on
+    for front, back in ((G.GL_LINE, G.GL_POINT), (G.GL_FILL, G.GL_LINE)):
+        G.glPolygonMode(G.GL_FRONT, front)
+        G.glPolygonMode(G.GL_BACK, back)
+        G.glBegin(G.GL_TRIANGLES)
+        for v in [(10, 10), (20, 10), (15, 20), (30, 10), (35, 20), (40, 10), (50, 10),
+                  (60, 10), (55, 20)]:
+            G.glVertex2f(*v)
+        G.glEnd()
+        G.glPassThrough(9.0)
     G.glPolygonMode(G.GL_FRONT_AND_BACK, G.GL_FILL)
     out.append(_plain_feedback(G.glRenderMode(G.GL_RENDER)))
     return out

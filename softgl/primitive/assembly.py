@@ -151,5 +151,5 @@ def assemble(d, batch, verts, recording=False):
             starts[1:] = False
         starts |= (verts.codes[tris] & (OUTSIDE_BITS if recording else NEEDS_CLIPPING)).any(1)
         return polygon_mode.split(d, tris, provoking, edge_flags(mode, n, any_clipped), verts,
-                                  starts)
+                                  starts, ordered=recording)
     return [Primitives(TRIANGLES, tris, provoking, verts)]

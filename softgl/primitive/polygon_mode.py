@@ -10,11 +10,13 @@ from ..state.layout import CULL_BACK, CULL_BOTH, CULL_FRONT, VARY
 from .primitives import LINES, POINTS, TRIANGLES, Primitives
 
 
-def split(d, tris, provoking, flags, verts, starts=None):
+def split(d, tris, provoking, flags, verts, starts=None, ordered=False):
     """Triangles ``tris`` (T, 3) with their provoking vertices and edge flags (T, 3) -> the
-    primitives they become: a list of Primitives, front faces' first.  ``starts`` (T,): the
-    triangles at which the line stipple restarts (default: each).  Each triangle's edges come
-    as Mesa's unfilled stage emits them: v2 -> v0, v0 -> v1, v1 -> v2."""
+    primitives they become: a list of Primitives, front faces' first (``ordered``, for
+    GL_FEEDBACK: in triangle order, one list entry per run of triangles of one facing, as
+    Mesa's stages pass each triangle on).  ``starts`` (T,): the triangles at which the line
+    stipple restarts (default: each).  Each triangle's edges come as Mesa's unfilled stage
+    emits them: v2 -> v0, v0 -> v1, v1 -> v2."""
     if len(tris) == 0:
         return []
     x, y = verts.win[tris, 0], verts.win[tris, 1]                   # (T, 3)
@@ -25,8 +27,16 @@ def split(d, tris, provoking, flags, verts, starts=None):
         keep &= ~((d.cull == CULL_BOTH) | ((d.cull == CULL_FRONT) & front) |
                   ((d.cull == CULL_BACK) & ~front))
     out = []
-    for face, face_mode in ((True, d.polygon_mode[0]), (False, d.polygon_mode[1])):
-        sel = keep & (front == face)
+    if ordered:                                    # runs of one facing among the kept ones
+        k = np.flatnonzero(keep)
+        cut = np.flatnonzero(np.diff(front[k].astype(np.int8))) + 1
+        runs = [(bool(front[r[0]]), r) for r in np.split(k, cut) if len(r)]
+    else:
+        runs = [(face, np.flatnonzero(keep & (front == face))) for face in (True, False)]
+    for face, rows in runs:
+        face_mode = d.polygon_mode[0 if face else 1]
+        sel = np.zeros(len(tris), bool)
+        sel[rows] = True
         if not sel.any():
             continue
         if face_mode == C.GL_FILL:                 # this face filled, the other one not
@@ -53,7 +63,7 @@ def split(d, tris, provoking, flags, verts, starts=None):
         restart = first[np.ones(len(t), bool) if starts is None else starts[sel]]
         resets = np.zeros(len(segs), bool)
         resets[restart[restart < len(segs)]] = True
-        resets[0] = True
+        resets[0] |= not (ordered and out)     # each list's first line (in order: the draw's)
         out.append(Primitives(LINES, segs, segs[:, 1], verts.take(v, edge_vary), resets,
                               polygon=False))
     return out

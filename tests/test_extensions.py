@@ -211,3 +211,14 @@ def test_fog_coordinate_with_per_fragment_lighting(ctx):
     ramp = reference.render_softgl(_lit_quad(True, (0, 1, 1, 0)), 16, 16)
     assert ramp[8, 3, 1] < ramp[8, 8, 1] < ramp[8, 12, 1]      # more fog to the right
     ctx.make_current()
+
+
+def test_fog_coordinate_array_in_client_attrib(ctx):
+    gl.glFogCoordPointer(gl.GL_FLOAT, 0, np.zeros(4, np.float32))
+    gl.glPushClientAttrib(gl.GL_CLIENT_VERTEX_ARRAY_BIT)
+    gl.glFogCoordPointer(gl.GL_DOUBLE, 8, np.zeros(4))
+    gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
+    gl.glPopClientAttrib()
+    assert not gl.glIsEnabled(gl.GL_FOG_COORD_ARRAY)
+    assert gl.glGetIntegerv(gl.GL_FOG_COORD_ARRAY_TYPE) == gl.GL_FLOAT
+    assert gl.glGetIntegerv(gl.GL_FOG_COORD_ARRAY_STRIDE) == 0

@@ -611,8 +611,8 @@ def evaluate_deferred(st, batch, evals):
             before = np.concatenate([[0], np.cumsum(keep)])      # kept rows before each row
             start, changes = materials
             materials = (start, [(int(before[i]), face, update) for i, face, update in changes])
-    return pipeline.Batch(batch.mode, pos, attrs["color"], attrs["normal"], materials,
-                          batch.elements, units, fogcoord)
+    return pipeline.Batch(batch.mode, pos, attrs["color"], attrs["normal"], materials=materials,
+                          elements=batch.elements, texcoord=units, fogcoord=fogcoord)
 
 
 @entry(in_begin=True)

@@ -101,7 +101,7 @@ class RecordedBatch:
         fogcoord = None if fog is None else self._fill(fog, fog_unset, st.fog_coord)[:, 0]
         batch = pipeline.Batch(self.mode, self.pos, self._fill(self.color, self.color_unset, st.color),
                                self._fill(self.normal, self.normal_unset, st.normal), materials,
-                               self.elements, texcoord, fogcoord)
+                               self.elements, texcoord, fogcoord=fogcoord)
         if self.evals:
             batch = evaluate_deferred(st, batch, self.evals)
         pipeline.draw(ctx, batch)

@@ -319,9 +319,9 @@ def nurbs_trim_outline_patch(gl, glu, w, h):
 def nurbs_display_list_culling(gl, glu, w, h):
     """A NURBS surface compiled into a display list (what the list holds is GLU's evaluator
     calls; GLU reads the matrices at compile time) and called twice, with GLU_DOMAIN_DISTANCE
-    (only glEvalMesh2: softgl's lists do not keep glEvalCoord inside glBegin yet, see the
-    README); GLU_CULLING on for a surface entirely outside the view (culled) and one partly
-    inside (drawn)."""
+    (a path-length surface in a list, with GLU's glEvalCoord2f fans: test_nurbs.py);
+    GLU_CULLING on for a surface entirely outside the view (culled) and one partly inside
+    (drawn)."""
     _view(gl, glu, w, h)
     listed = glu.gluNewNurbsRenderer()
     glu.gluNurbsProperty(listed, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)

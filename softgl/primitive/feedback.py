@@ -12,6 +12,10 @@ window-space determinant, and what survives is recorded:
   GL_POINT_TOKEN per point, each vertex as the buffer's type asks (window x, y, z, clip w;
   colour; texture coordinates).
 
+Pixel rectangles record through ``record_rectangle``: in feedback a GL_DRAW_PIXEL_TOKEN,
+GL_COPY_PIXEL_TOKEN or GL_BITMAP_TOKEN with the raster position as its vertex, in selection
+nothing (Mesa's drawpix.c); a valid raster position itself is a selection hit (rastpos.c).
+
 Window coordinates are Mesa's ``clip * (1 / w) * scale + translate`` in float32, unsnapped.
 """
 import numpy as np
@@ -100,7 +104,7 @@ def _lines(d, prims):
     keep = ((c0 & c1) == 0) & (c0 >= 0) & (c1 >= 0)
     segs, c0, c1 = segs[keep], c0[keep], c1[keep]
     resets = np.ones(len(keep), bool) if prims.resets is None else np.asarray(prims.resets, bool)
-    resets = resets[keep]
+    resets = _carry(resets, keep)
     a, b = clip[segs[:, 0]], clip[segs[:, 1]]
     ua, ub = user[segs[:, 0]], user[segs[:, 1]]
     mask = c0 | c1
@@ -124,7 +128,7 @@ def _lines(d, prims):
             t0 = np.where(out0, np.maximum(t0, dp0 / (dp0 - dp1)), t0).astype(f32)
     keep = t0 + t1 < f32(1)
     a, b, t0, t1, c0, c1, segs = a[keep], b[keep], t0[keep], t1[keep], c0[keep], c1[keep], segs[keep]
-    resets = resets[keep]
+    resets = _carry(resets, keep)
     ca, cb = color[segs[:, 0]], color[segs[:, 1]]
     # interp(v0 -> v1, t0) where v0 was outside, interp(v1 -> v0, t1) where v1 was
     na = np.where((c0 != 0)[:, None], a + t0[:, None] * (b - a), a)
@@ -136,6 +140,15 @@ def _lines(d, prims):
     col = np.empty((2 * len(a), 4), f32)
     col[0::2], col[1::2] = nca, ncb
     return _window(d, pos), col, resets
+
+
+def _carry(resets, keep):
+    """The stipple resets of the kept segments: a dropped segment's reset passes to the next
+    kept one (Mesa's unfilled stage resets the counter for whatever line comes next)."""
+    group = np.cumsum(keep) - keep                # kept segments before each segment
+    out = np.zeros(int(keep.sum()) + 1, bool)
+    np.logical_or.at(out, group, resets)
+    return out[:-1]
 
 
 def _points(d, prims):
@@ -155,6 +168,31 @@ def _vertex_values(rm, st, win, col):
         tex = np.asarray(st.texture.units[0].texcoord, f32)
         parts.append(np.broadcast_to(tex, (len(win), 4)))
     return np.hstack(parts).astype(f32)
+
+
+def record_rectangle(st, token):
+    """glDrawPixels / glCopyPixels / glBitmap (``token``) while GL_SELECT or GL_FEEDBACK is on:
+    nothing is drawn; feedback gets the token and the raster position (window x, y, z, clip w;
+    its colour and texture coordinates).  Returns False when rendering (draw it)."""
+    rm = recording(st)
+    if rm is None:
+        return False
+    if rm.mode == C.GL_FEEDBACK:
+        ncoord, with_color, with_tex = FEEDBACK_TYPES[rm.feedback_type]
+        values = [token, *st.raster_pos[:ncoord]]
+        if with_color:
+            values += st.raster_color
+        if with_tex:
+            values += st.raster_texcoord
+        rm.feedback(values)
+    return True
+
+
+def record_raster_pos(st):
+    """A valid raster position in GL_SELECT: a hit at its window depth, as Mesa records it."""
+    rm = recording(st)
+    if rm is not None and rm.mode == C.GL_SELECT:
+        rm.update_hit(st.raster_pos[2], st.raster_pos[2])
 
 
 def record(ctx, d, prims):

@@ -12,7 +12,7 @@ varyings are plane equations ``pl`` whose rows the layout VARY names.
 """
 import numpy as np
 
-from .._jit import _cached, helper, kernel
+from .._jit import _cached, helper, kernel, span_helper
 from ..lighting._equation import shade
 from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
 from ._texture import TU_NEED_LOD, add_secondary, apply_textures
@@ -153,6 +153,27 @@ def _lit(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
           at(pl, n, wx, wy) * inv, at(pl, n + 1, wx, wy) * inv, at(pl, n + 2, wx, wy) * inv,
           at(pl, c, wx, wy) * inv, at(pl, c + 1, wx, wy) * inv, at(pl, c + 2, wx, wy) * inv,
           at(pl, c + 3, wx, wy) * inv, back, lights, nlights, material, model, out, True)
+
+
+@span_helper
+def lit_triangle(planes, t, vl, wx, wy, inv, back, lights, nlights, material, model, out):
+    """_lit with the planes of triangle ``t`` of ``planes`` (T, rows, 3), read in place: a row
+    view per fragment costs a reference count update, contended between the threads."""
+    e = 2 + vl[VARY.EYE]
+    n = 2 + vl[VARY.NORMAL]
+    c = 2 + vl[VARY.COLOR]
+    shade(_at3(planes, t, e, wx, wy) * inv, _at3(planes, t, e + 1, wx, wy) * inv,
+          _at3(planes, t, e + 2, wx, wy) * inv, _at3(planes, t, n, wx, wy) * inv,
+          _at3(planes, t, n + 1, wx, wy) * inv, _at3(planes, t, n + 2, wx, wy) * inv,
+          _at3(planes, t, c, wx, wy) * inv, _at3(planes, t, c + 1, wx, wy) * inv,
+          _at3(planes, t, c + 2, wx, wy) * inv, _at3(planes, t, c + 3, wx, wy) * inv, back,
+          lights, nlights, material, model, out, True)
+
+
+@helper
+def _at3(planes, t, row, wx, wy):
+    """The plane ``planes[t, row]`` at window position (wx, wy) (as ``at``)."""
+    return planes[t, row, 0] + planes[t, row, 1] * wx + planes[t, row, 2] * wy
 
 
 @kernel

@@ -12,8 +12,9 @@ import numpy as np
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment import _spans
-from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
-                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
+from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragment,
+                                 fragment_color, lit_call, lit_triangle, texture_call, unorm8,
+                                 write_plain)
 from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
@@ -476,6 +477,9 @@ def _make_shade_visible(TEXTURED):
         h, w = ids.shape
         if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
             return
+        if color.shape[0] != h or color.shape[1] != w or color.shape[2] != 4 or \
+                back.shape[0] < planes.shape[0]:
+            return
         if not _textures_fit(vl, planes.shape[1] - 2, ntex, tu, tf, texels):
             return
         rgba = np.empty(7 if separate else 4)
@@ -493,13 +497,13 @@ def _make_shade_visible(TEXTURED):
                 if t < 0 or t >= planes.shape[0]:
                     continue
                 wx = px + 0.5
-                pl = planes[t]
-                oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+                oow = planes[t, 0, 0] + planes[t, 0, 1] * wx + planes[t, 0, 2] * wy
                 inv = 1.0 / oow if oow != 0.0 else 0.0
-                _lit(pl, vl, wx, wy, inv, back[t], lights, nlights, material, model, rgba)
+                lit_triangle(planes, t, vl, wx, wy, inv, back[t], lights, nlights, material,
+                             model, rgba)
                 if TEXTURED and textured:
-                    texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, h,
-                                 spec, 2, inv, rgba)
+                    texture_call(planes[t], tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
+                                 h, spec, 2, inv, rgba)
                 for c in range(4):
                     if fs[FS.MASK + c] != 0:
                         color[py, px, c] = unorm8(rgba[c])

@@ -74,6 +74,10 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
     else:
         vx, vy, vz = 0.0, 0.0, 1.0
     phong = model[MODEL.PHONG] != 0.0
+    # a highlight that is multiplied by a zero specular colour adds exactly 0: its power (a
+    # library call, most of a fragment's lighting) is left out (the default GL_SPECULAR of
+    # lights 1-7 is black)
+    material_specular = sr != 0.0 or sg != 0.0 or sb != 0.0
     separate = out.shape[0] >= 7
     spr = 0.0
     spg = 0.0
@@ -107,7 +111,10 @@ def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, materia
             continue
         ndl = nx * lx + ny * ly + nz * lz
         spec = 0.0
-        if ndl > 0.0:                                     # f_i: no highlight facing away
+        ks = LIGHT.SPECULAR
+        highlight = material_specular and (lights[i, ks] != 0.0 or lights[i, ks + 1] != 0.0 or
+                                           lights[i, ks + 2] != 0.0)
+        if ndl > 0.0 and highlight:                       # f_i: no highlight facing away
             if phong:                                     # Phong: R = 2 (n.L) n - L
                 s = (2.0 * ndl * nx - lx) * vx + (2.0 * ndl * ny - ly) * vy + \
                     (2.0 * ndl * nz - lz) * vz

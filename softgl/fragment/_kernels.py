@@ -15,7 +15,8 @@ import numpy as np
 from .._jit import _cached, helper, kernel
 from ..lighting._equation import shade
 from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
-from ._texture import TU_NEED_LOD, add_secondary, apply_textures
+from ._texture import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, TU_NEED_LOD, texture_pixel,  # noqa: F401
+                       texture_span)
 
 # Compare functions are GL_NEVER + i; stencil ops and blend factors are indices into the tuples
 # of softgl.state.enums (STENCIL_OPS, BLEND_FACTORS).
@@ -162,25 +163,9 @@ def lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
     _lit(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out)
 
 
-# Where texture_call finds the secondary colour of GL_SEPARATE_SPECULAR_COLOR.
-SPEC_NONE, SPEC_PLANE, SPEC_LIT = 0, 1, 2
-
-
 def needs_lod(ntex, tu):
     """Does some packed unit compute a level of detail (and so need the fragment's 2x2 quad)?"""
     return any(tu[k, TU_NEED_LOD] == 1 for k in range(ntex))
-
-
-@helper
-def _quad_coords(pl, tex_row, ntex, wx, wy, tc, j):
-    """tc[k, j] = the perspective-correct (s, t, r, q) of packed unit k at window (wx, wy),
-    float32, from the plane rows tex_row + 4 k + c (an attribute/w plane times 1/(1/w))."""
-    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-    inv = 1.0 / oow if oow != 0.0 else 0.0
-    for k in range(ntex):
-        for c in range(4):
-            row = tex_row + 4 * k + c
-            tc[k, j, c] = np.float32((pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv)
 
 
 # A kernel without Numba's reference counting: it allocates nothing, and the many array
@@ -192,39 +177,18 @@ plain_kernel = _cached(_nrt=False)
 @plain_kernel
 def texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py, height, spec, spec_row,
                  inv, rgba):
-    """Texturing (3.8.13) and the colour sum (3.9) of the fragment at pixel (px, py), whose
-    primary colour is in rgba[0:4]: each of the ``ntex`` packed units in order (tu, tf, texels:
-    softgl.fragment.texture.PackedTextures), then, by ``spec``, the secondary colour of
-    GL_SEPARATE_SPECULAR_COLOR from the plane ``spec_row`` (times ``inv`` = 1/(1/w)) or from
-    rgba[4:7] (lit per fragment).  ``tc``: float32 scratch (units, 4, 4).
+    """Texturing (3.8.13) and the colour sum (3.9) of the one fragment at pixel (px, py), whose
+    primary colour is in rgba[0:4], for the rasterizers that shade pixel by pixel (points, and
+    shade_visible, whose neighbours may come from other triangles): softgl.fragment._texture's
+    texture_span of that pixel into the span buffer ``tc`` (span_buffer(ntex, 1)), then its
+    texture_pixel.  (``inv``, 1/(1/w) at the pixel, is recomputed there from the plane.)
 
-    llvmpipe shades whole 2x2 quads of its y-down framebuffer (rows counted from the top of a
-    framebuffer ``height`` high): the level of detail comes from the quad's top-left, top-right
-    and bottom-left pixels, helper pixels included, all taken from the plane equations.
-
-    A call, not inlined: the untextured pixel loop stays as it was (its only trace of this is
-    one test of a value fixed per kernel call)."""
-    wx = px + 0.5
-    wy = py + 0.5
-    _quad_coords(pl, tex_row, ntex, wx, wy, tc, 0)
-    if need_lod:
-        qx = px - (px & 1)                       # the quad's left column
-        yd = height - 1 - py                     # the row, counted from the top
-        ytl = height - 1 - (yd - (yd & 1))       # the quad's top row, in GL's rows
-        _quad_coords(pl, tex_row, ntex, qx + 0.5, ytl + 0.5, tc, 1)
-        _quad_coords(pl, tex_row, ntex, qx + 1.5, ytl + 0.5, tc, 2)
-        _quad_coords(pl, tex_row, ntex, qx + 0.5, ytl - 0.5, tc, 3)
-    r, g, b, a = apply_textures(ntex, tu, tf, texels, tc, rgba[0], rgba[1], rgba[2], rgba[3])
-    if spec == SPEC_PLANE:
-        r, g, b = add_secondary(r, g, b, at(pl, spec_row, wx, wy) * inv,
-                                at(pl, spec_row + 1, wx, wy) * inv,
-                                at(pl, spec_row + 2, wx, wy) * inv)
-    elif spec == SPEC_LIT:
-        r, g, b = add_secondary(r, g, b, rgba[4], rgba[5], rgba[6])
-    rgba[0] = r
-    rgba[1] = g
-    rgba[2] = b
-    rgba[3] = a
+    Triangles call texture_span once per span of a row instead, then texture_pixel per
+    fragment: calls, not inlined, so that the untextured pixel loop stays as it was (its only
+    trace of this is one test of a value fixed per kernel call)."""
+    texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, px + 1, py, height, spec,
+                 spec_row)
+    texture_pixel(tc, 0, spec, rgba)
 
 
 @helper

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .._jit import helper
+from .._jit import _cached, helper
 
 f32 = np.float32
 
@@ -327,12 +327,12 @@ def _rho(tu, k, s0, t0, s1, t1, s2, t2):
 
 
 @helper
-def sample_unit(tu, tf, tex, k, s, t, rho):
-    """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
-    projected (s, t), for a quad whose rho (``_rho``) is given (ignored when the unit needs no
-    level of detail)."""
+def select_level(tu, tf, k, rho):
+    """What packed unit k samples for a quad whose rho (``_rho``) is given (ignored when the
+    unit needs no level of detail): (level, frac, linear): the level, the weight of level + 1
+    (0: that level alone) and whether the filter is linear.  A function of the quad alone, so
+    the span sampler takes it once per 2x2 quad."""
     last = tu[k, TU_LAST]
-    fixed = tu[k, TU_FIXED] == 1
     minf = tu[k, TU_MIN]
     minify = False
     lod = f32(0.0)
@@ -349,58 +349,73 @@ def sample_unit(tu, tf, tex, k, s, t, rho):
             # the switch point is c = 0 for every filter pair (texture-rules 4, 9)
             minify = (rho2 > _ONE) if tu[k, TU_DIMS] == 2 else (rho > _ONE)
     if not minify:
-        r, g, b, a = _sample_level(tu, tf, tex, k, 0, s, t, tu[k, TU_MAG] == 1, fixed)
-    else:
-        linear = minf == MIN_LINEAR or minf == MIN_LINEAR_MIPMAP_NEAREST or \
-            minf == MIN_LINEAR_MIPMAP_LINEAR
-        if minf == MIN_NEAREST or minf == MIN_LINEAR:
-            r, g, b, a = _sample_level(tu, tf, tex, k, 0, s, t, linear, fixed)
-        elif minf == MIN_NEAREST_MIPMAP_NEAREST or minf == MIN_LINEAR_MIPMAP_NEAREST:
-            if tu[k, TU_LOD_ADJUST] == 1:
-                level = np.int64(np.floor(f32(lod + _HALF)))
-            elif tu[k, TU_DIMS] == 2:
-                level = (_exponent_bits(rho) - 126) >> 1       # round(log2 rho), exactly
-            else:
-                level = _exponent_bits(f32(rho * f32(1.4142135))) - 127
-            level = 0 if level < 0 else (last if level > last else level)
-            r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, fixed)
+        return np.int64(0), f32(0.0), tu[k, TU_MAG] == 1
+    linear = minf == MIN_LINEAR or minf == MIN_LINEAR_MIPMAP_NEAREST or \
+        minf == MIN_LINEAR_MIPMAP_LINEAR
+    if minf == MIN_NEAREST or minf == MIN_LINEAR:
+        return np.int64(0), f32(0.0), linear
+    if minf == MIN_NEAREST_MIPMAP_NEAREST or minf == MIN_LINEAR_MIPMAP_NEAREST:
+        if tu[k, TU_LOD_ADJUST] == 1:
+            level = np.int64(np.floor(f32(lod + _HALF)))
+        elif tu[k, TU_DIMS] == 2:
+            level = (_exponent_bits(rho) - 126) >> 1       # round(log2 rho), exactly
         else:
-            if tu[k, TU_LOD_ADJUST] == 0:
-                rho2 = rho if tu[k, TU_DIMS] == 2 else f32(rho * rho)
-                lod = f32(_fast_log2(rho2) * _HALF)
-            fl = f32(np.floor(lod))
-            l0 = np.int64(fl)
-            frac = f32(lod - fl)
-            if l0 < 0:
-                l0, frac = 0, f32(0.0)
-            elif l0 >= last:
-                l0, frac = last, f32(0.0)
-            r, g, b, a = _sample_level(tu, tf, tex, k, l0, s, t, linear, fixed)
-            if frac > f32(0.0):
-                r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, l0 + 1, s, t, linear, fixed)
-                if fixed:
-                    w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
-                    r = f32(lerp8(w8, np.int64(r), np.int64(r1)))
-                    g = f32(lerp8(w8, np.int64(g), np.int64(g1)))
-                    b = f32(lerp8(w8, np.int64(b), np.int64(b1)))
-                    a = f32(lerp8(w8, np.int64(a), np.int64(a1)))
-                else:
-                    r = fma32(frac, f32(r1 - r), r)
-                    g = fma32(frac, f32(g1 - g), g)
-                    b = fma32(frac, f32(b1 - b), b)
-                    a = fma32(frac, f32(a1 - a), a)
+            level = _exponent_bits(f32(rho * f32(1.4142135))) - 127
+        level = 0 if level < 0 else (last if level > last else level)
+        return np.int64(level), f32(0.0), linear
+    if tu[k, TU_LOD_ADJUST] == 0:
+        rho2 = rho if tu[k, TU_DIMS] == 2 else f32(rho * rho)
+        lod = f32(_fast_log2(rho2) * _HALF)
+    fl = f32(np.floor(lod))
+    l0 = np.int64(fl)
+    frac = f32(lod - fl)
+    if l0 < 0:
+        l0, frac = 0, f32(0.0)
+    elif l0 >= last:
+        l0, frac = last, f32(0.0)
+    return np.int64(l0), frac, linear
+
+
+@helper
+def sample_selected(tu, tf, tex, k, level, frac, linear, s, t):
+    """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
+    projected (s, t) on ``level`` (blended with level + 1 by ``frac``: select_level)."""
+    fixed = tu[k, TU_FIXED] == 1
+    r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, fixed)
+    if frac > f32(0.0):
+        r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, level + 1, s, t, linear, fixed)
+        if fixed:
+            w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
+            r = f32(lerp8(w8, np.int64(r), np.int64(r1)))
+            g = f32(lerp8(w8, np.int64(g), np.int64(g1)))
+            b = f32(lerp8(w8, np.int64(b), np.int64(b1)))
+            a = f32(lerp8(w8, np.int64(a), np.int64(a1)))
+        else:
+            r = fma32(frac, f32(r1 - r), r)
+            g = fma32(frac, f32(g1 - g), g)
+            b = fma32(frac, f32(b1 - b), b)
+            a = fma32(frac, f32(a1 - a), a)
     if fixed:
         return r * _INV255, g * _INV255, b * _INV255, a * _INV255
     return r, g, b, a
 
 
+@helper
+def sample_unit(tu, tf, tex, k, s, t, rho):
+    """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
+    projected (s, t), for a quad whose rho (``_rho``) is given (ignored when the unit needs no
+    level of detail)."""
+    level, frac, linear = select_level(tu, tf, k, rho)
+    return sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
+
+
 # --- the texture environment (3.8.13; Mesa's per-base-format table, texture-rules 5) -----------
 
 @helper
-def tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta):
-    """Fragment colour (r, g, b, a) and texel (tr, tg, tb, ta), float32 -> the new colour."""
-    mode = tu[k, TU_ENV]
-    base = tu[k, TU_BASE]
+def tex_env(mode, base, cr, cg, cb, ca, r, g, b, a, tr, tg, tb, ta):
+    """Environment ``mode`` (ENV_*) of a texture of base format ``base`` (BASE_*) with
+    GL_TEXTURE_ENV_COLOR (cr, cg, cb, ca): fragment colour (r, g, b, a) and texel (tr, tg, tb,
+    ta), float32 -> the new colour."""
     if base == BASE_ALPHA:                     # the texture has no colour: Cf passes
         if mode == ENV_REPLACE:
             return r, g, b, ta
@@ -416,8 +431,6 @@ def tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta):
         if mode == ENV_DECAL:
             return r, g, b, a
         if mode == ENV_BLEND:
-            cr, cg, cb, ca = (tf[k, TF_ENV_COLOR], tf[k, TF_ENV_COLOR + 1],
-                              tf[k, TF_ENV_COLOR + 2], tf[k, TF_ENV_COLOR + 3])
             return (f32(f32(cr * tr) + f32(r * f32(_ONE - tr))),
                     f32(f32(cg * tg) + f32(g * f32(_ONE - tg))),
                     f32(f32(cb * tb) + f32(b * f32(_ONE - tb))),
@@ -438,7 +451,6 @@ def tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta):
                     f32(f32(tb * ta) + f32(b * inv)), a)
         return r, g, b, a                      # L, LA: the fragment colour (NV_texture_shader)
     if mode == ENV_BLEND:
-        cr, cg, cb = tf[k, TF_ENV_COLOR], tf[k, TF_ENV_COLOR + 1], tf[k, TF_ENV_COLOR + 2]
         return (f32(f32(cr * tr) + f32(r * f32(_ONE - tr))),
                 f32(f32(cg * tg) + f32(g * f32(_ONE - tg))),
                 f32(f32(cb * tb) + f32(b * f32(_ONE - tb))), out_a)
@@ -472,7 +484,9 @@ def apply_textures(n, tu, tf, texels, tc, r, g, b, a):
             s2, t2 = _project(tc[k, 3])
             rho = _rho(tu, k, s0, t0, s1, t1, s2, t2)
         tr, tg, tb, ta = sample_unit(tu, tf, texels[k], k, s, t, rho)
-        r, g, b, a = tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta)
+        r, g, b, a = tex_env(tu[k, TU_ENV], tu[k, TU_BASE], tf[k, TF_ENV_COLOR],
+                             tf[k, TF_ENV_COLOR + 1], tf[k, TF_ENV_COLOR + 2],
+                             tf[k, TF_ENV_COLOR + 3], r, g, b, a, tr, tg, tb, ta)
     return r, g, b, a
 
 
@@ -481,3 +495,127 @@ def add_secondary(r, g, b, sr, sg, sb):
     """GL_SEPARATE_SPECULAR_COLOR's colour sum (3.9): the secondary colour's rgb added after
     texturing, before fog, unclamped here (the final conversion clamps)."""
     return f32(r + f32(sr)), f32(g + f32(sg)), f32(b + f32(sb))
+
+
+# --- sampling a span of a row (llvmpipe: whole 2x2 quads, the level chosen per quad) ----------
+#
+# The rasterizers sample a span of a row at once (texture_span), then finish each fragment with a
+# call that takes two arrays (softgl.fragment._kernels.texture_pixel): each array a kernel call
+# passes costs Numba an atomic increment and decrement of its reference count, about 5 ns, so
+# what the fragment needs besides its texels travels in the span buffer too.  Its layout, for a
+# draw of ntex packed units and spans up to n pixels (span_buffer): float32 (ntex + 1, n + 2, 4),
+#   [k, i]      unit k's texel at pixel i of the span (r, g, b, a, swizzled by base format);
+#   [ntex, i]   the secondary colour of GL_SEPARATE_SPECULAR_COLOR at pixel i (SPEC_PLANE);
+#   [k, n]      unit k's environment: (ENV_*, BASE_*, 0, 0);
+#   [k, n + 1]  unit k's GL_TEXTURE_ENV_COLOR.
+SPEC_NONE, SPEC_PLANE, SPEC_LIT = 0, 1, 2       # where the secondary colour comes from
+
+# Kernels without Numba's reference counting: they allocate nothing, and the many array
+# arguments of the helpers they inline otherwise cost an atomic increment and decrement each,
+# several times per fragment.
+_plain_kernel = _cached(_nrt=False)
+
+
+@helper
+def span_buffer(ntex, n):
+    """A span buffer for ``ntex`` packed units and spans of up to ``n`` pixels."""
+    return np.zeros((max(ntex, 0) + 1, max(n, 1) + 2, 4), np.float32)
+
+
+@helper
+def _coords_at(pl, row, wx, wy):
+    """The projected (s, t) float32 of the unit whose (s, t, r, q)/w planes are pl[row .. row
+    + 3], at window (wx, wy): each attribute/w plane times 1/(1/w) (float64, rounded to
+    float32), then times 1/q in float32 (as apply_textures: _quad_coords and _project)."""
+    oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+    inv = 1.0 / oow if oow != 0.0 else 0.0
+    s = f32((pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv)
+    t = f32((pl[row + 1, 0] + pl[row + 1, 1] * wx + pl[row + 1, 2] * wy) * inv)
+    q = f32((pl[row + 3, 0] + pl[row + 3, 1] * wx + pl[row + 3, 2] * wy) * inv)
+    if q == _ONE:                   # (the usual q: 1/q and the products are exact, and skipped)
+        return s, t
+    iq = f32(_ONE / q)
+    return f32(s * iq), f32(t * iq)
+
+
+@_plain_kernel
+def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, height, spec,
+                 spec_row):
+    """Fill the span buffer ``out`` (layout above) for the pixels xs .. xe - 1 of row py of a
+    triangle whose planes are ``pl``: the texels of the ``ntex`` packed units (tu, tf, texels:
+    softgl.fragment.texture.PackedTextures; unit k's (s, t, r, q)/w in the rows tex_row + 4 k +
+    c), their environments, and with spec == SPEC_PLANE the secondary colour from the rows
+    spec_row + c (times 1/(1/w)).  Bit for bit what apply_textures gives each pixel.
+
+    llvmpipe shades whole 2x2 quads of its y-down framebuffer (rows counted from the top of a
+    framebuffer ``height`` high): the level of detail comes from the quad's top-left, top-right
+    and bottom-left pixels, helper pixels included, all taken from the plane equations; it is
+    the same for the pixels of a quad, so it is computed once per quad of the span.  Without
+    ``need_lod`` no level of detail is computed (points: their coordinates have no slope)."""
+    n = out.shape[1] - 2
+    if xe - xs > n or ntex + 1 > out.shape[0] or ntex > tu.shape[0] or ntex > tf.shape[0] or \
+            ntex > len(texels) or (ntex > 0 and (tex_row < 1 or tex_row + 4 * ntex > pl.shape[0])):
+        return
+    wy = py + 0.5
+    yd = height - 1 - py                         # the row, counted from the top
+    wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
+    for k in range(ntex):
+        out[k, n, 0] = f32(tu[k, TU_ENV])
+        out[k, n, 1] = f32(tu[k, TU_BASE])
+        for c in range(4):
+            out[k, n + 1, c] = tf[k, TF_ENV_COLOR + c]
+        tex = texels[k]
+        row = tex_row + 4 * k
+        lod = need_lod and tu[k, TU_NEED_LOD] == 1
+        level, frac, linear = select_level(tu, tf, k, f32(0.0))
+        quad = np.int64(-1)
+        for px in range(xs, xe):
+            if lod:
+                qx = px - (px & 1)                # the quad's left column
+                if qx != quad:
+                    s0, t0 = _coords_at(pl, row, qx + 0.5, wtl)
+                    s1, t1 = _coords_at(pl, row, qx + 1.5, wtl)
+                    s2, t2 = _coords_at(pl, row, qx + 0.5, wtl - 1.0)
+                    level, frac, linear = select_level(
+                        tu, tf, k, _rho(tu, k, s0, t0, s1, t1, s2, t2))
+                    quad = qx
+            s, t = _coords_at(pl, row, px + 0.5, wy)
+            r, g, b, a = sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
+            i = px - xs
+            out[k, i, 0] = r
+            out[k, i, 1] = g
+            out[k, i, 2] = b
+            out[k, i, 3] = a
+    if spec == SPEC_PLANE and 1 <= spec_row and spec_row + 3 <= pl.shape[0]:
+        for px in range(xs, xe):
+            wx = px + 0.5
+            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+            inv = 1.0 / oow if oow != 0.0 else 0.0
+            for c in range(3):
+                out[ntex, px - xs, c] = f32((pl[spec_row + c, 0] + pl[spec_row + c, 1] * wx +
+                                             pl[spec_row + c, 2] * wy) * inv)
+
+
+@_plain_kernel
+def texture_pixel(out, i, spec, rgba):
+    """Texturing (3.8.13) and the colour sum (3.9) of the fragment at pixel i of the span that
+    texture_span put in ``out``, whose primary colour is in rgba[0:4]: each unit's
+    environment in order, then by ``spec`` the secondary colour (from the buffer, or from
+    rgba[4:7] when lit per fragment: SPEC_LIT), added after texturing and before fog."""
+    n = out.shape[1] - 2
+    ntex = out.shape[0] - 1
+    if i < 0 or i >= n:
+        return
+    r, g, b, a = f32(rgba[0]), f32(rgba[1]), f32(rgba[2]), f32(rgba[3])
+    for k in range(ntex):
+        r, g, b, a = tex_env(np.int64(out[k, n, 0]), np.int64(out[k, n, 1]), out[k, n + 1, 0],
+                             out[k, n + 1, 1], out[k, n + 1, 2], out[k, n + 1, 3], r, g, b, a,
+                             out[k, i, 0], out[k, i, 1], out[k, i, 2], out[k, i, 3])
+    if spec == SPEC_PLANE:
+        r, g, b = add_secondary(r, g, b, out[ntex, i, 0], out[ntex, i, 1], out[ntex, i, 2])
+    elif spec == SPEC_LIT and rgba.shape[0] >= 7:
+        r, g, b = add_secondary(r, g, b, rgba[4], rgba[5], rgba[6])
+    rgba[0] = r
+    rgba[1] = g
+    rgba[2] = b
+    rgba[3] = a

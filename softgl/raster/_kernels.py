@@ -12,8 +12,9 @@ import numpy as np
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
-                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
-from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE
+                                 fragment_color, lit_call, texture_call, texture_pixel, unorm8,
+                                 write_plain)
+from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_span
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
@@ -181,7 +182,8 @@ def _make_draw_triangles(TEXTURED):
         Texturing: ``ntex`` packed units (tu, tf, texels: softgl.fragment.texture.PackedTextures;
         their coordinates in the columns vl[VARY.TEX] on), and GL_SEPARATE_SPECULAR_COLOR's colour
         sum (the secondary colour in the columns vl[VARY.SPEC], or lit per fragment when
-        ``separate`` in PHONG mode): fragment._kernels.texture_call, decided once per call.
+        ``separate`` in PHONG mode): fragment._texture.texture_span per span of a row, then
+        texture_pixel per fragment, decided once per call.
 
         The walk: bounding box -> band ownership -> facing and culling -> coverage (edge functions,
         the tie rule) -> plane setup at the first covered row -> per pixel: stipple, [early] depth,
@@ -212,7 +214,7 @@ def _make_draw_triangles(TEXTURED):
         tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
         spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
         need_lod = _need_lod(ntex, tu)
-        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        tc = span_buffer(ntex, width if TEXTURED and textured else 1)   # (texture_span)
         # the depth test may come first (it then decides without the colour), and may leave only
         # the writes of the fragment operations to do (decided once per draw: softgl.fragment.ops)
         early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
@@ -351,6 +353,9 @@ def _make_draw_triangles(TEXTURED):
                     continue              # (band 0 storing the planes of another band's triangle)
                 # --- the fragments of the span
                 wy = py + 0.5
+                if TEXTURED and textured:            # the span's texels, level of detail by quads
+                    texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, xs, xe, py,
+                                 height, spec, spec_row)
                 for px in range(xs, xe):
                     if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
                         if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
@@ -380,8 +385,7 @@ def _make_draw_triangles(TEXTURED):
                             rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
                     # ... then texturing and the colour sum, then the fragment colour
                     if TEXTURED and textured:
-                        texture_call(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
-                                     height, spec, spec_row, inv, rgba)
+                        texture_pixel(tc, px - xs, spec, rgba)
                     fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                     if direct:                 # the depth test passed above: write, as fragment()
                         write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)
@@ -428,7 +432,7 @@ def _make_shade_visible(TEXTURED):
         textured = ntex > 0 or separate
         tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
         need_lod = _need_lod(ntex, tu)
-        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        tc = span_buffer(ntex, 1)
         for py in range(max(rect[1], 0), min(rect[3], h)):
             if (py >> BAND_BITS) % nbands != band:
                 continue
@@ -483,7 +487,7 @@ def _make_draw_points(TEXTURED):
         textured = ntex > 0 or spec != SPEC_NONE
         tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
         spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
-        tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+        tc = span_buffer(ntex, 1)
         rx0 = max(clip_rect[0], 0)
         ry0 = max(clip_rect[1], 0)
         rx1 = min(clip_rect[2], w)

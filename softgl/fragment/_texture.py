@@ -292,21 +292,28 @@ def _exponent_bits(x):
     """The biased exponent field of a positive float32 x (0 for zero)."""
     if not (x > f32(0.0)):
         return np.int64(0)
-    if not (x < np.inf):
-        return np.int64(255)
-    return np.int64(math.frexp(np.float64(x))[1] + 126)
+    e = np.int64((f32(x).view(np.int32) >> 23) & 255)    # (255 for inf)
+    if e == 0:                                            # subnormal: as frexp counts it
+        return np.int64(math.frexp(np.float64(x))[1] + 126)
+    return e
 
 
 @helper
 def _fast_log2(x):
     """lp_build_fast_log2 of a float32 x = m 2^e (m in [1, 2)): (e - 1) + m, piecewise linear
-    in the mantissa (exact at powers of two, up to 0.086 below log2 in between)."""
+    in the mantissa (exact at powers of two, up to 0.086 below log2 in between).  From the
+    float's bits (a library frexp cost as much as the rest of a quad's level of detail)."""
     if not (x > f32(0.0)):
         return f32(-127.0)
     if not (x < np.inf):
         return f32(128.0)
-    m, e = math.frexp(np.float64(x))              # x = m 2^e, m in [0.5, 1)
-    return f32(f32(e - 2) + f32(m + m))
+    bits = f32(x).view(np.int32)
+    e = (bits >> 23) & 255
+    if e == 0:                                # subnormal: frexp normalises it
+        m, e2 = math.frexp(np.float64(x))     # x = m 2^e2, m in [0.5, 1)
+        return f32(f32(e2 - 2) + f32(m + m))
+    m = np.int32((bits & 0x7FFFFF) | 0x3F800000).view(np.float32)     # in [1, 2)
+    return f32(f32(e - 128) + m)
 
 
 @helper
@@ -377,26 +384,64 @@ def select_level(tu, tf, k, rho):
 
 
 @helper
+def _fixed_level(tu, tex, k, level, s, t, linear):
+    """The 8-bit texel (ints r, g, b, a) of level ``level`` at (s, t) on the fixed-point path
+    (8-bit texture, wraps GL_REPEAT / GL_CLAMP_TO_EDGE: no border texels), nearest or
+    bilinear: as _nearest and _fixed_linear, without their float conversions."""
+    off = tu[k, TU_LEVELS + 3 * level]
+    w = tu[k, TU_LEVELS + 3 * level + 1]
+    h = tu[k, TU_LEVELS + 3 * level + 2]
+    two = tu[k, TU_DIMS] == 2
+    if not linear:
+        i = _nearest_index(s, w, tu[k, TU_WRAP_S])
+        j = _nearest_index(t, h, tu[k, TU_WRAP_T]) if two else np.int64(0)
+        if i < 0 or j < 0:                      # (no border on this path; kept in bounds)
+            i, j = np.int64(0), np.int64(0)
+        p = off + (j * w + i) * 4
+        return (np.int64(tex[p]), np.int64(tex[p + 1]), np.int64(tex[p + 2]),
+                np.int64(tex[p + 3]))
+    i0, i1, ws = _fixed_taps(s, w, tu[k, TU_WRAP_S])
+    if two:
+        j0, j1, wt = _fixed_taps(t, h, tu[k, TU_WRAP_T])
+    else:
+        j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
+    p00 = off + (j0 * w + i0) * 4
+    p01 = off + (j0 * w + i1) * 4
+    p10 = off + (j1 * w + i0) * 4
+    p11 = off + (j1 * w + i1) * 4
+    r = lerp8(wt, lerp8(ws, np.int64(tex[p00]), np.int64(tex[p01])),
+              lerp8(ws, np.int64(tex[p10]), np.int64(tex[p11])))
+    g = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 1]), np.int64(tex[p01 + 1])),
+              lerp8(ws, np.int64(tex[p10 + 1]), np.int64(tex[p11 + 1])))
+    b = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 2]), np.int64(tex[p01 + 2])),
+              lerp8(ws, np.int64(tex[p10 + 2]), np.int64(tex[p11 + 2])))
+    a = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 3]), np.int64(tex[p01 + 3])),
+              lerp8(ws, np.int64(tex[p10 + 3]), np.int64(tex[p11 + 3])))
+    return r, g, b, a
+
+
+@helper
 def sample_selected(tu, tf, tex, k, level, frac, linear, s, t):
     """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
-    projected (s, t) on ``level`` (blended with level + 1 by ``frac``: select_level)."""
-    fixed = tu[k, TU_FIXED] == 1
-    r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, fixed)
-    if frac > f32(0.0):
-        r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, level + 1, s, t, linear, fixed)
-        if fixed:
+    projected (s, t) on ``level``, blended with level + 1 by ``frac`` (select_level): what
+    sample_unit gives, with the 8-bit path kept in integers until the end."""
+    if tu[k, TU_FIXED] == 1:
+        r, g, b, a = _fixed_level(tu, tex, k, level, s, t, linear)
+        if frac > f32(0.0):
+            r1, g1, b1, a1 = _fixed_level(tu, tex, k, level + 1, s, t, linear)
             w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
-            r = f32(lerp8(w8, np.int64(r), np.int64(r1)))
-            g = f32(lerp8(w8, np.int64(g), np.int64(g1)))
-            b = f32(lerp8(w8, np.int64(b), np.int64(b1)))
-            a = f32(lerp8(w8, np.int64(a), np.int64(a1)))
-        else:
-            r = fma32(frac, f32(r1 - r), r)
-            g = fma32(frac, f32(g1 - g), g)
-            b = fma32(frac, f32(b1 - b), b)
-            a = fma32(frac, f32(a1 - a), a)
-    if fixed:
-        return r * _INV255, g * _INV255, b * _INV255, a * _INV255
+            r = lerp8(w8, r, r1)
+            g = lerp8(w8, g, g1)
+            b = lerp8(w8, b, b1)
+            a = lerp8(w8, a, a1)
+        return f32(r) * _INV255, f32(g) * _INV255, f32(b) * _INV255, f32(a) * _INV255
+    r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, False)
+    if frac > f32(0.0):
+        r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, level + 1, s, t, linear, False)
+        r = fma32(frac, f32(r1 - r), r)
+        g = fma32(frac, f32(g1 - g), g)
+        b = fma32(frac, f32(b1 - b), b)
+        a = fma32(frac, f32(a1 - a), a)
     return r, g, b, a
 
 
@@ -404,9 +449,69 @@ def sample_selected(tu, tf, tex, k, level, frac, linear, s, t):
 def sample_unit(tu, tf, tex, k, s, t, rho):
     """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
     projected (s, t), for a quad whose rho (``_rho``) is given (ignored when the unit needs no
-    level of detail)."""
-    level, frac, linear = select_level(tu, tf, k, rho)
-    return sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
+    level of detail).  The plain per-pixel form (apply_textures, the tests' oracle); the
+    rasterizers use texture_span, which gives the same bits."""
+    last = tu[k, TU_LAST]
+    fixed = tu[k, TU_FIXED] == 1
+    minf = tu[k, TU_MIN]
+    minify = False
+    lod = f32(0.0)
+    if tu[k, TU_NEED_LOD] == 1:
+        rho2 = rho if tu[k, TU_DIMS] == 2 else f32(rho * rho)
+        if tu[k, TU_LOD_ADJUST] == 1:
+            lod = f32(f32(_fast_log2(rho2) * _HALF) + tf[k, TF_LOD_BIAS])
+            if lod < tf[k, TF_MIN_LOD]:
+                lod = tf[k, TF_MIN_LOD]
+            if lod > tf[k, TF_MAX_LOD]:
+                lod = tf[k, TF_MAX_LOD]
+            minify = lod > f32(0.0)
+        else:
+            # the switch point is c = 0 for every filter pair (texture-rules 4, 9)
+            minify = (rho2 > _ONE) if tu[k, TU_DIMS] == 2 else (rho > _ONE)
+    if not minify:
+        r, g, b, a = _sample_level(tu, tf, tex, k, 0, s, t, tu[k, TU_MAG] == 1, fixed)
+    else:
+        linear = minf == MIN_LINEAR or minf == MIN_LINEAR_MIPMAP_NEAREST or \
+            minf == MIN_LINEAR_MIPMAP_LINEAR
+        if minf == MIN_NEAREST or minf == MIN_LINEAR:
+            r, g, b, a = _sample_level(tu, tf, tex, k, 0, s, t, linear, fixed)
+        elif minf == MIN_NEAREST_MIPMAP_NEAREST or minf == MIN_LINEAR_MIPMAP_NEAREST:
+            if tu[k, TU_LOD_ADJUST] == 1:
+                level = np.int64(np.floor(f32(lod + _HALF)))
+            elif tu[k, TU_DIMS] == 2:
+                level = (_exponent_bits(rho) - 126) >> 1       # round(log2 rho), exactly
+            else:
+                level = _exponent_bits(f32(rho * f32(1.4142135))) - 127
+            level = 0 if level < 0 else (last if level > last else level)
+            r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, fixed)
+        else:
+            if tu[k, TU_LOD_ADJUST] == 0:
+                rho2 = rho if tu[k, TU_DIMS] == 2 else f32(rho * rho)
+                lod = f32(_fast_log2(rho2) * _HALF)
+            fl = f32(np.floor(lod))
+            l0 = np.int64(fl)
+            frac = f32(lod - fl)
+            if l0 < 0:
+                l0, frac = 0, f32(0.0)
+            elif l0 >= last:
+                l0, frac = last, f32(0.0)
+            r, g, b, a = _sample_level(tu, tf, tex, k, l0, s, t, linear, fixed)
+            if frac > f32(0.0):
+                r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, l0 + 1, s, t, linear, fixed)
+                if fixed:
+                    w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
+                    r = f32(lerp8(w8, np.int64(r), np.int64(r1)))
+                    g = f32(lerp8(w8, np.int64(g), np.int64(g1)))
+                    b = f32(lerp8(w8, np.int64(b), np.int64(b1)))
+                    a = f32(lerp8(w8, np.int64(a), np.int64(a1)))
+                else:
+                    r = fma32(frac, f32(r1 - r), r)
+                    g = fma32(frac, f32(g1 - g), g)
+                    b = fma32(frac, f32(b1 - b), b)
+                    a = fma32(frac, f32(a1 - a), a)
+    if fixed:
+        return r * _INV255, g * _INV255, b * _INV255, a * _INV255
+    return r, g, b, a
 
 
 # --- the texture environment (3.8.13; Mesa's per-base-format table, texture-rules 5) -----------

@@ -353,9 +353,7 @@ def _make_draw_triangles(TEXTURED):
                     continue              # (band 0 storing the planes of another band's triangle)
                 # --- the fragments of the span
                 wy = py + 0.5
-                if TEXTURED and textured:            # the span's texels, level of detail by quads
-                    texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, xs, xe, py,
-                                 height, spec, spec_row)
+                sampled = -1                   # where texture_span began this span (TEXTURED)
                 for px in range(xs, xe):
                     if stipple != 0:                # polygon stipple (3.6.2): window x, y mod 32
                         if (fs[FS.STIPPLE_ROWS + (py & 31)] >> (31 - (px & 31))) & 1 == 0:
@@ -385,7 +383,11 @@ def _make_draw_triangles(TEXTURED):
                             rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
                     # ... then texturing and the colour sum, then the fragment colour
                     if TEXTURED and textured:
-                        texture_pixel(tc, px - xs, spec, rgba)
+                        if sampled < 0:     # the texels from here to the span's end, by quads
+                            texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px, xe,
+                                         py, height, spec, spec_row)
+                            sampled = px
+                        texture_pixel(tc, px - sampled, spec, rgba)
                     fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                     if direct:                 # the depth test passed above: write, as fragment()
                         write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color, depth)

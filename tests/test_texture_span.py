@@ -1,0 +1,181 @@
+"""The span sampler the rasterizers use (softgl.fragment._texture.texture_span, then
+texture_pixel) against the plain per-pixel form (apply_textures, fed as a rasterizer fed it
+before: the coordinates of each pixel and of its quad's top-left, top-right and bottom-left
+pixels from the planes), bit for bit, on random perspective planes over every filter, wrap,
+base format, environment, 1D and 2D, non-power-of-two sizes, LOD bias and clamps, and two
+units.  (The per-pixel form itself is checked against hand-worked texels in
+test_texture_sampling.py, and both against Mesa in test_texture_scenes.py.)"""
+import itertools
+
+import numpy as np
+import pytest
+
+from softgl import gl
+from softgl._jit import kernel
+from softgl.fragment import _texture as K
+from softgl.fragment.texture import pack_units
+
+
+@kernel
+def _per_pixel(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out):
+    """out[px - xs] = apply_textures of pixel (px, py), its quad's coordinates as
+    texture_span's docstring says (llvmpipe's y-down quads)."""
+    tc = np.zeros((4, 4, 4), np.float32)
+    yd = height - 1 - py
+    ytl = height - 1 - (yd - (yd & 1))
+    for px in range(xs, xe):
+        qx = px - (px & 1)
+        for j in range(4):
+            wx = (px + 0.5, qx + 0.5, qx + 1.5, qx + 0.5)[j]
+            wy = (py + 0.5, ytl + 0.5, ytl + 0.5, ytl - 0.5)[j]
+            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+            inv = 1.0 / oow if oow != 0.0 else 0.0
+            for k in range(ntex):
+                for c in range(4):
+                    row = tex_row + 4 * k + c
+                    tc[k, j, c] = np.float32((pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy)
+                                             * inv)
+        r, g, b, a = K.apply_textures(ntex, tu, tf, texels, tc, color[0], color[1], color[2],
+                                      color[3])
+        out[px - xs, 0], out[px - xs, 1], out[px - xs, 2], out[px - xs, 3] = r, g, b, a
+
+
+@kernel
+def _by_span(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out):
+    buf = K.span_buffer(ntex, xe - xs)
+    K.texture_span(pl, tex_row, ntex, True, tu, tf, texels, buf, xs, xe, py, height,
+                   K.SPEC_NONE, 0)
+    rgba = np.empty(4)
+    for px in range(xs, xe):
+        for c in range(4):
+            rgba[c] = color[c]
+        K.texture_pixel(buf, px - xs, K.SPEC_NONE, rgba)
+        for c in range(4):
+            out[px - xs, c] = np.float32(rgba[c])
+
+
+def _random_planes(rng, ntex, scale):
+    """Planes of 1/w (positive over the window, varying up to 1:8 across it: a receding
+    plane) and of (s, t, r, q)/w per unit, ``scale`` texels per pixel or so."""
+    pl = np.zeros((2 + 4 * ntex, 3))
+    w0 = rng.uniform(0.05, 1.0)
+    pl[0] = (w0, rng.uniform(-1, 1) * w0 / 300, rng.uniform(-1, 1) * w0 / 300)
+    for k in range(ntex):
+        for c in range(4):
+            row = pl[2 + 4 * k + c]
+            if c == 3:
+                # q: most often 1 (the plane of 1/w itself), else projective
+                row[:] = pl[0] if rng.random() < 0.6 else pl[0] * rng.uniform(0.5, 2.0) + \
+                    rng.uniform(-1, 1, 3) * (0.2 * w0, w0 / 2000, w0 / 2000)
+            else:
+                row[:] = rng.uniform(-4, 4, 3) * (w0, w0 * scale / 16, w0 * scale / 16)
+    return pl
+
+
+def _texture(rng, target, w, h, internal, min_filter, mag_filter, wrap):
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(target, name)
+    gl.glTexParameteri(target, gl.GL_TEXTURE_MIN_FILTER, min_filter)
+    gl.glTexParameteri(target, gl.GL_TEXTURE_MAG_FILTER, mag_filter)
+    gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_S, wrap[0])
+    gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_T, wrap[1])
+    gl.glTexParameterfv(target, gl.GL_TEXTURE_BORDER_COLOR, tuple(rng.uniform(0, 1, 4)))
+    level = 0
+    while True:
+        img = rng.integers(0, 256, (h, w, 4), dtype=np.uint8)
+        if target == gl.GL_TEXTURE_1D:
+            gl.glTexImage1D(target, level, internal, w, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        else:
+            gl.glTexImage2D(target, level, internal, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                            img)
+        if w == 1 and h == 1:
+            break
+        w, h, level = max(1, w // 2), max(1, h // 2), level + 1
+    gl.glEnable(target)
+
+
+MIN_FILTERS = (gl.GL_NEAREST, gl.GL_LINEAR, gl.GL_NEAREST_MIPMAP_NEAREST,
+               gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_NEAREST_MIPMAP_LINEAR,
+               gl.GL_LINEAR_MIPMAP_LINEAR)
+WRAPS = (gl.GL_REPEAT, gl.GL_CLAMP_TO_EDGE, gl.GL_CLAMP, gl.GL_MIRRORED_REPEAT)
+CASES = list(itertools.product(MIN_FILTERS, (gl.GL_NEAREST, gl.GL_LINEAR), WRAPS))
+
+
+def _compare(ctx, rng, spans=12):
+    packed = pack_units(ctx.state)
+    assert packed is not None
+    n = 0
+    for _ in range(spans):
+        pl = _random_planes(rng, packed.n, scale=float(np.exp(rng.uniform(-2.5, 3.5))))
+        height = int(rng.integers(5, 400))
+        py = int(rng.integers(0, height))
+        xs = int(rng.integers(0, 40))
+        xe = xs + int(rng.integers(1, 60))
+        color = rng.uniform(0, 1, 4).astype(np.float32)
+        want = np.zeros((xe - xs, 4), np.float32)
+        got = np.ones((xe - xs, 4), np.float32)
+        args = (pl, 2, packed.n, packed.tu, packed.tf, packed.texels, xs, xe, py, height, color)
+        _per_pixel(*args, want)
+        _by_span(*args, got)
+        assert np.array_equal(want.view(np.uint32), got.view(np.uint32)), (pl, py, height, xs)
+        n += xe - xs
+    return n
+
+
+@pytest.mark.parametrize("min_filter, mag_filter, wrap", CASES)
+def test_span_matches_per_pixel_2d(ctx, min_filter, mag_filter, wrap):
+    rng = np.random.default_rng(min_filter * 7 + mag_filter * 3 + wrap)
+    for w, h in ((8, 8), (6, 5), (16, 4)):
+        _texture(rng, gl.GL_TEXTURE_2D, w, h, gl.GL_RGBA, min_filter, mag_filter,
+                 (wrap, rng.choice(WRAPS)))
+        assert _compare(ctx, rng) > 0
+
+
+@pytest.mark.parametrize("min_filter", MIN_FILTERS)
+def test_span_matches_per_pixel_1d_formats_and_lod_adjust(ctx, min_filter):
+    rng = np.random.default_rng(min_filter)
+    _texture(rng, gl.GL_TEXTURE_1D, 16, 1, gl.GL_RGBA, min_filter, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    _compare(ctx, rng)
+    gl.glDisable(gl.GL_TEXTURE_1D)
+    for internal, env in ((gl.GL_RGB, gl.GL_DECAL), (gl.GL_LUMINANCE, gl.GL_BLEND),
+                          (gl.GL_ALPHA, gl.GL_REPLACE), (gl.GL_INTENSITY, gl.GL_ADD),
+                          (gl.GL_LUMINANCE_ALPHA, gl.GL_MODULATE), (gl.GL_RGBA, gl.GL_DECAL),
+                          (gl.GL_RGB10, gl.GL_MODULATE)):
+        _texture(rng, gl.GL_TEXTURE_2D, 8, 8, internal, min_filter, gl.GL_NEAREST,
+                 (gl.GL_REPEAT, gl.GL_CLAMP_TO_EDGE))
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, env)
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, tuple(rng.uniform(0, 1, 4)))
+        _compare(ctx, rng, spans=4)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_LOD_BIAS, 0.75)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_LOD, 0.5)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LOD, 2.25)
+    _compare(ctx, rng)
+
+
+def test_span_matches_per_pixel_two_units(ctx):
+    rng = np.random.default_rng(2)
+    _texture(rng, gl.GL_TEXTURE_2D, 8, 8, gl.GL_RGB, gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    _texture(rng, gl.GL_TEXTURE_2D, 4, 8, gl.GL_LUMINANCE, gl.GL_NEAREST_MIPMAP_NEAREST,
+             gl.GL_NEAREST, (gl.GL_CLAMP, gl.GL_MIRRORED_REPEAT))
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_ADD)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    assert pack_units(ctx.state).n == 2
+    _compare(ctx, rng, spans=40)
+
+
+def test_span_buffer_bounds_are_kept():
+    """A span longer than the buffer, or more units than it has, writes nothing."""
+    buf = np.zeros((2, 4 + 2, 4), np.float32)
+    tu = np.zeros((4, K.TU_SIZE), np.int64)
+    tf = np.zeros((4, K.TF_SIZE), np.float32)
+    texels = (np.zeros(4, np.uint8),) * 4
+    pl = np.ones((6, 3))
+    K.texture_span(pl, 2, 1, True, tu, tf, texels, buf, 0, 5, 0, 10, K.SPEC_NONE, 0)
+    K.texture_span(pl, 2, 2, True, tu, tf, texels, buf, 0, 2, 0, 10, K.SPEC_NONE, 0)
+    assert not buf.any()
+    rgba = np.full(4, 0.5)
+    K.texture_pixel(buf, 4, K.SPEC_NONE, rgba)          # past the span: unchanged
+    assert (rgba == 0.5).all()

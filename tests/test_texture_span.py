@@ -171,7 +171,7 @@ def test_span_buffer_bounds_are_kept():
     buf = np.zeros((2, 4 + 2, 4), np.float32)
     tu = np.zeros((4, K.TU_SIZE), np.int64)
     tf = np.zeros((4, K.TF_SIZE), np.float32)
-    texels = (np.zeros(4, np.uint8),) * 4
+    texels = (np.zeros(1, np.uint32),) * 4
     pl = np.ones((6, 3))
     K.texture_span(pl, 2, 1, True, tu, tf, texels, buf, 0, 5, 0, 10, K.SPEC_NONE, 0)
     K.texture_span(pl, 2, 2, True, tu, tf, texels, buf, 0, 2, 0, 10, K.SPEC_NONE, 0)

@@ -1,5 +1,5 @@
-"""Where a textured-720p frame goes: the whole frame, and its floor and spheres drawn alone,
-in CPU time of the calling thread (run with SOFTGL_THREADS=1), best of N frames.
+"""Where a textured-720p frame goes: the whole frame, its floor alone and the spheres (the
+difference), each also with GL_TEXTURE_2D never enabled (in parentheses), in CPU time of the calling thread (run with SOFTGL_THREADS=1), best of N frames.
 
     SOFTGL_THREADS=1 python tools/texture_frame_split.py [--frames N]
 """
@@ -48,9 +48,22 @@ def main():
                 setattr(glu, name, real)
         return run
 
+    def untextured(fn):
+        def run():
+            enable = gl.glEnable
+            gl.glEnable = lambda cap: None if cap == gl.GL_TEXTURE_2D else enable(cap)
+            try:
+                fn()
+            finally:
+                gl.glEnable = enable
+        return run
+
     t = best(whole, args.frames)
     t_floor = best(without("gluSphere"), args.frames)
-    print(f"frame {t:6.1f} ms   floor (no spheres) {t_floor:6.1f} ms   spheres {t - t_floor:6.1f} ms")
+    t_plain = best(untextured(whole), args.frames)
+    t_plain_floor = best(untextured(without("gluSphere")), args.frames)
+    print(f"frame {t:6.1f} ms (untextured {t_plain:6.1f})   floor {t_floor:6.1f} "
+          f"({t_plain_floor:6.1f})   spheres {t - t_floor:6.1f} ({t_plain - t_plain_floor:6.1f})")
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ Everything else (GL_CLAMP, GL_MIRRORED_REPEAT, border colours, channels wider th
 float ("SoA") path with fused multiply-adds.
 """
 import math
+import sys
 
 import numpy as np
 
@@ -34,7 +35,7 @@ TU_FIXED = 7               # 1: the 8-bit fixed-point path
 TU_LAST = 8                # last mipmap level, relative to the base level (0: no mipmaps)
 TU_NEED_LOD = 9            # a level of detail is computed (min != mag filter, or mipmaps)
 TU_LOD_ADJUST = 10         # LOD bias or LOD clamps in effect
-TU_LEVELS = 11             # 11 + 3 i: offset, width, height of level i (from the base level)
+TU_LEVELS = 11             # 11 + 3 i: offset (in texels), width, height of level i (from the base)
 TU_SIZE = TU_LEVELS + 3 * 15
 # tf (float32) layout
 TF_BORDER = 0              # 0..3: the border colour as a texel of the base format
@@ -100,9 +101,14 @@ def _fract(s):
 
 # --- texel fetch ---------------------------------------------------------------------------
 
+# The texels of a level: uint32 words, one per texel, the channels r, g, b, a in memory order
+# (a view of the object's flat uint8 levels: softgl.fragment.texture); channel c's bits:
+_CHANNEL_SHIFT = (0, 8, 16, 24) if sys.byteorder == "little" else (24, 16, 8, 0)
+
+
 @helper
 def _texel8(tex, off, w, x, y, c):
-    return np.int64(tex[off + (y * w + x) * 4 + c])
+    return (np.int64(tex[off + y * w + x]) >> _CHANNEL_SHIFT[c]) & 255
 
 
 # --- nearest ------------------------------------------------------------------------------
@@ -383,11 +389,32 @@ def select_level(tu, tf, k, rho):
     return np.int64(l0), frac, linear
 
 
+# The 8-bit path filters two channels per integer: a texel's bytes 0 and 2 in one ("lo"),
+# bytes 1 and 3 in the other ("hi"), each in a 16-bit lane.  lerp8(w, a, b) = a + ((w (b - a) +
+# 128) >> 8) is (a (256 - w) + b w + 128) >> 8 (a is an integer), whose terms are never negative
+# and stay below 2^16 for w in 0..255: no lane carries into the next.
+_LANES = 0x00FF00FF
+_LANES_HALF = 0x00800080
+
+
+@helper
+def _lerp_lanes(w, a, b):
+    """lerp8 on both lanes of a and b."""
+    return ((a * (256 - w) + b * w + _LANES_HALF) >> 8) & _LANES
+
+
+@helper
+def _lanes_channel(lo, hi, c):
+    """Channel c (8-bit int) of a texel split into lanes."""
+    sh = _CHANNEL_SHIFT[c]
+    return ((hi if sh & 8 else lo) >> (sh & 16)) & 255
+
+
 @helper
 def _fixed_level(tu, tex, k, level, s, t, linear):
-    """The 8-bit texel (ints r, g, b, a) of level ``level`` at (s, t) on the fixed-point path
-    (8-bit texture, wraps GL_REPEAT / GL_CLAMP_TO_EDGE: no border texels), nearest or
-    bilinear: as _nearest and _fixed_linear, without their float conversions."""
+    """The 8-bit texel of level ``level`` at (s, t) on the fixed-point path (8-bit texture,
+    wraps GL_REPEAT / GL_CLAMP_TO_EDGE: no border texels), nearest or bilinear, as lanes (lo,
+    hi): what _nearest and _fixed_linear give, channel for channel."""
     off = tu[k, TU_LEVELS + 3 * level]
     w = tu[k, TU_LEVELS + 3 * level + 1]
     h = tu[k, TU_LEVELS + 3 * level + 2]
@@ -397,27 +424,22 @@ def _fixed_level(tu, tex, k, level, s, t, linear):
         j = _nearest_index(t, h, tu[k, TU_WRAP_T]) if two else np.int64(0)
         if i < 0 or j < 0:                      # (no border on this path; kept in bounds)
             i, j = np.int64(0), np.int64(0)
-        p = off + (j * w + i) * 4
-        return (np.int64(tex[p]), np.int64(tex[p + 1]), np.int64(tex[p + 2]),
-                np.int64(tex[p + 3]))
+        x = np.int64(tex[off + j * w + i])
+        return x & _LANES, (x >> 8) & _LANES
     i0, i1, ws = _fixed_taps(s, w, tu[k, TU_WRAP_S])
     if two:
         j0, j1, wt = _fixed_taps(t, h, tu[k, TU_WRAP_T])
     else:
         j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
-    p00 = off + (j0 * w + i0) * 4
-    p01 = off + (j0 * w + i1) * 4
-    p10 = off + (j1 * w + i0) * 4
-    p11 = off + (j1 * w + i1) * 4
-    r = lerp8(wt, lerp8(ws, np.int64(tex[p00]), np.int64(tex[p01])),
-              lerp8(ws, np.int64(tex[p10]), np.int64(tex[p11])))
-    g = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 1]), np.int64(tex[p01 + 1])),
-              lerp8(ws, np.int64(tex[p10 + 1]), np.int64(tex[p11 + 1])))
-    b = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 2]), np.int64(tex[p01 + 2])),
-              lerp8(ws, np.int64(tex[p10 + 2]), np.int64(tex[p11 + 2])))
-    a = lerp8(wt, lerp8(ws, np.int64(tex[p00 + 3]), np.int64(tex[p01 + 3])),
-              lerp8(ws, np.int64(tex[p10 + 3]), np.int64(tex[p11 + 3])))
-    return r, g, b, a
+    x00 = np.int64(tex[off + j0 * w + i0])
+    x01 = np.int64(tex[off + j0 * w + i1])
+    x10 = np.int64(tex[off + j1 * w + i0])
+    x11 = np.int64(tex[off + j1 * w + i1])
+    lo = _lerp_lanes(wt, _lerp_lanes(ws, x00 & _LANES, x01 & _LANES),
+                     _lerp_lanes(ws, x10 & _LANES, x11 & _LANES))
+    hi = _lerp_lanes(wt, _lerp_lanes(ws, (x00 >> 8) & _LANES, (x01 >> 8) & _LANES),
+                     _lerp_lanes(ws, (x10 >> 8) & _LANES, (x11 >> 8) & _LANES))
+    return lo, hi
 
 
 @helper
@@ -426,15 +448,14 @@ def sample_selected(tu, tf, tex, k, level, frac, linear, s, t):
     projected (s, t) on ``level``, blended with level + 1 by ``frac`` (select_level): what
     sample_unit gives, with the 8-bit path kept in integers until the end."""
     if tu[k, TU_FIXED] == 1:
-        r, g, b, a = _fixed_level(tu, tex, k, level, s, t, linear)
+        lo, hi = _fixed_level(tu, tex, k, level, s, t, linear)
         if frac > f32(0.0):
-            r1, g1, b1, a1 = _fixed_level(tu, tex, k, level + 1, s, t, linear)
+            lo1, hi1 = _fixed_level(tu, tex, k, level + 1, s, t, linear)
             w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
-            r = lerp8(w8, r, r1)
-            g = lerp8(w8, g, g1)
-            b = lerp8(w8, b, b1)
-            a = lerp8(w8, a, a1)
-        return f32(r) * _INV255, f32(g) * _INV255, f32(b) * _INV255, f32(a) * _INV255
+            lo = _lerp_lanes(w8, lo, lo1)
+            hi = _lerp_lanes(w8, hi, hi1)
+        return (f32(_lanes_channel(lo, hi, 0)) * _INV255, f32(_lanes_channel(lo, hi, 1)) * _INV255,
+                f32(_lanes_channel(lo, hi, 2)) * _INV255, f32(_lanes_channel(lo, hi, 3)) * _INV255)
     r, g, b, a = _sample_level(tu, tf, tex, k, level, s, t, linear, False)
     if frac > f32(0.0):
         r1, g1, b1, a1 = _sample_level(tu, tf, tex, k, level + 1, s, t, linear, False)
@@ -655,8 +676,10 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
     llvmpipe shades whole 2x2 quads of its y-down framebuffer (rows counted from the top of a
     framebuffer ``height`` high): the level of detail comes from the quad's top-left, top-right
     and bottom-left pixels, helper pixels included, all taken from the plane equations; it is
-    the same for the pixels of a quad, so it is computed once per quad of the span.  Without
-    ``need_lod`` no level of detail is computed (points: their coordinates have no slope)."""
+    the same for the pixels of a quad, so it is computed once per quad of the span, from the
+    coordinates of the quad's pixels in row py (which the span samples) and of its corners in
+    the other row.  Without ``need_lod`` no level of detail is computed (points: their
+    coordinates have no slope)."""
     n = out.shape[1] - 2
     if xe - xs > n or ntex + 1 > out.shape[0] or ntex > tu.shape[0] or ntex > tf.shape[0] or \
             ntex > len(texels) or (ntex > 0 and (tex_row < 1 or tex_row + 4 * ntex > pl.shape[0])):
@@ -664,6 +687,7 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
     wy = py + 0.5
     yd = height - 1 - py                         # the row, counted from the top
     wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
+    top = (yd & 1) == 0                          # is row py that top row (wy == wtl)?
     for k in range(ntex):
         out[k, n, 0] = f32(tu[k, TU_ENV])
         out[k, n, 1] = f32(tu[k, TU_BASE])
@@ -673,24 +697,27 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
         row = tex_row + 4 * k
         lod = need_lod and tu[k, TU_NEED_LOD] == 1
         level, frac, linear = select_level(tu, tf, k, f32(0.0))
-        quad = np.int64(-1)
-        for px in range(xs, xe):
-            if lod:
-                qx = px - (px & 1)                # the quad's left column
-                if qx != quad:
+        for qx in range(xs - (xs & 1), xe, 2):       # the quads the span crosses
+            # the quad's two pixels in this row (one may be a helper pixel, outside the span)
+            sl, tl = _coords_at(pl, row, qx + 0.5, wy)
+            sr, tr = _coords_at(pl, row, qx + 1.5, wy)
+            if lod:                                  # and the corner(s) in its other row
+                if top:
+                    s2, t2 = _coords_at(pl, row, qx + 0.5, wtl - 1.0)
+                    rho = _rho(tu, k, sl, tl, sr, tr, s2, t2)
+                else:
                     s0, t0 = _coords_at(pl, row, qx + 0.5, wtl)
                     s1, t1 = _coords_at(pl, row, qx + 1.5, wtl)
-                    s2, t2 = _coords_at(pl, row, qx + 0.5, wtl - 1.0)
-                    level, frac, linear = select_level(
-                        tu, tf, k, _rho(tu, k, s0, t0, s1, t1, s2, t2))
-                    quad = qx
-            s, t = _coords_at(pl, row, px + 0.5, wy)
-            r, g, b, a = sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
-            i = px - xs
-            out[k, i, 0] = r
-            out[k, i, 1] = g
-            out[k, i, 2] = b
-            out[k, i, 3] = a
+                    rho = _rho(tu, k, s0, t0, s1, t1, sl, tl)
+                level, frac, linear = select_level(tu, tf, k, rho)
+            for px in range(max(qx, xs), min(qx + 2, xe)):
+                s, t = (sl, tl) if px == qx else (sr, tr)
+                r, g, b, a = sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
+                i = px - xs
+                out[k, i, 0] = r
+                out[k, i, 1] = g
+                out[k, i, 2] = b
+                out[k, i, 3] = a
     if spec == SPEC_PLANE and 1 <= spec_row and spec_row + 3 <= pl.shape[0]:
         for px in range(xs, xe):
             wx = px + 0.5

@@ -17,14 +17,15 @@ _BASE_CODES = {C.GL_ALPHA: K.BASE_ALPHA, C.GL_LUMINANCE: K.BASE_LUMINANCE,
                C.GL_LUMINANCE_ALPHA: K.BASE_LUMINANCE_ALPHA, C.GL_INTENSITY: K.BASE_INTENSITY,
                C.GL_RGB: K.BASE_RGB, C.GL_RGBA: K.BASE_RGBA}
 _SIMPLE_WRAPS = (C.GL_REPEAT, C.GL_CLAMP_TO_EDGE)      # llvmpipe's 8-bit (AoS) filtering
-_NO_TEXELS = np.zeros(4, np.uint8)
+_NO_TEXELS = np.zeros(1, np.uint32)
 
 
 class PackedTextures:
     """What the kernels need to texture a draw: ``n`` packed units; ``units[k]`` the GL unit
     of packed slot k (whose texture coordinates the vertex stage must deliver); ``tu`` int64
     (MAX_TEXTURE_UNITS, TU_SIZE) and ``tf`` float32 (MAX_TEXTURE_UNITS, TF_SIZE) parameter
-    tables; ``texels`` a tuple of MAX_TEXTURE_UNITS flat uint8 arrays (unused slots: a dummy)."""
+    tables; ``texels`` a tuple of MAX_TEXTURE_UNITS flat uint32 arrays, a texel's r, g, b, a
+    bytes per word (views of the objects' flat uint8 levels; unused slots: a dummy)."""
 
     def __init__(self, units, tu, tf, texels):
         self.units = units
@@ -101,12 +102,13 @@ def pack_units(st):
         row[K.TU_LOD_ADJUST] = int(bias != 0.0 or p.min_lod > 0.0 or p.max_lod < last)
         for i in range(last + 1):
             row[K.TU_LEVELS + 3 * i:K.TU_LEVELS + 3 * i + 3] = table[p.base_level + i]
+            row[K.TU_LEVELS + 3 * i] //= 4                       # in texels (uint32 words)
         tf[k, K.TF_BORDER:K.TF_BORDER + 4] = _border_by_base(p.border_color, row[K.TU_BASE])
         tf[k, K.TF_ENV_COLOR:K.TF_ENV_COLOR + 4] = unit.env_color
         tf[k, K.TF_LOD_BIAS] = bias
         tf[k, K.TF_MIN_LOD] = p.min_lod
         tf[k, K.TF_MAX_LOD] = p.max_lod
-        texels[k] = flat
+        texels[k] = flat.view(np.uint32)            # a texel per word (a view: nothing copied)
     return PackedTextures([u for u, _ in objs], tu, tf, tuple(texels))
 
 

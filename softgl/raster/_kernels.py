@@ -31,7 +31,7 @@ def _z24(z):
 
 # The texture arguments of a draw that textures nothing (ntex = 0): tu, tf, texels.
 NO_TEXTURES = (np.zeros((1, TU_SIZE), np.int64), np.zeros((1, TF_SIZE), np.float32),
-               (np.zeros(4, np.uint8),) * MAX_TEXTURE_UNITS)
+               (np.zeros(1, np.uint32),) * MAX_TEXTURE_UNITS)
 
 
 def texture_args(d):

@@ -4,7 +4,8 @@ per pixel, so the trilinear quads blend two levels), minus the same quad untextu
 
     SOFTGL_THREADS=1 python tools/texture_bench.py [--frames N]
 
-Prints, per filter, the best frame time (CPU time of the thread, robust to other load) and the textured cost in ns per pixel.
+Prints, per filter, the best frame time (CPU time of the thread: less moved by other load than
+the wall clock) and the textured cost in ns per pixel.
 """
 import argparse
 import os

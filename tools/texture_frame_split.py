@@ -1,5 +1,6 @@
 """Where a textured-720p frame goes: the whole frame, its floor alone and the spheres (the
-difference), each also with GL_TEXTURE_2D never enabled (in parentheses), in CPU time of the calling thread (run with SOFTGL_THREADS=1), best of N frames.
+difference), each also with GL_TEXTURE_2D never enabled (in parentheses), in CPU time of the
+calling thread (run with SOFTGL_THREADS=1), best of N frames.
 
     SOFTGL_THREADS=1 python tools/texture_frame_split.py [--frames N]
 """

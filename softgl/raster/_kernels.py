@@ -12,9 +12,9 @@ import numpy as np
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _lit, compare, fragment,
-                                 fragment_color, lit_call, texture_call, texture_pixel, unorm8,
-                                 write_plain)
-from ..fragment._texture import TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_span
+                                 fragment_color, lit_call, texture_call, unorm8, write_plain)
+from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
+                                 texture_span)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS

@@ -179,3 +179,37 @@ def test_span_buffer_bounds_are_kept():
     rgba = np.full(4, 0.5)
     K.texture_pixel(buf, 4, K.SPEC_NONE, rgba)          # past the span: unchanged
     assert (rgba == 0.5).all()
+
+
+NASTY = (0.0, -0.0, 1e-30, -1e30, 1e30, 3.4e38, float("inf"), float("-inf"), float("nan"), 0.5,
+         -7.25, 2.0 ** 40)
+
+
+@pytest.mark.parametrize("min_filter", MIN_FILTERS)
+def test_textured_draws_with_bad_coordinates_stay_in_bounds(min_filter):
+    """NaN, infinite, huge and zero s, t, q (and w near 0) on every filter and wrap: the
+    kernels address no texel outside the levels (a stray read would crash or show garbage
+    here), and the frame is drawn."""
+    import softgl
+    ctx = softgl.Context(17, 9)
+    rng = np.random.default_rng(min_filter)
+    drawn = 0
+    for wrap in WRAPS:
+        _texture(rng, gl.GL_TEXTURE_2D, 8, 4, gl.GL_RGBA, min_filter, gl.GL_LINEAR,
+                 (wrap, wrap))
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i in range(0, 3 * len(NASTY), 1):
+            s, t, q = NASTY[i % len(NASTY)], NASTY[(i * 5 + 1) % len(NASTY)], \
+                NASTY[(i * 7 + 3) % len(NASTY)]
+            gl.glTexCoord4f(s, t, 0.0, q)
+            w = (1.0, 1e-20, -1.0, 3.0)[i % 4]
+            gl.glVertex4f(((i * 37) % 23 - 11) / 10 * w, ((i * 53) % 19 - 9) / 9 * w, 0.0, w)
+        gl.glEnd()
+        gl.glFinish()
+        assert gl.glGetError() == gl.GL_NO_ERROR
+        pixels = np.frombuffer(gl.glReadPixels(0, 0, 17, 9, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                               np.uint8).reshape(9, 17, 4)
+        drawn += int((pixels[..., 3] > 0).sum())      # (the clear colour's alpha is 0)
+    assert drawn > 17 * 9, "the triangles drew almost nothing: the test would test nothing"
+    del ctx

@@ -411,24 +411,21 @@ def _lanes_channel(lo, hi, c):
 
 
 @helper
-def _fixed_level(tu, tex, k, level, s, t, linear):
-    """The 8-bit texel of level ``level`` at (s, t) on the fixed-point path (8-bit texture,
-    wraps GL_REPEAT / GL_CLAMP_TO_EDGE: no border texels), nearest or bilinear, as lanes (lo,
-    hi): what _nearest and _fixed_linear give, channel for channel."""
-    off = tu[k, TU_LEVELS + 3 * level]
-    w = tu[k, TU_LEVELS + 3 * level + 1]
-    h = tu[k, TU_LEVELS + 3 * level + 2]
-    two = tu[k, TU_DIMS] == 2
+def _fixed_level(tex, off, w, h, wrap_s, wrap_t, two, linear, s, t):
+    """The 8-bit texel at (s, t) of the level at texel offset ``off``, w x h texels, on the
+    fixed-point path (8-bit texture, wraps GL_REPEAT / GL_CLAMP_TO_EDGE: no border texels),
+    nearest or bilinear, as lanes (lo, hi): what _nearest and _fixed_linear give, channel for
+    channel."""
     if not linear:
-        i = _nearest_index(s, w, tu[k, TU_WRAP_S])
-        j = _nearest_index(t, h, tu[k, TU_WRAP_T]) if two else np.int64(0)
+        i = _nearest_index(s, w, wrap_s)
+        j = _nearest_index(t, h, wrap_t) if two else np.int64(0)
         if i < 0 or j < 0:                      # (no border on this path; kept in bounds)
             i, j = np.int64(0), np.int64(0)
         x = np.int64(tex[off + j * w + i])
         return x & _LANES, (x >> 8) & _LANES
-    i0, i1, ws = _fixed_taps(s, w, tu[k, TU_WRAP_S])
+    i0, i1, ws = _fixed_taps(s, w, wrap_s)
     if two:
-        j0, j1, wt = _fixed_taps(t, h, tu[k, TU_WRAP_T])
+        j0, j1, wt = _fixed_taps(t, h, wrap_t)
     else:
         j0, j1, wt = np.int64(0), np.int64(0), np.int64(0)
     x00 = np.int64(tex[off + j0 * w + i0])
@@ -443,14 +440,23 @@ def _fixed_level(tu, tex, k, level, s, t, linear):
 
 
 @helper
-def sample_selected(tu, tf, tex, k, level, frac, linear, s, t):
+def _level_at(tu, k, level):
+    """(texel offset, width, height) of packed unit k's level ``level``."""
+    return (tu[k, TU_LEVELS + 3 * level], tu[k, TU_LEVELS + 3 * level + 1],
+            tu[k, TU_LEVELS + 3 * level + 2])
+
+
+@helper
+def sample_selected(tu, tf, tex, k, level, frac, linear, s, t, off0, w0, h0, off1, w1, h1):
     """The texel (float32 r, g, b, a, swizzled by base format) packed unit k gives at the
-    projected (s, t) on ``level``, blended with level + 1 by ``frac`` (select_level): what
-    sample_unit gives, with the 8-bit path kept in integers until the end."""
+    projected (s, t) on ``level`` (at texel offset off0, w0 x h0), blended with level + 1
+    (off1, w1, h1) by ``frac`` (select_level): what sample_unit gives, the 8-bit path kept in
+    integers until the end."""
     if tu[k, TU_FIXED] == 1:
-        lo, hi = _fixed_level(tu, tex, k, level, s, t, linear)
+        ws, wt, two = tu[k, TU_WRAP_S], tu[k, TU_WRAP_T], tu[k, TU_DIMS] == 2
+        lo, hi = _fixed_level(tex, off0, w0, h0, ws, wt, two, linear, s, t)
         if frac > f32(0.0):
-            lo1, hi1 = _fixed_level(tu, tex, k, level + 1, s, t, linear)
+            lo1, hi1 = _fixed_level(tex, off1, w1, h1, ws, wt, two, linear, s, t)
             w8 = np.int64(f32(frac * f32(256.0)))      # truncated 8-bit weight
             lo = _lerp_lanes(w8, lo, lo1)
             hi = _lerp_lanes(w8, hi, hi1)
@@ -697,6 +703,8 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
         row = tex_row + 4 * k
         lod = need_lod and tu[k, TU_NEED_LOD] == 1
         level, frac, linear = select_level(tu, tf, k, f32(0.0))
+        off0, w0, h0 = _level_at(tu, k, level)
+        off1, w1, h1 = off0, w0, h0
         for qx in range(xs - (xs & 1), xe, 2):       # the quads the span crosses
             # the quad's two pixels in this row (one may be a helper pixel, outside the span)
             sl, tl = _coords_at(pl, row, qx + 0.5, wy)
@@ -710,9 +718,13 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
                     s1, t1 = _coords_at(pl, row, qx + 1.5, wtl)
                     rho = _rho(tu, k, s0, t0, s1, t1, sl, tl)
                 level, frac, linear = select_level(tu, tf, k, rho)
+                off0, w0, h0 = _level_at(tu, k, level)
+                if frac > f32(0.0):                  # (then level + 1 is a level of the unit)
+                    off1, w1, h1 = _level_at(tu, k, level + 1)
             for px in range(max(qx, xs), min(qx + 2, xe)):
                 s, t = (sl, tl) if px == qx else (sr, tr)
-                r, g, b, a = sample_selected(tu, tf, tex, k, level, frac, linear, s, t)
+                r, g, b, a = sample_selected(tu, tf, tex, k, level, frac, linear, s, t, off0, w0,
+                                             h0, off1, w1, h1)
                 i = px - xs
                 out[k, i, 0] = r
                 out[k, i, 1] = g

@@ -81,13 +81,22 @@ def _cache_is_cold(dispatcher):
         return True
 
 
+_loaded = set()          # ids of the dispatchers seen with a signature loaded: not asked again
+
+
 def announce_compile(*dispatchers):
     """Before calling kernels: tell the user, once per process, when one of them is about to be
-    compiled because the disk cache does not have it yet (the first run on a machine)."""
+    compiled because the disk cache does not have it yet (the first run on a machine).  Costs
+    a set lookup per kernel once each is loaded (asking a dispatcher for its signatures hashes
+    their Numba types: tens of microseconds)."""
     global _announced
-    if _announced or os.environ.get("SOFTGL_QUIET"):
+    if _announced:
         return
-    if all(getattr(d, "signatures", True) for d in dispatchers):   # already loaded here
+    todo = [d for d in dispatchers if id(d) not in _loaded]
+    if not todo or os.environ.get("SOFTGL_QUIET"):
+        return
+    if all(getattr(d, "signatures", True) for d in todo):          # already loaded here
+        _loaded.update(id(d) for d in todo)
         return
     with _lock:
         if not _announced and any(_cache_is_cold(d) for d in dispatchers):

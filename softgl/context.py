@@ -80,7 +80,10 @@ class Context:
         self.lists = {}                 # display lists: name -> recorded entries
         self.on_flush = None            # f(): called by glFlush (a GLUT window counts frames)
         self.recorder = None            # record=True: the draw log softgl explain reads
-        self.framebuffer = self._new_framebuffer()
+        # Immediate-mode primitives not drawn yet (softgl.pipeline.Pending, or None): the next
+        # call that may change state or read pixels draws them first (flush_pending).
+        self.pending = None
+        self._framebuffer = self._new_framebuffer()
         if record:
             self.recorder = Context.recorder_factory(self)
         self.make_current()
@@ -101,11 +104,38 @@ class Context:
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or \
                     not 1 <= v <= MAX_VIEWPORT_DIM:
                 raise ValueError(f"window size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}")
+        self.flush_pending()
         self.width, self.height = int(width), int(height)
         self.framebuffer = self._new_framebuffer()
 
+    @property
+    def framebuffer(self):
+        """The colour, depth and stencil buffers (softgl.framebuffer.Framebuffer), with every
+        primitive drawn so far in them (reading it draws the pending batch first)."""
+        if self.pending is not None:
+            self.flush_pending()
+        return self._framebuffer
+
+    @framebuffer.setter
+    def framebuffer(self, fb):
+        self.flush_pending()
+        self._framebuffer = fb
+
+    def flush_pending(self):
+        """Draw the immediate-mode primitives batched so far (softgl.pipeline.Pending), if any:
+        what a state change, a pixel read, glFlush / glFinish or a context switch does first,
+        as Mesa's FLUSH_VERTICES."""
+        pending = self.pending
+        if pending is not None:
+            self.pending = None
+            pending.draw(self)
+
     def make_current(self):
-        """Make this context current in the calling thread."""
+        """Make this context current in the calling thread (the context current before draws
+        what it has batched)."""
+        old = getattr(_tls, "context", None)
+        if old is not None and old is not self and old.pending is not None:
+            old.flush_pending()
         _tls.context = self
         return self
 

@@ -30,8 +30,12 @@ class Batch:
     """One draw's vertices as structure-of-arrays; the vertex stage adds fields as it goes."""
 
     def __init__(self, mode, pos_obj, color, normal, materials=None, elements=None,
-                 texcoord=None):
+                 texcoord=None, prims=None):
         self.mode = mode
+        # several immediate-mode primitives drawn as one batch (Pending): ((mode, start,
+        # count), ...) over the rows, all points, all lines or all triangles; None: one
+        # primitive of ``mode`` over every row (or the elements)
+        self.prims = prims
         # glDrawElements: the primitives' vertices, as indices into these arrays (else 0..N-1)
         self.elements = elements
         self.pos_obj = pos_obj          # (N, 4) object space
@@ -60,12 +64,14 @@ class Batch:
 _RASTERIZE = {LINES: lines.draw, POINTS: points.draw}
 
 
-def draw(ctx, batch):
+def draw(ctx, batch, d=None):
+    """Draw ``batch`` with the derived state ``d`` (default: the context's current state)."""
     # Hostile input (NaN, inf, w = 0) is handled stage by stage; NumPy need not warn about it.
     with np.errstate(all="ignore"):
         if len(batch.pos_obj) == 0:
             return
-        d = derive(ctx)
+        if d is None:
+            d = derive(ctx)
         if ctx.recorder is not None:        # softgl explain: Context(record=True)
             ctx.recorder.draw(d, batch)
         record = feedback.recorder(ctx)     # GL_SELECT / GL_FEEDBACK: recorded, not drawn
@@ -100,3 +106,111 @@ def vertex_only(ctx, batch):
     with np.errstate(all="ignore"):
         d = derive(ctx)
         vertex.run(d, batch, d.lit, True)
+
+
+# --- batching immediate-mode primitives (Mesa's vbo module) -----------------------------------
+
+# A batch is drawn once it holds this many vertices (the per-vertex arrays stay bounded).
+BATCH_VERTICES = 1 << 16
+
+
+def submit_immediate(ctx, batch):
+    """glEnd's draw (and a GLU quadric's): the primitive joins the batch pending on the context
+    when it can be drawn with it, else the pending batch is drawn and this one starts a new one
+    - or is drawn at once when it cannot be batched.  The state a batch is drawn with is derived
+    at its first glEnd; every other call that can change state or read pixels draws the batch
+    first (softgl.api._entry, Context.framebuffer, flush_pending)."""
+    pending = ctx.pending
+    if pending is not None and pending.add(batch):
+        return
+    ctx.flush_pending()
+    if ctx.recorder is not None or feedback.recorder(ctx) is not None or batch.materials \
+            or batch.elements is not None:
+        draw(ctx, batch)                     # recorded per draw, or lit per vertex in NumPy
+        return
+    with np.errstate(all="ignore"):
+        d = derive(ctx)
+    if d.empty:
+        return
+    if d.phong and batch.mode in assembly.TRIANGLE_MODES:
+        draw(ctx, batch, d)                  # the per-fragment path's passes are per draw
+        return
+    ctx.pending = Pending(d, batch)
+
+
+_KIND = {**{m: POINTS for m in assembly.POINT_MODES}, **{m: LINES for m in assembly.LINE_MODES},
+         **{m: "triangles" for m in assembly.TRIANGLE_MODES}}
+
+
+class Pending:
+    """Immediate-mode primitives that share all state, not drawn yet: the derived state ``d``
+    of the first and the batches of each, joined into one multi-primitive batch when drawn.
+
+    A primitive joins when it is of the same kind (points, lines or triangles), carries no
+    glMaterial of its own, has per-vertex texture coordinates for the same units, and its
+    colour can go with the others': one constant colour for all, or per-vertex colours (a
+    constant one repeated) when GL_COLOR_MATERIAL is off or every primitive's colours vary."""
+
+    __slots__ = ("d", "kind", "batches", "n", "color", "varying", "units")
+
+    def __init__(self, d, batch):
+        self.d = d
+        self.kind = _KIND[batch.mode]
+        self.batches = [batch]
+        self.n = len(batch.pos_obj)
+        self.varying = len(batch.color) > 1
+        self.color = None if self.varying else tuple(batch.color[0].tolist())
+        self.units = _units(batch.texcoord)
+
+    def add(self, batch):
+        """Join ``batch`` when it can be drawn with the others; False when not."""
+        n = len(batch.pos_obj)
+        if _KIND[batch.mode] != self.kind or batch.materials or batch.elements is not None or \
+                self.n + n > BATCH_VERTICES or _units(batch.texcoord) != self.units:
+            return False
+        varying = len(batch.color) > 1
+        if varying or self.varying:
+            if self.d.color_material and not (varying and self.varying):
+                return False
+            self.color = None
+        elif self.color is not None and tuple(batch.color[0].tolist()) != self.color:
+            if self.d.color_material:
+                return False
+            self.color = None
+        self.varying = self.varying or varying
+        self.batches.append(batch)
+        self.n += n
+        return True
+
+    def draw(self, ctx):
+        batches = self.batches
+        if len(batches) == 1:
+            draw(ctx, batches[0], self.d)
+            return
+        prims, start = [], 0
+        for b in batches:
+            count = len(b.pos_obj)
+            if b.prims is None:
+                prims.append((b.mode, start, count))
+            else:
+                prims.extend((m, start + s, c) for m, s, c in b.prims)
+            start += count
+        if self.color is not None:
+            color = batches[0].color
+        else:
+            color = np.concatenate([np.broadcast_to(b.color, (len(b.pos_obj), 4))
+                                    for b in batches])
+        texcoord = None
+        if self.units is not None:
+            texcoord = [None if not on else np.concatenate([b.texcoord[u] for b in batches])
+                        for u, on in enumerate(self.units)]
+        batch = Batch(batches[0].mode, np.concatenate([b.pos_obj for b in batches]), color,
+                      np.concatenate([np.broadcast_to(b.normal, (len(b.pos_obj), 3))
+                                      for b in batches]), texcoord=texcoord,
+                      prims=tuple(prims))
+        draw(ctx, batch, self.d)
+
+
+def _units(texcoord):
+    """Which texture units a batch carries per-vertex coordinates for (None: none)."""
+    return None if texcoord is None else tuple(t is not None for t in texcoord)

@@ -50,8 +50,11 @@ def render(out_dir, root):
         keep("scene-" + name, draw(SCENES[name], *SCENES[name].size))
     from benchmarks import scenes as bench
     for fname, w, h in (("sphere_vga", 640, 480), ("phong_720p", 1280, 720),
-                        ("million", 640, 480), ("immediate", 640, 480)):
-        keep("bench-" + fname, draw(getattr(bench, fname), w, h))
+                        ("million", 640, 480), ("immediate", 640, 480),
+                        ("many_draws", 640, 480), ("fill_1080p", 1920, 1080),
+                        ("shadows_720p", 1280, 720), ("textured_720p", 1280, 720)):
+        if hasattr(bench, fname):
+            keep("bench-" + fname, draw(getattr(bench, fname), w, h))
     import inspect
 
     from softgl import demo

@@ -1,9 +1,11 @@
 """The wrapper every gl* entry point goes through, and argument conversion helpers.
 
-An entry point is written ``def glFoo(ctx, ...)``; ``@entry`` finds the current context, refuses
-calls between glBegin and glEnd (GL_INVALID_OPERATION) unless the call is allowed there, and turns
-``reject(code)`` into the GL error: recorded for glGetError, and raised as ``softgl.GLError`` when
-``softgl.ERROR_CHECKING`` is true (PyOpenGL's default behaviour).
+An entry point is written ``def glFoo(ctx, ...)``; ``@entry`` finds the current context, draws
+the immediate-mode primitives it has batched (for every call outside glBegin/glEnd but glBegin:
+softgl.pipeline.Pending), refuses calls between glBegin and glEnd (GL_INVALID_OPERATION) unless
+the call is allowed there, and turns ``reject(code)`` into the GL error: recorded for
+glGetError, and raised as ``softgl.GLError`` when ``softgl.ERROR_CHECKING`` is true (PyOpenGL's
+default behaviour).
 """
 import functools
 import numbers
@@ -66,6 +68,7 @@ def entry(fn=None, *, in_begin=False, compiled=None):
     glReadPixels, the list commands themselves) say ``compiled=False``."""
     def wrap(f):
         name = f.__name__
+        flushes = name != "glBegin"
         record = compiled if compiled is not None else not (
             name in NOT_COMPILED or name.startswith(("glGet", "glIs")))
 
@@ -73,6 +76,11 @@ def entry(fn=None, *, in_begin=False, compiled=None):
         def gl_call(*args, **kwargs):
             ctx = current()
             st = ctx.state
+            # Batched immediate-mode primitives are drawn before any other call outside
+            # glBegin/glEnd: it may change the state they were derived with or read pixels
+            # (glBegin itself may add to the batch: softgl.pipeline.submit_immediate).
+            if ctx.pending is not None and flushes and st.begin_mode is None:
+                ctx.flush_pending()
             if st.compiling is not None and record and st.begin_mode is None:
                 return st.compiling.record_call(st, gl_call, args, kwargs)
             if st.begin_mode is not None and not in_begin:

@@ -33,12 +33,14 @@ def _num(v):
 
 
 def _set_color(r, g, b, a=1.0):
-    st = current().state
+    ctx = current()
+    st = ctx.state
     old, st.color = st.color, (_num(r), _num(g), _num(b), _num(a))
     # Mesa's vbo module updates colour material only when the current colour changes
     if st.begin_mode is not None:
         st.imm_color_called = True
     elif st.enabled[C.GL_COLOR_MATERIAL] and st.color != old:
+        ctx.flush_pending()                   # batched primitives keep the old material
         st.track_color_material()
 
 
@@ -200,6 +202,7 @@ def glColor3f(r, g, b):
     if st.begin_mode is not None:
         st.imm_color_called = True
     elif st.enabled[C.GL_COLOR_MATERIAL] and st.color != old:
+        ctx.flush_pending()                   # batched primitives keep the old material
         st.track_color_material()
 
 
@@ -261,6 +264,8 @@ def glEnd(ctx):
             st.compiling.record_batch(st, batch, True, changes)
         return
     if st.color != st.imm_color_start:        # the material follows a changed colour
+        if st.enabled[C.GL_COLOR_MATERIAL]:
+            ctx.flush_pending()               # (the batched primitives keep the old one)
         st.track_color_material()
     if not pos:
         return
@@ -273,7 +278,7 @@ def glEnd(ctx):
     batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
                            np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
                            texcoord=texcoord)
-    pipeline.draw(ctx, batch)
+    pipeline.submit_immediate(ctx, batch)     # batched with the next ones while state holds
 
 
 def _imm_texcoords(st):
@@ -740,6 +745,75 @@ def draw_group(mode, pos, normals=None, texcoords=None):
         if n:
             st.texture.units[0].texcoord = tuple(full[-1].tolist())
     glEnd()
+
+
+class Groups:
+    """glBegin/glEnd groups built as arrays (GLU's quadrics), joined for drawing as one batch:
+    ``groups`` is a sequence of draw_group's (mode, pos, normals, texcoords).  Holds the
+    primitives ((mode, start, count), ...), pos (N, 4), the normals forward-filled across the
+    groups (the first ``before`` rows take the current normal) and the normal and texture
+    coordinates the last glNormal / glTexCoord leave current (None: none given)."""
+
+    def __init__(self, groups):
+        groups = [(m, np.asarray(p, np.float64).reshape(-1, 3), n, t) for m, p, n, t in groups]
+        self.groups = groups
+        counts = [len(p) for _, p, _, _ in groups]
+        starts = np.cumsum([0] + counts)
+        n = int(starts[-1])
+        self.prims = tuple((m, int(a), c) for (m, _, _, _), a, c in zip(groups, starts, counts)
+                           if c)
+        self.pos = np.ones((n, 4))
+        if n:
+            self.pos[:, :3] = np.concatenate([p for _, p, _, _ in groups])
+        raw = np.full((n, 3), np.nan)
+        for (_, _, nrm, _), a, c in zip(groups, starts, counts):
+            if nrm is not None and c:
+                raw[a:a + c] = nrm
+        given = ~np.isnan(raw[:, 0])
+        last = np.maximum.accumulate(np.where(given, np.arange(n), -1)) if n else \
+            np.zeros(0, np.int64)
+        self.normals = np.where((last >= 0)[:, None], raw[np.maximum(last, 0)], 0.0)
+        self.before = int((last < 0).sum())
+        self.last_normal = tuple(float(v) for v in self.normals[-1]) if given.any() else None
+        self.tex = self.last_tex = None
+        self.mixed = len({t is None for _, _, _, t in groups}) > 1
+        if n and groups[0][3] is not None and not self.mixed:
+            tc = np.concatenate([np.asarray(t, np.float64) for _, _, _, t in groups])
+            self.tex = np.empty((n, 4))
+            self.tex[:, :tc.shape[1]] = tc
+            self.tex[:, tc.shape[1]:] = (0.0, 0.0, 0.0, 1.0)[tc.shape[1]:]
+            self.last_tex = tuple(self.tex[-1].tolist())
+
+    def draw(self):
+        """What draw_group does for each group in turn, as one multi-primitive batch
+        (softgl.pipeline.submit_immediate): the same vertices in the same order, the same
+        current normal and texture coordinates after.  Group by group (draw_group) between
+        glBegin and glEnd (each group's glBegin is an error), while a display list is compiled,
+        and while the draws are recorded (GL_SELECT / GL_FEEDBACK, softgl explain)."""
+        ctx = current()
+        st = ctx.state
+        if st.begin_mode is not None or st.compiling is not None or ctx.recorder is not None \
+                or pipeline.feedback.recorder(ctx) is not None or self.mixed:
+            for mode, pos, normals, texcoords in self.groups:
+                draw_group(mode, pos, normals, texcoords)
+            return
+        st.material_pending = set()                   # (as each glBegin does)
+        normals = self.normals
+        if self.before:
+            normals = normals.copy()
+            normals[:self.before] = st.normal
+        if self.last_normal is not None:
+            st.normal = self.last_normal
+        texcoord = None
+        if self.tex is not None:
+            texcoord = [None] * MAX_TEXTURE_UNITS
+            texcoord[0] = self.tex
+            st.texture.units[0].texcoord = self.last_tex
+        if not self.prims:
+            return
+        pipeline.submit_immediate(ctx, pipeline.Batch(
+            self.prims[0][0], self.pos, np.array([st.color], np.float64), normals,
+            texcoord=texcoord, prims=self.prims))
 
 
 @entry

@@ -2,17 +2,18 @@
 
 SGI's GLU emits each quadric as glBegin/glEnd groups (quad strips, triangle fans, line strips,
 points) with a glNormal before the vertices that need one.  Here each group is built as arrays
-(positions, and normals where GLU would give one; None rows keep the previous normal) and drawn
-through softgl's immediate mode in one piece, so the vertices, their order and the current normal
-afterwards are the ones GLU's calls would leave.  The sine and cosine caches are single precision,
-as in GLU.
+(positions, and normals where GLU would give one; NaN rows keep the previous normal), the groups
+of a quadric are kept per shape (the arrays depend only on the parameters and the quadric's
+settings), and drawn through softgl's immediate mode as one batch of primitives
+(softgl.api.geometry.Groups), so the vertices, their order and the current normal afterwards are
+the ones GLU's calls would leave.  The sine and cosine caches are single precision, as in GLU.
 """
 import math
 
 import numpy as np
 
 from .. import constants as C
-from ..api.geometry import draw_group, glNormal3f
+from ..api.geometry import Groups, glNormal3f
 
 f32 = np.float32
 
@@ -42,13 +43,39 @@ def _sincos(angles):
     return np.sin(a).astype(f32), np.cos(a).astype(f32)
 
 
-def _group(mode, pos, normals=None, tex=None):
-    """One glBegin(mode) ... glEnd() group: pos (N, 3); normals (N, 3) float with NaN rows for
-    "no glNormal before this vertex", or None for none at all; tex (N, 2): a glTexCoord2f
-    before every vertex (gluQuadricTexture), or None."""
-    draw_group(mode, np.asarray(pos, np.float64),
-               None if normals is None else np.asarray(normals, np.float64),
-               None if tex is None else np.asarray(tex, np.float32).astype(np.float64))
+def _group(out, mode, pos, normals=None, tex=None):
+    """One glBegin(mode) ... glEnd() group, added to ``out``: pos (N, 3); normals (N, 3) float
+    with NaN rows for "no glNormal before this vertex", or None for none at all; tex (N, 2): a
+    glTexCoord2f before every vertex (gluQuadricTexture), or None."""
+    out.append((mode, np.asarray(pos, np.float64),
+                None if normals is None else np.asarray(normals, np.float64),
+                None if tex is None else np.asarray(tex, np.float32).astype(np.float64)))
+
+
+# The groups of the shapes drawn lately, by their parameters and the quadric's settings.
+_CACHE_ENTRIES = 64
+_CACHE_VERTICES = 1 << 16              # larger shapes are built at every call
+_shapes = {}
+
+
+def _draw(q, build, *params):
+    """Draw the groups ``build(q, out, *params)`` makes, kept per shape."""
+    # (the parameters' types too: a np.float32 radius is computed with in single precision)
+    key = (build, tuple((type(p), p) for p in params), q.normals, q.texture, q.orientation,
+           q.draw_style)
+    try:
+        shape = _shapes.get(key)
+    except TypeError:                    # an unhashable parameter (a NumPy array): not kept
+        key, shape = None, None
+    if shape is None:
+        groups = []
+        build(q, groups, *params)
+        shape = Groups(groups)
+        if key is not None and len(shape.pos) <= _CACHE_VERTICES:
+            if len(_shapes) >= _CACHE_ENTRIES:
+                _shapes.clear()
+            _shapes[key] = shape
+    shape.draw()
 
 
 def _interleave(a, b):
@@ -111,6 +138,12 @@ def cylinder(q, base, top, height, slices, stacks):
     if length == 0:
         q.error(GLU_INVALID_VALUE)
         return
+    _draw(q, _cylinder, base, top, height, slices, stacks)
+
+
+def _cylinder(q, out, base, top, height, slices, stacks):
+    delta = f32(base - top)
+    length = f32(math.sqrt(float(delta) * float(delta) + height * height))
     z_normal = f32(delta / length)
     xy_ratio = f32(height / length)
     sign = f32(1 if q.orientation == GLU_OUTSIDE else -1)
@@ -146,7 +179,7 @@ def cylinder(q, base, top, height, slices, stacks):
             if q.texture:
                 tex = _interleave(*((ring_tex(j), ring_tex(j + 1)) if outside else
                                     (ring_tex(j + 1), ring_tex(j))))
-            _group(C.GL_QUAD_STRIP, pos, nrm, tex)
+            _group(out, C.GL_QUAD_STRIP, pos, nrm, tex)
     elif style == GLU_POINT:
         n_pt = None if q.normals == GLU_NONE else smooth[:slices]
         pos = np.stack([ring(j)[:slices] for j in range(stacks + 1)], 1).reshape(-1, 3)
@@ -158,12 +191,12 @@ def cylinder(q, base, top, height, slices, stacks):
         tex = None
         if q.texture:
             tex = np.stack([ring_tex(j)[:slices] for j in range(stacks + 1)], 1).reshape(-1, 2)
-        _group(C.GL_POINTS, pos, nrm, tex)
+        _group(out, C.GL_POINTS, pos, nrm, tex)
     elif style in (GLU_LINE, GLU_SILHOUETTE):
         line_n = {GLU_SMOOTH: smooth, GLU_FLAT: flat}.get(q.normals)
         rings = (list(range(1, stacks)) if style == GLU_LINE else []) + [0, stacks]
         for j in rings:
-            _group(C.GL_LINE_STRIP, ring(j), line_n, ring_tex(j))
+            _group(out, C.GL_LINE_STRIP, ring(j), line_n, ring_tex(j))
         for k in range(slices):
             pos = np.stack([ring(j)[k] for j in range(stacks + 1)])
             nrm = None
@@ -171,7 +204,7 @@ def cylinder(q, base, top, height, slices, stacks):
                 nrm = np.full((stacks + 1, 3), np.nan)
                 nrm[0] = (smooth[k, 0], smooth[k, 1], 0.0)
             tex = _st(tex_s[k], _frac(np.arange(stacks + 1), stacks)) if q.texture else None
-            _group(C.GL_LINE_STRIP, pos, nrm, tex)
+            _group(out, C.GL_LINE_STRIP, pos, nrm, tex)
 
 
 def partial_disk(q, inner, outer, slices, loops, start, sweep):
@@ -182,6 +215,12 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
     sweep = 360.0 if sweep < -360.0 or sweep > 360.0 else sweep
     if sweep < 0:
         start, sweep = start + sweep, -sweep
+    if q.normals != GLU_NONE:
+        glNormal3f(0.0, 0.0, 1.0 if q.orientation == GLU_OUTSIDE else -1.0)
+    _draw(q, _partial_disk, inner, outer, slices, loops, start, sweep)
+
+
+def _partial_disk(q, out, inner, outer, slices, loops, start, sweep):
     full = sweep == 360.0
     slices2 = slices if full else slices + 1
     delta = f32(outer - inner)
@@ -189,8 +228,6 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
     s, c = _sincos(angles)
     if full:
         s[slices], c[slices] = s[0], c[0]
-    if q.normals != GLU_NONE:
-        glNormal3f(0.0, 0.0, 1.0 if q.orientation == GLU_OUTSIDE else -1.0)
 
     def radius(j):
         return f32(outer - float(delta) * float(f32(j / loops)))
@@ -216,7 +253,7 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
             if q.orientation == GLU_OUTSIDE:
                 rim = rim[::-1]
                 rim_tex = None if rim_tex is None else rim_tex[::-1]
-            _group(C.GL_TRIANGLE_FAN, np.vstack([[[0, 0, 0]], rim]), None,
+            _group(out, C.GL_TRIANGLE_FAN, np.vstack([[[0, 0, 0]], rim]), None,
                    None if rim_tex is None else np.vstack([[[0.5, 0.5]], rim_tex]))
         else:
             finish = loops
@@ -227,30 +264,30 @@ def partial_disk(q, inner, outer, slices, loops, start, sweep):
             first, second = (lo, hi) if outside else (hi, lo)
             t = None if t_lo is None else (_interleave(t_lo, t_hi) if outside else
                                            _interleave(t_hi, t_lo))
-            _group(C.GL_QUAD_STRIP, _strip(first, second)[0], None, t)
+            _group(out, C.GL_QUAD_STRIP, _strip(first, second)[0], None, t)
     elif style == GLU_POINT:
         pts = [ring(radius(j), slice(0, slices2)) for j in range(loops + 1)]
         t = None
         if q.texture:
             t = np.stack([tex(radius(j), slice(0, slices2)) for j in range(loops + 1)],
                          1).reshape(-1, 2)
-        _group(C.GL_POINTS, np.stack(pts, 1).reshape(-1, 3), None, t)
+        _group(out, C.GL_POINTS, np.stack(pts, 1).reshape(-1, 3), None, t)
     elif style == GLU_LINE:
         if inner == outer:
             t = _st((s / f32(2)).astype(np.float64) + 0.5,
                     (c / f32(2)).astype(np.float64) + 0.5) if q.texture else None
-            _group(C.GL_LINE_STRIP, ring(f32(inner)), None, t)
+            _group(out, C.GL_LINE_STRIP, ring(f32(inner)), None, t)
             return
         for j in range(loops + 1):
-            _group(C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
+            _group(out, C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
         for k in range(slices2):
-            _group(C.GL_LINE_STRIP, *radial(k))
+            _group(out, C.GL_LINE_STRIP, *radial(k))
     elif style == GLU_SILHOUETTE:
         if sweep < 360.0:
             for k in (0, slices):
-                _group(C.GL_LINE_STRIP, *radial(k))
+                _group(out, C.GL_LINE_STRIP, *radial(k))
         for j in (0, loops):
-            _group(C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
+            _group(out, C.GL_LINE_STRIP, ring(radius(j)), None, tex(radius(j)))
             if inner == outer:
                 break
 
@@ -260,6 +297,10 @@ def sphere(q, radius, slices, stacks):
     if slices < 2 or stacks < 1 or radius < 0:
         q.error(GLU_INVALID_VALUE)
         return
+    _draw(q, _sphere, radius, slices, stacks)
+
+
+def _sphere(q, out, radius, slices, stacks):
     outside = q.orientation == GLU_OUTSIDE
     sign = f32(1 if outside else -1)
     ia = np.arange(slices + 1) % slices
@@ -309,7 +350,7 @@ def sphere(q, radius, slices, stacks):
                     else:
                         nrm[1:] = normals(s3a[order], c3a[order], st, ct)
                 pos = np.vstack([[[0, 0, apex_z]], rim[order]])
-                _group(C.GL_TRIANGLE_FAN, pos, nrm if (smooth or flat) else None)
+                _group(out, C.GL_TRIANGLE_FAN, pos, nrm if (smooth or flat) else None)
         for j in range(start, finish):
             hi, lo = ring(j + 1), ring(j)
             tex = None
@@ -325,7 +366,7 @@ def sphere(q, radius, slices, stacks):
                 n_second = normals(s3a, c3a, s3b[j + 1], c3b[j + 1])
             first, second = (hi, lo) if outside else (lo, hi)
             pos, nrm = _strip(first, second, n_first, n_second)
-            _group(C.GL_QUAD_STRIP, pos, nrm, tex)
+            _group(out, C.GL_QUAD_STRIP, pos, nrm, tex)
     elif style == GLU_POINT:
         pos = np.vstack([ring(j)[:slices] for j in range(stacks + 1)])
         nrm = None
@@ -334,7 +375,7 @@ def sphere(q, radius, slices, stacks):
                              for j in range(stacks + 1)])
         tex = np.vstack([sphere_tex(j)[:slices] for j in range(stacks + 1)]) if q.texture \
             else None
-        _group(C.GL_POINTS, pos, nrm, tex)
+        _group(out, C.GL_POINTS, pos, nrm, tex)
     elif style in (GLU_LINE, GLU_SILHOUETTE):
         for j in range(1, stacks):
             nrm = None
@@ -342,7 +383,7 @@ def sphere(q, radius, slices, stacks):
                 nrm = normals(s1a, c1a, s2b[j], c2b[j])
             elif flat:
                 nrm = normals(s3a, c3a, s2b[j], c2b[j])
-            _group(C.GL_LINE_STRIP, ring(j), nrm, sphere_tex(j) if q.texture else None)
+            _group(out, C.GL_LINE_STRIP, ring(j), nrm, sphere_tex(j) if q.texture else None)
         for k in range(slices):
             pos = np.stack([s1a[k] * s1b, c1a[k] * s1b, c1b], 1)
             nrm = None
@@ -352,4 +393,4 @@ def sphere(q, radius, slices, stacks):
                 nrm = np.stack([s1a[k] * s3b, c1a[k] * s3b, c3b], 1)
             tex = _st(tex_s[k], f32(1) - _frac(np.arange(stacks + 1), stacks)) if q.texture \
                 else None
-            _group(C.GL_LINE_STRIP, pos, nrm, tex)
+            _group(out, C.GL_LINE_STRIP, pos, nrm, tex)

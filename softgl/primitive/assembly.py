@@ -108,33 +108,119 @@ def edge_flags(mode, n, any_clipped=False):
 
 # --- assembly of a draw ---------------------------------------------------------------------
 
+# The index arrays of small primitives depend only on (mode, count, split): made once, kept
+# (nothing downstream writes into them).  Bounded: cleared when full.
+_CACHE_VERTICES = 1 << 14
+_CACHE_ENTRIES = 512
+_cache = {}
+
+
+def _remember(key, value):
+    if len(_cache) >= _CACHE_ENTRIES:
+        _cache.clear()
+    _cache[key] = value
+    return value
+
+
+def _triangles(mode, n, any_clipped):
+    """triangles(), kept for small n."""
+    if n > _CACHE_VERTICES:
+        return triangles(mode, n, any_clipped)
+    key = (mode, n, any_clipped and mode == C.GL_QUADS)
+    hit = _cache.get(key)
+    return hit if hit is not None else _remember(key, triangles(mode, n, any_clipped))
+
+
 def assemble(d, batch, verts, recording=False):
     """The primitives of ``batch`` over ``verts``: its mode's triangles, lines or points, with
     glDrawElements' indices resolved here, once; a polygon mode other than GL_FILL turns
-    triangles into edges or points (softgl.primitive.polygon_mode).  Returns a list.
+    triangles into edges or points (softgl.primitive.polygon_mode).  Returns a list, in
+    primitive order.
 
     Quads are split as Mesa's draw pipeline splits them when the draw goes through it: when
     a vertex needs clipping, when a polygon mode is not GL_FILL (its unfilled stage) and when
-    ``recording`` (GL_SELECT / GL_FEEDBACK)."""
-    mode, el = batch.mode, batch.elements
-    n = len(verts.pos_clip) if el is None else len(el)
+    ``recording`` (GL_SELECT / GL_FEEDBACK).
+
+    A batch of several primitives (batch.prims, softgl.pipeline.Pending) is assembled as each
+    would be on its own - the split decided per primitive, strips and loops closed per
+    primitive - and its primitives of one kind drawn together, except where they must not
+    mix: under glPolygonMode other than GL_FILL, and for stippled lines (whose pattern
+    restarts with each primitive), each primitive keeps its own."""
+    if batch.prims is None:
+        el = batch.elements
+        n = len(verts.pos_clip) if el is None else len(el)
+        return _primitive(d, batch.mode, el, 0, n, verts, recording)
+    mode = batch.mode
+    fill = d.polygon_mode == (C.GL_FILL, C.GL_FILL)
+    if mode in TRIANGLE_MODES and fill:
+        tris, provoking = _triangle_batch(batch.prims, verts.codes, recording)
+        return [Primitives(TRIANGLES, tris, provoking, verts)]
     if mode in POINT_MODES:
-        return [Primitives(POINTS, np.arange(n) if el is None else el, None, verts)]
+        return [Primitives(POINTS, np.arange(len(verts.pos_clip)), None, verts)]
+    if mode in LINE_MODES and d.line_stipple is None:
+        parts = [_primitive(d, m, None, start, count, verts, recording)[0]
+                 for m, start, count in batch.prims]
+        return [Primitives(LINES, np.concatenate([p.index for p in parts]),
+                           np.concatenate([p.provoking for p in parts]), verts,
+                           np.concatenate([p.resets for p in parts]))]
+    out = []
+    for m, start, count in batch.prims:
+        out.extend(_primitive(d, m, None, start, count, verts, recording))
+    return out
+
+
+def _triangle_batch(prims, codes, recording):
+    """The triangles (T, 3) and provoking vertices of filled primitives ((mode, start, count),
+    ...) over consecutive rows, each split as it would be alone; kept for small batches."""
+    key = [recording]
+    total = 0
+    for mode, start, count in prims:
+        key += (mode, count)
+        total += count
+        if mode == C.GL_QUADS and not recording:
+            key.append(bool(codes[start:start + count].any()))
+    key = tuple(key)
+    hit = _cache.get(key)
+    if hit is not None:
+        return hit
+    tris, provoking = [], []
+    for mode, start, count in prims:
+        any_clipped = recording or bool(codes[start:start + count].any())
+        t, p = triangles(mode, count, any_clipped)
+        tris.append(t + start)
+        provoking.append(p + start)
+    out = (np.concatenate(tris), np.concatenate(provoking))
+    return _remember(key, out) if total <= _CACHE_VERTICES else out
+
+
+def _primitive(d, mode, el, start, n, verts, recording):
+    """One primitive of ``mode`` over rows start .. start + n of ``verts`` (or over the
+    elements ``el``, start 0) -> a list of Primitives."""
+    if mode in POINT_MODES:
+        index = np.arange(start, start + n) if el is None else el
+        return [Primitives(POINTS, index, None, verts)]
     if mode in LINE_MODES:
         segs, provoking = lines(mode, n)
         resets = np.ones(len(segs), bool) if mode == C.GL_LINES else np.arange(len(segs)) == 0
         if el is not None:
             segs, provoking = el[segs], el[provoking]
+        elif start:
+            segs, provoking = segs + start, provoking + start
         return [Primitives(LINES, segs, provoking, verts, resets)]
-    any_clipped = recording or bool(verts.codes.any()) or \
+    codes = verts.codes
+    if el is None and (start or n != len(codes)):          # one primitive of a batch
+        codes = codes[start:start + n]
+    any_clipped = recording or bool(codes.any()) or \
         d.polygon_mode != (C.GL_FILL, C.GL_FILL)
     if mode == C.GL_TRIANGLES and el is not None:            # the common indexed case
         tris = el[:n // 3 * 3].reshape(-1, 3)
         provoking = tris[:, 2]
     else:
-        tris, provoking = triangles(mode, n, any_clipped)
+        tris, provoking = _triangles(mode, n, any_clipped)
         if el is not None:
             tris, provoking = el[tris], el[provoking]
+        elif start:
+            tris, provoking = tris + start, provoking + start
     if d.polygon_mode != (C.GL_FILL, C.GL_FILL):
         return polygon_mode.split(d, tris, provoking, edge_flags(mode, n, any_clipped), verts)
     return [Primitives(TRIANGLES, tris, provoking, verts)]

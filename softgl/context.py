@@ -83,7 +83,14 @@ class Context:
         # Immediate-mode primitives not drawn yet (softgl.pipeline.Pending, or None): the next
         # call that may change state or read pixels draws them first (flush_pending).
         self.pending = None
-        self._framebuffer = self._new_framebuffer()
+        # Triangles set up but not rasterized yet (softgl.raster.triangles.Queue, or None), run
+        # before anything else touches the buffers (the framebuffer property).
+        self.queued = None
+        # What the entry points changed since the last derived state (softgl.state.derived:
+        # CHANGED_*, set by softgl.api._entry), and that state, which derive() builds on.
+        self.changed = 2
+        self.last_draw = None
+        self.buffers = self._new_framebuffer()  # (the framebuffer, as the pipeline draws in it)
         if record:
             self.recorder = Context.recorder_factory(self)
         self.make_current()
@@ -104,7 +111,7 @@ class Context:
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or \
                     not 1 <= v <= MAX_VIEWPORT_DIM:
                 raise ValueError(f"window size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}")
-        self.flush_pending()
+        self.finish_drawing()
         self.width, self.height = int(width), int(height)
         self.framebuffer = self._new_framebuffer()
 
@@ -112,14 +119,15 @@ class Context:
     def framebuffer(self):
         """The colour, depth and stencil buffers (softgl.framebuffer.Framebuffer), with every
         primitive drawn so far in them (reading it draws the pending batch first)."""
-        if self.pending is not None:
-            self.flush_pending()
-        return self._framebuffer
+        if self.pending is not None or self.queued is not None:
+            self.finish_drawing()
+        return self.buffers
 
     @framebuffer.setter
     def framebuffer(self, fb):
-        self.flush_pending()
-        self._framebuffer = fb
+        self.finish_drawing()
+        self.buffers = fb
+        self.changed = 2                        # (the clip rectangle and buffer bits)
 
     def flush_pending(self):
         """Draw the immediate-mode primitives batched so far (softgl.pipeline.Pending), if any:
@@ -130,12 +138,21 @@ class Context:
             self.pending = None
             pending.draw(self)
 
+    def finish_drawing(self):
+        """Draw everything drawn so far into the buffers: the pending batch, then the queued
+        triangles (what glFinish, glFlush and any access to the buffers do first)."""
+        self.flush_pending()
+        queued = self.queued
+        if queued is not None:
+            self.queued = None
+            queued.run()
+
     def make_current(self):
         """Make this context current in the calling thread (the context current before draws
         what it has batched)."""
         old = getattr(_tls, "context", None)
-        if old is not None and old is not self and old.pending is not None:
-            old.flush_pending()
+        if old is not None and old is not self:
+            old.finish_drawing()
         _tls.context = self
         return self
 

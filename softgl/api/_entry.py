@@ -16,6 +16,7 @@ import numpy as np
 from .. import constants as C
 from ..context import current
 from ..errors import GLError, _Reject
+from ..state.derived import CHANGED_ANY, CHANGED_MATRICES, CHANGED_NOTHING
 
 
 def reject(code):
@@ -60,6 +61,25 @@ NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
                 "glFeedbackBuffer"}
 
 
+# What a call may change of the state a draw derives (softgl.state.derived.derive builds on the
+# last derived state when only the matrices changed): queries, glBegin/glEnd (whose effects
+# on the current values the derived state does not read) and glMaterial (the materials are
+# packed again for every draw, by value) change nothing of it; the matrix calls the matrices;
+# everything else anything.
+_CHANGES_NOTHING = {"glBegin", "glEnd", "glFinish", "glFlush", "glMaterialf", "glMateriali",
+                    "glMaterialfv", "glMaterialiv"}
+_CHANGES_MATRICES = {"glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glMultMatrixf",
+                     "glLoadTransposeMatrixf", "glMultTransposeMatrixf", "glPushMatrix",
+                     "glPopMatrix", "glTranslatef", "glScalef", "glRotatef", "glFrustum",
+                     "glOrtho"}
+
+
+def _changes(name):
+    if name in _CHANGES_NOTHING or name.startswith(("glGet", "glIs")):
+        return CHANGED_NOTHING
+    return CHANGED_MATRICES if name in _CHANGES_MATRICES else CHANGED_ANY
+
+
 def entry(fn=None, *, in_begin=False, compiled=None):
     """Decorate ``fn(ctx, *args)`` as the gl entry point ``fn(*args)``.
 
@@ -69,6 +89,8 @@ def entry(fn=None, *, in_begin=False, compiled=None):
     def wrap(f):
         name = f.__name__
         flushes = name != "glBegin"
+        finishes = name in ("glFinish", "glFlush")
+        changes = _changes(name)
         record = compiled if compiled is not None else not (
             name in NOT_COMPILED or name.startswith(("glGet", "glIs")))
 
@@ -81,6 +103,10 @@ def entry(fn=None, *, in_begin=False, compiled=None):
             # (glBegin itself may add to the batch: softgl.pipeline.submit_immediate).
             if ctx.pending is not None and flushes and st.begin_mode is None:
                 ctx.flush_pending()
+            if changes:
+                ctx.changed |= changes
+            if finishes:
+                ctx.finish_drawing()                    # (the queued triangles too)
             if st.compiling is not None and record and st.begin_mode is None:
                 return st.compiling.record_call(st, gl_call, args, kwargs)
             if st.begin_mode is not None and not in_begin:

@@ -81,32 +81,34 @@ def to_gl(m):
 def inverse(m):
     """Inverse of a 4x4 matrix from its 2x2 sub-determinants (Laplace expansion), or None when
     it is singular or not finite.  No LAPACK call: that would wake BLAS's worker threads, which
-    then spin on the cores the rasterizer is about to use."""
-    m = np.asarray(m, dtype=np.float64)
-    s0 = m[0, 0] * m[1, 1] - m[1, 0] * m[0, 1]
-    s1 = m[0, 0] * m[1, 2] - m[1, 0] * m[0, 2]
-    s2 = m[0, 0] * m[1, 3] - m[1, 0] * m[0, 3]
-    s3 = m[0, 1] * m[1, 2] - m[1, 1] * m[0, 2]
-    s4 = m[0, 1] * m[1, 3] - m[1, 1] * m[0, 3]
-    s5 = m[0, 2] * m[1, 3] - m[1, 2] * m[0, 3]
-    c5 = m[2, 2] * m[3, 3] - m[3, 2] * m[2, 3]
-    c4 = m[2, 1] * m[3, 3] - m[3, 1] * m[2, 3]
-    c3 = m[2, 1] * m[3, 2] - m[3, 1] * m[2, 2]
-    c2 = m[2, 0] * m[3, 3] - m[3, 0] * m[2, 3]
-    c1 = m[2, 0] * m[3, 2] - m[3, 0] * m[2, 2]
-    c0 = m[2, 0] * m[3, 1] - m[3, 0] * m[2, 1]
+    then spin on the cores the rasterizer is about to use.  In Python floats (the same IEEE
+    double operations as NumPy's, in the same order, at a tenth of the cost per element)."""
+    (m00, m01, m02, m03), (m10, m11, m12, m13), (m20, m21, m22, m23), (m30, m31, m32, m33) = \
+        np.asarray(m, dtype=np.float64).tolist()
+    s0 = m00 * m11 - m10 * m01
+    s1 = m00 * m12 - m10 * m02
+    s2 = m00 * m13 - m10 * m03
+    s3 = m01 * m12 - m11 * m02
+    s4 = m01 * m13 - m11 * m03
+    s5 = m02 * m13 - m12 * m03
+    c5 = m22 * m33 - m32 * m23
+    c4 = m21 * m33 - m31 * m23
+    c3 = m21 * m32 - m31 * m22
+    c2 = m20 * m33 - m30 * m23
+    c1 = m20 * m32 - m30 * m22
+    c0 = m20 * m31 - m30 * m21
     det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
-    if det == 0 or not np.isfinite(det):
+    if det == 0 or not math.isfinite(det):
         return None
     inv = np.array([
-        [m[1, 1] * c5 - m[1, 2] * c4 + m[1, 3] * c3, -m[0, 1] * c5 + m[0, 2] * c4 - m[0, 3] * c3,
-         m[3, 1] * s5 - m[3, 2] * s4 + m[3, 3] * s3, -m[2, 1] * s5 + m[2, 2] * s4 - m[2, 3] * s3],
-        [-m[1, 0] * c5 + m[1, 2] * c2 - m[1, 3] * c1, m[0, 0] * c5 - m[0, 2] * c2 + m[0, 3] * c1,
-         -m[3, 0] * s5 + m[3, 2] * s2 - m[3, 3] * s1, m[2, 0] * s5 - m[2, 2] * s2 + m[2, 3] * s1],
-        [m[1, 0] * c4 - m[1, 1] * c2 + m[1, 3] * c0, -m[0, 0] * c4 + m[0, 1] * c2 - m[0, 3] * c0,
-         m[3, 0] * s4 - m[3, 1] * s2 + m[3, 3] * s0, -m[2, 0] * s4 + m[2, 1] * s2 - m[2, 3] * s0],
-        [-m[1, 0] * c3 + m[1, 1] * c1 - m[1, 2] * c0, m[0, 0] * c3 - m[0, 1] * c1 + m[0, 2] * c0,
-         -m[3, 0] * s3 + m[3, 1] * s1 - m[3, 2] * s0, m[2, 0] * s3 - m[2, 1] * s1 + m[2, 2] * s0]])
+        [m11 * c5 - m12 * c4 + m13 * c3, -m01 * c5 + m02 * c4 - m03 * c3,
+         m31 * s5 - m32 * s4 + m33 * s3, -m21 * s5 + m22 * s4 - m23 * s3],
+        [-m10 * c5 + m12 * c2 - m13 * c1, m00 * c5 - m02 * c2 + m03 * c1,
+         -m30 * s5 + m32 * s2 - m33 * s1, m20 * s5 - m22 * s2 + m23 * s1],
+        [m10 * c4 - m11 * c2 + m13 * c0, -m00 * c4 + m01 * c2 - m03 * c0,
+         m30 * s4 - m31 * s2 + m33 * s0, -m20 * s4 + m21 * s2 - m23 * s0],
+        [-m10 * c3 + m11 * c1 - m12 * c0, m00 * c3 - m01 * c1 + m02 * c0,
+         -m30 * s3 + m31 * s1 - m32 * s0, m20 * s3 - m21 * s1 + m22 * s0]])
     return inv / det
 
 

@@ -1,6 +1,14 @@
 """The triangle driver: runs the fused setup + raster + fragment kernel
 (softgl.raster._kernels.draw_triangles) over a draw's triangles, with the per-fragment
-lighting path's visibility pass where the fragment state allows it."""
+lighting path's visibility pass where the fragment state allows it.
+
+Untextured triangles with interpolated or flat colours (and the lines drawn as triangles) are
+queued on the context rather than rasterized at once, as llvmpipe bins a scene's triangles and
+rasterizes them at a flush: a launch that differs from the queued ones only in its vertices and
+triangles joins them, and the queue is run as one launch, in primitive order, when a launch
+with other arguments comes or anything else touches the buffers (Context.framebuffer, glFinish,
+glFlush).  The kernel sees each triangle as it would alone, so the pixels are the same.
+"""
 import numpy as np
 
 from .._parallel import launch, parts_for
@@ -13,6 +21,91 @@ from . import _kernels
 TRIANGLE_NS, PIXEL_NS, PHONG_PIXEL_NS = 20, 60, 150
 _NO_IDS = np.zeros((1, 1), np.int32)
 _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
+
+
+# The queue is run once it holds this many vertices.
+QUEUE_VERTICES = 1 << 18
+
+
+class Queue:
+    """COLOR-mode launches of draw_triangles not run yet, all with the same arguments but the
+    vertices (win, fixed, vary, vary_back) and the triangles (tris, provoking)."""
+
+    __slots__ = ("key", "fb", "args", "parts", "n")
+
+    def __init__(self, key, fb, args):
+        self.key, self.fb, self.args = key, fb, args
+        self.parts = []
+        self.n = 0
+
+    def add(self, win, fixed, vary, vary_back, tris, provoking):
+        self.parts.append((win, fixed, vary, vary_back, tris, provoking))
+        self.n += len(win)
+
+    def run(self):
+        parts = self.parts
+        if len(parts) == 1:
+            win, fixed, vary, vary_back, tris, provoking = parts[0]
+            cost = len(tris) * TRIANGLE_NS + _area(pixel_box(fixed, self.args[0])) * PIXEL_NS
+        else:
+            counts = [len(p[0]) for p in parts]
+            starts = np.cumsum([0] + counts[:-1])
+            win = np.concatenate([p[0] for p in parts])
+            fixed = np.concatenate([p[1] for p in parts])
+            vary = np.concatenate([p[2] for p in parts])
+            vary_back = None if parts[0][3] is None else np.concatenate([p[3] for p in parts])
+            tris = np.concatenate([p[4] + s for p, s in zip(parts, starts.tolist())])
+            provoking = np.concatenate([p[5] + s for p, s in zip(parts, starts.tolist())])
+            cost = len(tris) * TRIANGLE_NS + _boxes_area(fixed, starts, self.args[0]) * PIXEL_NS
+        rect, cull, front_ccw, two_side, use_flat, factor, units, fs, fsf, lighting = self.args
+        fb = self.fb
+        vary = np.ascontiguousarray(vary)
+        vary_back = vary if vary_back is None else np.ascontiguousarray(vary_back)
+        launch(_kernels.draw_triangles,
+               (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, self.key[-1],
+                tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
+                fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
+                *_NO_TEXTURES, False),
+               parts_for(cost))
+
+
+_NO_PLANES = np.empty((0, 2, 3))
+_NO_BACK = np.zeros(0, np.bool_)
+
+
+def _boxes_area(fixed, starts, rect):
+    """The summed areas of the pixel boxes (pixel_box) of the vertex runs from ``starts``."""
+    lo = np.minimum.reduceat(fixed, starts, axis=0) >> SUBPIXEL_BITS
+    hi = (np.maximum.reduceat(fixed, starts, axis=0) >> SUBPIXEL_BITS) + 1
+    w = np.minimum(hi[:, 0], rect[2]) - np.maximum(lo[:, 0], rect[0])
+    h = np.minimum(hi[:, 1], rect[3]) - np.maximum(lo[:, 1], rect[1])
+    return int((np.maximum(w, 0) * np.maximum(h, 0)).sum())
+
+
+def buffers(ctx):
+    """The buffers of ``ctx`` to set up for, without running its queue (a softgl.Context's, or
+    the framebuffer of another target)."""
+    return ctx.buffers if hasattr(ctx, "queued") else ctx.framebuffer
+
+
+def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
+    """Queue a COLOR-mode launch of the untextured kernel on ``ctx`` (a softgl.Context); False
+    when it cannot be (the caller runs it now)."""
+    if getattr(ctx, "recorder", True) is not None:     # (explain's targets, recording contexts)
+        return False
+    factor, units = d.offset if polygon else (0.0, 0.0)
+    cull = d.cull if polygon else CULL_NONE
+    vl, vary = verts.vl, verts.vary
+    key = (d.rect.tobytes(), cull, d.front_ccw, two_side, use_flat, factor, units,
+           fs.tobytes(), d.fsf.tobytes(), vary.shape[1], vl.tobytes(), vl)
+    q = ctx.queued
+    if q is None or q.key[:-1] != key[:-1] or q.n + len(verts.win) > QUEUE_VERTICES:
+        ctx.finish_drawing()                          # (runs the queue, if any)
+        q = ctx.queued = Queue(key, ctx.buffers, (d.rect, cull, d.front_ccw, two_side, use_flat,
+                                                  factor, units, fs, d.fsf,
+                                                  d.lighting_state(False)))
+    q.add(verts.win, verts.fixed, vary, verts.vary_back if two_side else None, tris, provoking)
+    return True
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
@@ -42,13 +135,19 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
 def draw(ctx, d, prims, lighting=None):
     """Filled triangles: colours interpolated (or flat), or - given the draw's packed
     ``lighting`` state - lit per fragment (GL_PHONG_WIN)."""
-    fb, verts = ctx.framebuffer, prims.verts
-    textures = _kernels.texture_args(d)
+    verts = prims.verts
     if lighting is None:
-        run_kernel(fb, d, verts, prims.index, prims.provoking, d.rect, d.fs, _kernels.COLOR,
-                   d.flat, verts.vary_back is not None, prims.polygon, d.lighting_state(False),
-                   textures=textures)
+        two_side = verts.vary_back is not None
+        if d.textures is None and not d.separate_specular and _queue(
+                ctx, d, verts, prims.index, prims.provoking, d.fs, d.flat, two_side,
+                prims.polygon):
+            return
+        run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
+                   _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
+                   textures=_kernels.texture_args(d))
         return
+    fb = ctx.framebuffer
+    textures = _kernels.texture_args(d)
     if not d.two_pass:
         run_kernel(fb, d, verts, prims.index, prims.provoking, d.rect, d.fs, _kernels.PHONG,
                    False, d.two_side, prims.polygon, lighting, textures=textures)

@@ -5,7 +5,14 @@ object (``derive``).  The stages and their kernels read only this and the batch.
     print(d)          # what this draw will do
 
 The arrays the kernels take are packed here in the named layouts of softgl.state.layout.
+
+A Draw is immutable once built.  ``derive`` builds on the last one when the entry points
+(softgl.api._entry) say that only the matrices changed since (``ctx.changed``): the
+matrix-derived fields are computed again, and the materials and the texture units' current
+coordinates, which calls other than entry points set too, are packed again by value; any
+other change derives everything.
 """
+import copy
 import functools
 import math
 
@@ -21,6 +28,9 @@ from ..vertex import texgen
 from ..vertex.transform import clip_from_object_f32
 from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
 from .limits import MAX_LIGHTS
+
+# What changed since the last derived state (Context.changed, or-ed in by the entry points).
+CHANGED_NOTHING, CHANGED_MATRICES, CHANGED_ANY = 0, 1, 2
 
 _CULL = {C.GL_FRONT: CULL_FRONT, C.GL_BACK: CULL_BACK, C.GL_FRONT_AND_BACK: CULL_BOTH}
 NO_LIGHTS = (np.zeros((MAX_LIGHTS, LIGHT.SIZE)), 0, np.zeros((2, MATERIAL.SIZE)),
@@ -57,7 +67,8 @@ class Draw:
     """
 
     def __init__(self, ctx):
-        st, fb = ctx.state, ctx.framebuffer
+        st, fb = ctx.state, ctx.buffers
+        self._state, self._fb = st, fb
         en = st.enabled
         self.rect = clip_rect(st.viewport, st.scissor, en[C.GL_SCISSOR_TEST], fb.width, fb.height)
         self.viewport, self.depth_range = st.viewport, st.depth_range
@@ -115,6 +126,26 @@ class Draw:
             lm.color_control == C.GL_SEPARATE_SPECULAR_COLOR
         self._model_cm = None
 
+    def _updated(self, st, matrices):
+        """This draw's state after the matrices changed (``matrices``) or nothing did but the
+        materials and current texture coordinates: a new Draw sharing the rest (self, when
+        nothing differs)."""
+        lm = st.lighting
+        material = lighting_pack.packed_materials(lm.front, lm.back) if self.lit else \
+            self.material
+        if not matrices and material is self.material and self.textures is None:
+            return self
+        d = copy.copy(self)
+        if matrices:
+            mv = st.eye_from_object
+            d.eye_from_object = np.ascontiguousarray(mv)
+            d.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
+            d.__dict__.pop("_normals", None)             # (computed again on first use)
+        d.material = material
+        if self.textures:
+            d.tex_units = texgen.pack(st, self.textures.units)
+        return d
+
     @functools.cached_property
     def _normals(self):
         return normal_matrix(self.eye_from_object, self.normalize, self._rescale_on)
@@ -158,4 +189,11 @@ class Draw:
 
 def derive(ctx):
     """The per-draw contract for the current state of ``ctx``."""
-    return Draw(ctx)
+    last, changed = ctx.last_draw, ctx.changed
+    if last is None or changed & CHANGED_ANY or last._state is not ctx.state or \
+            last._fb is not ctx.buffers or last.lighting is not ctx.state.lighting:
+        d = Draw(ctx)
+    else:
+        d = last._updated(ctx.state, changed & CHANGED_MATRICES)
+    ctx.last_draw, ctx.changed = d, CHANGED_NOTHING
+    return d

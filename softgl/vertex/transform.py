@@ -14,7 +14,9 @@ def clip_from_object_f32(clip_from_eye, eye_from_object):
     does (((a0 b0 + a1 b1) + a2 b2) + a3 b3)."""
     f32 = np.float32
     p, mv = clip_from_eye.astype(f32), eye_from_object.astype(f32)
-    mvp = np.zeros((4, 4), f32)
-    for k in range(4):
-        mvp += p[:, k:k + 1] * mv[k:k + 1, :]
+    terms = p[:, :, None] * mv[None, :, :]          # terms[r, k, c] = p[r, k] mv[k, c], rounded
+    mvp = terms[:, 0] + f32(0.0)                    # (0 + t0: a -0 product sums to +0)
+    mvp += terms[:, 1]
+    mvp += terms[:, 2]
+    mvp += terms[:, 3]
     return mvp

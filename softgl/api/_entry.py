@@ -14,7 +14,7 @@ import sys
 import numpy as np
 
 from .. import constants as C
-from ..context import current
+from ..context import _tls, current
 from ..errors import GLError, _Reject
 from ..state.derived import CHANGED_ANY, CHANGED_MATRICES, CHANGED_NOTHING
 
@@ -96,7 +96,9 @@ def entry(fn=None, *, in_begin=False, compiled=None):
 
         @functools.wraps(f)
         def gl_call(*args, **kwargs):
-            ctx = current()
+            ctx = getattr(_tls, "context", None)
+            if ctx is None:
+                ctx = current()                         # (raises NoContextError)
             st = ctx.state
             # Batched immediate-mode primitives are drawn before any other call outside
             # glBegin/glEnd: it may change the state they were derived with or read pixels
@@ -122,12 +124,16 @@ def entry(fn=None, *, in_begin=False, compiled=None):
 # --- argument conversion: a wrong Python type is a TypeError with a readable message ---
 
 def as_enum(v, what="enum"):
+    if type(v) is int:                                  # (the common case, first)
+        return v
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Integral, np.integer)):
         raise TypeError(f"{what} must be a GL enum (int), got {type(v).__name__} {v!r}")
     return int(v)
 
 
 def as_int(v, what="value"):
+    if type(v) is int:
+        return v
     if isinstance(v, (numbers.Integral, np.integer)):
         return int(v)
     if isinstance(v, (numbers.Real, np.floating)) and float(v).is_integer():
@@ -136,6 +142,8 @@ def as_int(v, what="value"):
 
 
 def as_float(v, what="value"):
+    if type(v) is float:
+        return v
     if isinstance(v, (numbers.Real, np.number)) and not isinstance(v, complex):
         return float(v)
     raise TypeError(f"{what} must be a number, got {type(v).__name__} {v!r}")

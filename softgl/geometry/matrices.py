@@ -5,29 +5,28 @@ import numpy as np
 
 
 def translate(x, y, z):
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
+    return np.array([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 def scale(x, y, z):
-    return np.diag([x, y, z, 1.0])
+    return np.array([[x, 0.0, 0.0, 0.0], [0.0, y, 0.0, 0.0], [0.0, 0.0, z, 0.0],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 def rotate(angle_deg, x, y, z):
     """glRotate: rotation by ``angle_deg`` about the axis (x, y, z), right-handed."""
-    m = np.eye(4)
     norm = math.sqrt(x * x + y * y + z * z)
     if norm == 0.0 or not math.isfinite(norm):
-        return m                                  # Mesa: a zero axis leaves the matrix alone
+        return np.eye(4)                          # Mesa: a zero axis leaves the matrix alone
     x, y, z = x / norm, y / norm, z / norm
     a = math.radians(angle_deg)
     c, s = math.cos(a), math.sin(a)
     t = 1.0 - c
-    m[:3, :3] = [[x * x * t + c, x * y * t - z * s, x * z * t + y * s],
-                 [y * x * t + z * s, y * y * t + c, y * z * t - x * s],
-                 [x * z * t - y * s, y * z * t + x * s, z * z * t + c]]
-    return m
+    return np.array([[x * x * t + c, x * y * t - z * s, x * z * t + y * s, 0.0],
+                     [y * x * t + z * s, y * y * t + c, y * z * t - x * s, 0.0],
+                     [x * z * t - y * s, y * z * t + x * s, z * z * t + c, 0.0],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 def frustum(l, r, b, t, n, f):

@@ -12,7 +12,6 @@ matrix-derived fields are computed again, and the materials and the texture unit
 coordinates, which calls other than entry points set too, are packed again by value; any
 other change derives everything.
 """
-import copy
 import functools
 import math
 
@@ -135,7 +134,8 @@ class Draw:
             self.material
         if not matrices and material is self.material and self.textures is None:
             return self
-        d = copy.copy(self)
+        d = object.__new__(Draw)
+        d.__dict__.update(self.__dict__)
         if matrices:
             mv = st.eye_from_object
             d.eye_from_object = np.ascontiguousarray(mv)

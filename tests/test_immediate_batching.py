@@ -1,0 +1,405 @@
+"""Batched immediate mode (softgl.pipeline.Pending) and queued triangles
+(softgl.raster.triangles.Queue): consecutive glBegin/glEnd primitives that share all state are
+drawn as one batch, COLOR-mode triangle launches are run together at a flush; the pixels, the
+state and the GL errors are those of drawing every primitive at its glEnd."""
+import numpy as np
+import pytest
+
+import softgl
+from softgl import gl, glu
+from softgl.api import geometry
+from softgl.glu import quadrics
+
+W = H = 16
+
+
+@pytest.fixture
+def px():
+    """A 16x16 context whose object coordinates are pixels (glOrtho 0..16), cleared to black."""
+    softgl.ERROR_CHECKING = True
+    c = softgl.Context(W, H)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0, W, 0, H, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    yield c
+    softgl.ERROR_CHECKING = True
+    c.make_current()
+    assert gl.glGetError() == gl.GL_NO_ERROR, "test left a GL error behind"
+
+
+def quad(x0, y0, x1, y1, color=None, z=0.0):
+    if color is not None:
+        gl.glColor3f(*color)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+def pixels(ctx):
+    """(H, W, 4) top row first, read through glReadPixels (which draws what is pending)."""
+    raw = gl.glReadPixels(0, 0, ctx.width, ctx.height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    return np.frombuffer(raw, np.uint8).reshape(ctx.height, ctx.width, 4)[::-1]
+
+
+def expected(*rects):
+    """The image of pixel-exact rectangles (x0, y0, x1, y1, rgb) on black, top row first."""
+    img = np.zeros((H, W, 4), np.uint8)
+    img[..., 3] = 255
+    for x0, y0, x1, y1, rgb in rects:
+        img[H - y1:H - y0, x0:x1, :3] = rgb
+    return img
+
+
+# --- batching, and what draws the batch ------------------------------------------------------
+
+def test_primitives_that_share_state_are_one_batch_drawn_as_each_alone(px):
+    quad(1, 1, 5, 5, (1, 0, 0))
+    quad(6, 1, 10, 5, (0, 1, 0))          # glColor outside glBegin/glEnd keeps the batch
+    quad(2, 8, 14, 12, (0, 0, 1))
+    assert px.pending is not None and len(px.pending.batches) == 3
+    np.testing.assert_array_equal(pixels(px), expected(
+        (1, 1, 5, 5, (255, 0, 0)), (6, 1, 10, 5, (0, 255, 0)), (2, 8, 14, 12, (0, 0, 255))))
+    assert px.pending is None and px.queued is None
+
+
+def test_later_primitives_draw_over_earlier_ones_in_order(px):
+    quad(1, 1, 9, 9, (1, 0, 0))
+    quad(5, 5, 13, 13, (0, 1, 0))
+    quad(3, 3, 7, 7, (0, 0, 1))
+    np.testing.assert_array_equal(pixels(px), expected(
+        (1, 1, 9, 9, (255, 0, 0)), (5, 5, 13, 13, (0, 255, 0)), (3, 3, 7, 7, (0, 0, 255))))
+
+
+@pytest.mark.parametrize("read", ["glReadPixels", "image", "framebuffer", "glFinish", "glFlush",
+                                  "make_current", "glNewList", "resize"])
+def test_whatever_reads_or_ends_the_frame_draws_the_batch_first(px, read):
+    quad(2, 2, 6, 6, (1, 1, 0))
+    quad(8, 8, 12, 12, (0, 1, 1))
+    want = expected((2, 2, 6, 6, (255, 255, 0)), (8, 8, 12, 12, (0, 255, 255)))[::-1]
+    if read == "glReadPixels":
+        got = np.frombuffer(gl.glReadPixels(0, 0, W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                            np.uint8).reshape(H, W, 4)
+    elif read == "image":
+        got = px.image()[::-1]
+    elif read == "framebuffer":
+        got = px.framebuffer.color
+    elif read in ("glFinish", "glFlush"):
+        getattr(gl, read)()
+        assert px.pending is None and px.queued is None
+        got = px.buffers.color
+    elif read == "make_current":
+        other = softgl.Context(4, 4)
+        assert px.pending is None and px.queued is None
+        got = px.buffers.color
+        other.make_current()
+        px.make_current()
+    elif read == "glNewList":
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        assert px.pending is None
+        quad(0, 0, 16, 16, (1, 1, 1))     # compiled, not drawn
+        gl.glEndList()
+        got = px.framebuffer.color
+        gl.glDeleteLists(name, 1)
+    else:
+        before = px.buffers
+        px.resize(W, H)                   # the old buffers get what was drawn before
+        got = before.color
+    np.testing.assert_array_equal(got, want)
+
+
+def test_a_state_change_draws_the_batch_with_the_state_before(px):
+    quad(1, 1, 5, 5, (1, 0, 0))
+    gl.glEnable(gl.GL_SCISSOR_TEST)       # any entry point draws the batch first
+    assert px.pending is None
+    gl.glScissor(0, 0, 8, 16)
+    quad(1, 8, 15, 12, (0, 1, 0))         # only its left half passes the scissor
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    np.testing.assert_array_equal(pixels(px), expected(
+        (1, 1, 5, 5, (255, 0, 0)), (1, 8, 8, 12, (0, 255, 0))))
+
+
+def test_colour_material_changes_split_the_batch():
+    """Under GL_COLOR_MATERIAL a glColor between primitives changes the material: the batch
+    before keeps the old one (as if each quad were drawn at its glEnd)."""
+    images = []
+    for flush_each in (False, True):
+        ctx = softgl.Context(W, H)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(0, W, 0, H, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glNormal3f(0, 0, 1)
+        for i, c in enumerate(((1, 0, 0), (0, 0.5, 1), (0.3, 1, 0.2))):
+            quad(1 + 5 * i, 2, 5 + 5 * i, 14, c)
+            if flush_each:
+                gl.glFlush()
+        images.append(pixels(ctx))
+    np.testing.assert_array_equal(images[0], images[1])
+    assert len({tuple(images[0][8, 3 + 5 * i, :3]) for i in range(3)}) == 3
+
+
+def test_errors_between_batches_raise_at_their_call_and_keep_their_order(px):
+    quad(1, 1, 5, 5, (1, 0, 0))
+    with pytest.raises(softgl.GLError):
+        gl.glEnable(0x7FFF)               # GL_INVALID_ENUM at this call; the batch is drawn
+    assert px.pending is None
+    softgl.ERROR_CHECKING = False
+    quad(6, 6, 10, 10, (0, 1, 0))
+    gl.glEnable(0x7FFF)                   # GL_INVALID_ENUM, recorded
+    gl.glEnd()                            # GL_INVALID_OPERATION (no glBegin): not recorded
+    quad(11, 11, 15, 15, (0, 0, 1))
+    gl.glBegin(gl.GL_QUADS)
+    gl.glBegin(gl.GL_QUADS)               # GL_INVALID_OPERATION, inside glBegin/glEnd
+    gl.glEnd()
+    np.testing.assert_array_equal(pixels(px), expected(
+        (1, 1, 5, 5, (255, 0, 0)), (6, 6, 10, 10, (0, 255, 0)), (11, 11, 15, 15, (0, 0, 255))))
+    assert gl.glGetError() == gl.GL_INVALID_ENUM        # the first error since the last read
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_select_and_feedback_record_every_primitive(px):
+    buf = gl.glFeedbackBuffer(256, gl.GL_2D)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    quad(1, 1, 3, 3)
+    quad(5, 5, 7, 7)
+    assert px.pending is None             # recorded at each glEnd, not batched
+    records = gl.glRenderMode(gl.GL_RENDER)
+    assert [r[0] for r in records] == [gl.GL_POLYGON_TOKEN] * 4
+    corners = [tuple(v.vertex[:2]) for r in records for v in r[1:]]
+    assert corners[0] == (1.0, 1.0)
+    assert {c for c in corners[:6]} <= {(1.0, 1.0), (3.0, 1.0), (3.0, 3.0), (1.0, 3.0)}
+    assert {c for c in corners[6:]} == {(5.0, 5.0), (7.0, 5.0), (7.0, 7.0), (5.0, 7.0)}
+    del buf
+
+
+# --- batched equals one by one: the tricky cases ---------------------------------------------
+
+def _draw_sequence(sequence, flush_each):
+    for setup, prims in sequence:
+        setup()
+        for mode, verts, colors in prims:
+            gl.glBegin(mode)
+            for i, v in enumerate(verts):
+                if colors is not None:
+                    gl.glColor4f(*colors[i % len(colors)])
+                gl.glNormal3f(0.2 * (i % 3), 0.3, 1.0)
+                gl.glVertex3f(*v)
+            gl.glEnd()
+            if flush_each:
+                gl.glFlush()
+
+
+def _random_prims(rng, n, modes, size=40, outside=False):
+    out = []
+    counts = {gl.GL_TRIANGLES: 6, gl.GL_QUADS: 8, gl.GL_POINTS: 5, gl.GL_LINES: 6}
+    for k in range(n):
+        mode = modes[k % len(modes)]
+        m = counts.get(mode, int(rng.integers(3, 8)))
+        lo, hi = (-0.6 * size, 1.6 * size) if outside else (0, size)
+        verts = np.column_stack([rng.uniform(lo, hi, (m, 2)), rng.uniform(-0.9, 0.9, (m, 1))])
+        if outside and k % 2 == 0:
+            verts[0, 2] = 3.0              # beyond the far plane: the quad split changes
+        colors = rng.uniform(0, 1, (m, 4)) if k % 3 else None
+        out.append((mode, verts.tolist(), None if colors is None else colors.tolist()))
+    return out
+
+
+def _ortho(lit=False, flat=False, stipple=False, polygon=None, cm=False, two_side=False):
+    def setup():
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, 40, 0, 40, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        (gl.glEnable if lit else gl.glDisable)(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, int(two_side))
+        (gl.glEnable if cm else gl.glDisable)(gl.GL_COLOR_MATERIAL)
+        gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+        (gl.glEnable if stipple else gl.glDisable)(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x33F1)
+        gl.glPolygonMode(gl.GL_FRONT, polygon or gl.GL_FILL)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_POINT if polygon else gl.GL_FILL)
+    return setup
+
+
+T = gl.GL_TRIANGLES
+ALL_TRIANGLE_MODES = [gl.GL_TRIANGLES, gl.GL_TRIANGLE_STRIP, gl.GL_TRIANGLE_FAN, gl.GL_QUADS,
+                      gl.GL_QUAD_STRIP, gl.GL_POLYGON]
+LINE_MODES = [gl.GL_LINES, gl.GL_LINE_STRIP, gl.GL_LINE_LOOP]
+CASES = {
+    "every triangle mode, per-vertex and constant colours": (ALL_TRIANGLE_MODES, {}),
+    "flat shading: each primitive's provoking vertex": (ALL_TRIANGLE_MODES, dict(flat=True)),
+    "lit, two-sided, colour material": (ALL_TRIANGLE_MODES, dict(lit=True, cm=True,
+                                                                 two_side=True)),
+    "lit without colour material": (ALL_TRIANGLE_MODES, dict(lit=True)),
+    "glPolygonMode GL_LINE / GL_POINT": (ALL_TRIANGLE_MODES, dict(polygon=gl.GL_LINE)),
+    "lines, loops closed per primitive": (LINE_MODES, {}),
+    "stippled lines: the pattern restarts per primitive": (LINE_MODES, dict(stipple=True)),
+    "flat lines": (LINE_MODES, dict(flat=True)),
+    "points": ([gl.GL_POINTS], {}),
+    "points, lines and triangles mixed": ([gl.GL_POINTS, gl.GL_LINE_LOOP, gl.GL_QUADS], {}),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("outside", [False, True])
+def test_batched_images_are_those_of_primitives_drawn_one_by_one(case, outside):
+    modes, options = CASES[case]
+    rng = np.random.default_rng(len(case) + outside)
+    sequence = [(_ortho(**options), _random_prims(rng, 12, modes, outside=outside))]
+    images = []
+    for flush_each in (False, True):
+        ctx = softgl.Context(40, 40)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        _draw_sequence(sequence, flush_each)
+        if not flush_each and len(modes) == 1 and not options.get("cm"):
+            assert ctx.pending is not None and len(ctx.pending.batches) > 1
+        images.append((ctx.framebuffer.color.copy(), ctx.framebuffer.depth.copy()))
+    (c0, d0), (c1, d1) = images
+    assert (c0[..., :3] != 0).any(), "nothing was drawn"
+    np.testing.assert_array_equal(c0, c1)
+    np.testing.assert_array_equal(d0, d1)
+
+
+# --- queued triangles ------------------------------------------------------------------------
+
+def test_draws_with_their_own_matrix_and_material_are_queued_and_run_as_one():
+    images = []
+    for flush_each in (False, True):
+        ctx = softgl.Context(64, 48)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(45, 64 / 48, 0.5, 20)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        q = glu.gluNewQuadric()
+        for i in range(6):
+            gl.glPushMatrix()
+            gl.glTranslatef(-2 + 0.8 * i, 0.3 * (i % 2), 0)
+            gl.glRotatef(20.0 * i, 1, 1, 0)
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.1 * i, 0.5, 0.9 - 0.1 * i, 1))
+            glu.gluSphere(q, 0.7, 12, 8)
+            gl.glPopMatrix()
+            if flush_each:
+                gl.glFlush()
+        if not flush_each:
+            ctx.flush_pending()
+            assert ctx.queued is not None and len(ctx.queued.parts) == 6
+        images.append(ctx.image().copy())
+    assert (images[0][..., :3] > 30).any()
+    np.testing.assert_array_equal(images[0], images[1])
+
+
+def test_points_and_other_kernels_run_the_queue_first(px):
+    quad(1, 1, 9, 9, (1, 0, 0))
+    gl.glFlush()                          # (the quad: queued)
+    gl.glColor3f(0, 0, 1)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(4.5, 4.5, 0)            # a point over the queued quad: drawn after it
+    gl.glEnd()
+    quad(6, 6, 12, 12, (0, 1, 0))
+    px.flush_pending()
+    assert px.queued is not None and len(px.queued.parts) == 1
+    np.testing.assert_array_equal(pixels(px), expected(
+        (1, 1, 9, 9, (255, 0, 0)), (4, 4, 5, 5, (0, 0, 255)), (6, 6, 12, 12, (0, 255, 0))))
+
+
+# --- GLU quadrics as one batch ---------------------------------------------------------------
+
+@pytest.mark.parametrize("normals", [quadrics.GLU_SMOOTH, quadrics.GLU_FLAT, quadrics.GLU_NONE])
+@pytest.mark.parametrize("style", [quadrics.GLU_FILL, quadrics.GLU_LINE, quadrics.GLU_POINT,
+                                   quadrics.GLU_SILHOUETTE])
+@pytest.mark.parametrize("shape", ["sphere", "cylinder", "disk", "partial disk"])
+def test_a_quadric_is_one_batch_with_the_pixels_and_normal_of_its_groups(shape, style, normals):
+    def draw(q):
+        if shape == "sphere":
+            glu.gluSphere(q, 1.2, 9, 7)
+        elif shape == "cylinder":
+            glu.gluCylinder(q, 1.0, 0.4, 1.5, 9, 3)
+        elif shape == "disk":
+            glu.gluDisk(q, 0.3, 1.3, 9, 3)
+        else:
+            glu.gluPartialDisk(q, 0.0, 1.3, 9, 3, 30, 200)
+
+    results = []
+    for grouped in (False, True):
+        ctx = softgl.Context(48, 48)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(40, 1, 0.5, 20)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(1, 2, 5, 0, 0, 0.5, 0, 1, 0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glNormal3f(0.6, 0.0, 0.8)
+        q = glu.gluNewQuadric()
+        glu.gluQuadricDrawStyle(q, style)
+        glu.gluQuadricNormals(q, normals)
+        if grouped:                       # each group as its own glBegin/glEnd, drawn at once
+            real = quadrics.Groups.draw
+
+            def one_by_one(self):
+                for mode, pos, nrm, tex in self.groups:
+                    geometry.draw_group(mode, pos, nrm, tex)
+                    gl.glFlush()
+            quadrics.Groups.draw = one_by_one
+            try:
+                draw(q)
+            finally:
+                quadrics.Groups.draw = real
+        else:
+            draw(q)
+            assert ctx.pending is not None and len(ctx.pending.batches) == 1
+        results.append((ctx.image().copy(), ctx.state.normal))
+    (a, na), (b, nb) = results
+    assert (a[..., :3] != 0).any()
+    np.testing.assert_array_equal(a, b)
+    assert na == nb
+
+
+def test_a_quadric_compiled_into_a_list_draws_the_same():
+    images = []
+    for listed in (False, True):
+        softgl.Context(32, 32)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(40, 1, 0.5, 20)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0)
+        q = glu.gluNewQuadric()
+        if listed:
+            name = gl.glGenLists(1)
+            gl.glNewList(name, gl.GL_COMPILE)
+            glu.gluSphere(q, 1.5, 10, 8)
+            gl.glEndList()
+            gl.glCallList(name)
+        else:
+            glu.gluSphere(q, 1.5, 10, 8)
+        images.append(softgl.context.current().image().copy())
+    assert (images[0][..., :3] != 0).any()
+    np.testing.assert_array_equal(images[0], images[1])
+
+
+def test_the_queue_keeps_triangles_of_other_state_apart(px):
+    quad(1, 1, 5, 5, (1, 0, 0))
+    gl.glFlush()
+    quad(6, 6, 10, 10, (0, 1, 0))
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    quad(3, 3, 8, 8, (0, 0, 1))           # other fragment state: the queue runs first
+    px.flush_pending()
+    assert px.queued is not None and len(px.queued.parts) == 1
+    gl.glDisable(gl.GL_BLEND)
+    img = pixels(px)
+    assert tuple(img[H - 4, 3, :3]) == (255, 0, 255)     # red + blue
+    assert tuple(img[H - 7, 6, :3]) == (0, 255, 255)     # green + blue
+    assert tuple(img[H - 2, 1, :3]) == (255, 0, 0)

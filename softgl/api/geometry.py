@@ -3,8 +3,6 @@
 glVertex/glColor/glNormal are the hot path of immediate mode: they only append to Python lists,
 and glEnd turns those into one batch for the pipeline.
 """
-from array import array
-
 import numpy as np
 
 from .. import constants as C
@@ -229,8 +227,9 @@ def glBegin(ctx, mode):
     if st.compiling is not None:
         st.compiling.begin(st)
     st.begin_mode = mode
-    # flat float arrays: appending is cheap and glEnd hands their memory to NumPy as is
-    st.imm_pos, st.imm_col, st.imm_nrm = array("d"), array("d"), array("d")
+    # flat lists of floats: appending a tuple to a list costs a tenth of appending it to an
+    # array.array (which converts item by item); glEnd makes one NumPy array of each
+    st.imm_pos, st.imm_col, st.imm_nrm = [], [], []
     st.imm_materials = []                     # glMaterial calls until glEnd
     # texture coordinates: (coordinates, unit) of each unit given a glTexCoord since glBegin
     # (the other units' vertices take their current coordinates, one row for the draw)
@@ -257,9 +256,9 @@ def glEnd(ctx):
     st.imm_tex, st.imm_tex_units = [], {}
     if st.compiling is not None:
         if pos:
-            batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4),
-                                   np.frombuffer(col, np.float64).reshape(-1, 4),
-                                   np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
+            batch = pipeline.Batch(mode, np.array(pos, np.float64).reshape(-1, 4),
+                                   np.array(col, np.float64).reshape(-1, 4),
+                                   np.array(nrm, np.float64).reshape(-1, 3), materials,
                                    texcoord=texcoord)
             st.compiling.record_batch(st, batch, True, changes)
         return
@@ -269,14 +268,15 @@ def glEnd(ctx):
         st.track_color_material()
     if not pos:
         return
-    colors = np.frombuffer(col, np.float64).reshape(-1, 4)
     if not st.imm_color_called:
         # No glColor inside glBegin/glEnd: one constant colour, as Mesa's vbo module sends it
         # (and colour material then leaves the material as it tracked it).  After a glColor,
         # even of the current value, Mesa sends the colour per vertex.
-        colors = colors[:1]
-    batch = pipeline.Batch(mode, np.frombuffer(pos, np.float64).reshape(-1, 4), colors,
-                           np.frombuffer(nrm, np.float64).reshape(-1, 3), materials,
+        colors = np.array([col[:4]], np.float64)
+    else:
+        colors = np.array(col, np.float64).reshape(-1, 4)
+    batch = pipeline.Batch(mode, np.array(pos, np.float64).reshape(-1, 4), colors,
+                           np.array(nrm, np.float64).reshape(-1, 3), materials,
                            texcoord=texcoord)
     pipeline.submit_immediate(ctx, batch)     # batched with the next ones while state holds
 
@@ -288,7 +288,7 @@ def _imm_texcoords(st):
         return None
     out = [None] * MAX_TEXTURE_UNITS
     for u, coords in st.imm_tex_units.items():
-        out[u] = np.frombuffer(coords, np.float64).reshape(-1, 4)
+        out[u] = np.array(coords, np.float64).reshape(-1, 4)
     return out
 
 
@@ -298,7 +298,7 @@ def track_texcoord(st, u):
     if u in st.imm_tex_units:
         return
     unit = st.texture.units[u]
-    coords = array("d", unit.texcoord * (len(st.imm_pos) // 4))
+    coords = list(unit.texcoord) * (len(st.imm_pos) // 4)
     st.imm_tex_units[u] = coords
     st.imm_tex.append((coords, unit))
 
@@ -732,16 +732,15 @@ def draw_group(mode, pos, normals=None, texcoords=None):
             st.normal = tuple(float(v) for v in nrm[-1])
     if texcoords is not None:
         track_texcoord(st, 0)                   # (before the vertices: none to fill in)
-    st.imm_pos.frombytes(np.ascontiguousarray(pos4).tobytes())
-    st.imm_col.frombytes(np.ascontiguousarray(
-        np.broadcast_to(np.asarray(st.color, np.float64), (n, 4))).tobytes())
-    st.imm_nrm.frombytes(np.ascontiguousarray(nrm).tobytes())
+    st.imm_pos.extend(pos4.ravel().tolist())
+    st.imm_col.extend(list(st.color) * n)
+    st.imm_nrm.extend(np.asarray(nrm, np.float64).ravel().tolist())
     if texcoords is not None:
         tc = np.asarray(texcoords, np.float64)
         full = np.empty((n, 4))
         full[:, :tc.shape[1]] = tc
         full[:, tc.shape[1]:] = (0.0, 0.0, 0.0, 1.0)[tc.shape[1]:]
-        st.imm_tex_units[0].frombytes(np.ascontiguousarray(full).tobytes())
+        st.imm_tex_units[0].extend(full.ravel().tolist())
         if n:
             st.texture.units[0].texcoord = tuple(full[-1].tolist())
     glEnd()

@@ -171,26 +171,38 @@ def assemble(d, batch, verts, recording=False):
 
 def _triangle_batch(prims, codes, recording):
     """The triangles (T, 3) and provoking vertices of filled primitives ((mode, start, count),
-    ...) over consecutive rows, each split as it would be alone; kept for small batches."""
-    key = [recording]
-    total = 0
-    for mode, start, count in prims:
-        key += (mode, count)
-        total += count
-        if mode == C.GL_QUADS and not recording:
-            key.append(bool(codes[start:start + count].any()))
-    key = tuple(key)
-    hit = _cache.get(key)
+    ...) over consecutive rows, each split as it would be alone (quads by whether a vertex of
+    that primitive needs clipping); kept for batches of a few primitives.  A run of primitives
+    with the same mode, count and split is one split shifted to each primitive's rows."""
+    n = len(prims)
+    split = [recording] * n
+    if not recording and any(p[0] == C.GL_QUADS for p in prims):
+        outside = np.logical_or.reduceat(codes != 0, [p[1] for p in prims]).tolist() \
+            if n > 1 else [bool(codes.any())]
+        split = [p[0] == C.GL_QUADS and o for p, o in zip(prims, outside)]
+    key = (prims, tuple(split)) if n <= 64 else None
+    hit = _cache.get(key) if key is not None else None
     if hit is not None:
         return hit
     tris, provoking = [], []
-    for mode, start, count in prims:
-        any_clipped = recording or bool(codes[start:start + count].any())
-        t, p = triangles(mode, count, any_clipped)
-        tris.append(t + start)
-        provoking.append(p + start)
+    i = 0
+    while i < n:
+        mode, start, count = prims[i]
+        j = i + 1
+        while j < n and prims[j][0] == mode and prims[j][2] == count and split[j] == split[i]:
+            j += 1
+        t, p = _triangles(mode, count, split[i])
+        if j - i == 1:
+            tris.append(t + start)
+            provoking.append(p + start)
+        else:                                  # (the rows of a run are consecutive)
+            shift = start + count * np.arange(j - i)
+            tris.append((t[None] + shift[:, None, None]).reshape(-1, 3))
+            provoking.append((p[None] + shift[:, None]).reshape(-1))
+        i = j
     out = (np.concatenate(tris), np.concatenate(provoking))
-    return _remember(key, out) if total <= _CACHE_VERTICES else out
+    total = prims[-1][1] + prims[-1][2] - prims[0][1]
+    return _remember(key, out) if key is not None and total <= _CACHE_VERTICES else out
 
 
 def _primitive(d, mode, el, start, n, verts, recording):

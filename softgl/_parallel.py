@@ -26,10 +26,14 @@ _pool = None
 _pool_lock = threading.Lock()
 
 
+_background = None
+
+
 def _reset_after_fork():
-    global _pool, _pool_lock
+    global _pool, _pool_lock, _background
     _pool = None                         # (executor, size): its threads did not survive the fork
     _pool_lock = threading.Lock()
+    _background = None
 
 
 if hasattr(os, "register_at_fork"):
@@ -82,3 +86,17 @@ def launch(kernel, args, parts):
     finally:
         for f in others:
             f.result()
+
+
+def background(fn, *args):
+    """Run ``fn(*args)`` on softgl's background thread - one thread, taking the work in the order
+    it is given - and return its Future; None when softgl runs on one thread (SOFTGL_THREADS=1:
+    the caller then runs it itself).  The raster queue runs there while the program goes on
+    (softgl.raster.triangles)."""
+    global _background
+    if thread_count() <= 1:
+        return None
+    with _pool_lock:
+        if _background is None:
+            _background = ThreadPoolExecutor(1, thread_name_prefix="softgl-raster")
+        return _background.submit(fn, *args)

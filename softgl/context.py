@@ -86,6 +86,7 @@ class Context:
         # Triangles set up but not rasterized yet (softgl.raster.triangles.Queue, or None), run
         # before anything else touches the buffers (the framebuffer property).
         self.queued = None
+        self.inflight = None            # the queue last handed to the background thread (Future)
         # What the entry points changed since the last derived state (softgl.state.derived:
         # CHANGED_*, set by softgl.api._entry), and that state, which derive() builds on.
         self.changed = 2
@@ -119,7 +120,7 @@ class Context:
     def framebuffer(self):
         """The colour, depth and stencil buffers (softgl.framebuffer.Framebuffer), with every
         primitive drawn so far in them (reading it draws the pending batch first)."""
-        if self.pending is not None or self.queued is not None:
+        if self.pending is not None or self.queued is not None or self.inflight is not None:
             self.finish_drawing()
         return self.buffers
 
@@ -140,8 +141,13 @@ class Context:
 
     def finish_drawing(self):
         """Draw everything drawn so far into the buffers: the pending batch, then the queued
-        triangles (what glFinish, glFlush and any access to the buffers do first)."""
+        triangles, after those on the background thread (what glFinish, glFlush and any access
+        to the buffers do first)."""
         self.flush_pending()
+        inflight = self.inflight
+        if inflight is not None:                # (before the rest: the order of the draws)
+            self.inflight = None
+            inflight.result()
         queued = self.queued
         if queued is not None:
             self.queued = None

@@ -11,7 +11,7 @@ glFlush).  The kernel sees each triangle as it would alone, so the pixels are th
 """
 import numpy as np
 
-from .._parallel import launch, parts_for
+from .._parallel import background, launch, parts_for
 from ..state.layout import CULL_NONE
 from ..vertex.viewport import SUBPIXEL_BITS
 from . import _kernels
@@ -23,26 +23,31 @@ _NO_IDS = np.zeros((1, 1), np.int32)
 _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
 
-# The queue is run once it holds this many vertices.
+# The queue is run once it holds this many vertices; from this many triangles on, it is run
+# on the background thread (softgl._parallel.background) while the program draws on.
 QUEUE_VERTICES = 1 << 18
+BACKGROUND_TRIANGLES = 4096
 
 
 class Queue:
     """COLOR-mode launches of draw_triangles not run yet, all with the same arguments but the
     vertices (win, fixed, vary, vary_back) and the triangles (tris, provoking)."""
 
-    __slots__ = ("key", "fb", "args", "parts", "n")
+    __slots__ = ("key", "fb", "args", "parts", "n", "ntris")
 
     def __init__(self, key, fb, args):
         self.key, self.fb, self.args = key, fb, args
         self.parts = []
-        self.n = 0
+        self.n = self.ntris = 0
 
     def add(self, win, fixed, vary, vary_back, tris, provoking):
         self.parts.append((win, fixed, vary, vary_back, tris, provoking))
         self.n += len(win)
+        self.ntris += len(tris)
 
-    def run(self):
+    def run(self, threads=True):
+        """One launch for all the queued triangles (``threads``: split across threads when it
+        is worth it; the background thread runs its queues whole)."""
         parts = self.parts
         if len(parts) == 1:
             win, fixed, vary, vary_back, tris, provoking = parts[0]
@@ -66,7 +71,7 @@ class Queue:
                 tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
                 fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
                 *_NO_TEXTURES, False),
-               parts_for(cost))
+               parts_for(cost) if threads else 1)
 
 
 _NO_PLANES = np.empty((0, 2, 3))
@@ -99,13 +104,35 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
     key = (d.rect.tobytes(), cull, d.front_ccw, two_side, use_flat, factor, units,
            fs.tobytes(), d.fsf.tobytes(), vary.shape[1], vl.tobytes(), vl)
     q = ctx.queued
-    if q is None or q.key[:-1] != key[:-1] or q.n + len(verts.win) > QUEUE_VERTICES:
-        ctx.finish_drawing()                          # (runs the queue, if any)
+    if q is not None and (q.key[:-1] != key[:-1] or q.n + len(verts.win) > QUEUE_VERTICES):
+        _hand_off(ctx, q)
+        q = None
+    if q is None:
         q = ctx.queued = Queue(key, ctx.buffers, (d.rect, cull, d.front_ccw, two_side, use_flat,
                                                   factor, units, fs, d.fsf,
                                                   d.lighting_state(False)))
     q.add(verts.win, verts.fixed, vary, verts.vary_back if two_side else None, tris, provoking)
+    if q.ntris >= BACKGROUND_TRIANGLES:
+        _hand_off(ctx, q)
     return True
+
+
+def _hand_off(ctx, q):
+    """Run the queue ``q`` of ``ctx`` on the background thread, after what is there already
+    (the next access to the buffers waits for it: Context.finish_drawing), or now when softgl
+    runs on one thread."""
+    ctx.queued = None
+    inflight = background(_run_after, ctx.inflight, q)
+    if inflight is None:
+        q.run()
+    else:
+        ctx.inflight = inflight
+
+
+def _run_after(previous, q):
+    if previous is not None:
+        previous.result()          # (done already: the thread runs in order) its failure, if any
+    q.run(False)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

@@ -178,6 +178,7 @@ def run_sequence(seq):
         assert fb.color.shape == (H, W, 4) and fb.color.dtype == np.uint8
         assert fb.depth.shape == (H, W) and fb.depth.dtype == np.uint32
         assert fb.stencil.shape == (H, W) and fb.stencil.dtype == np.uint8
+    fb = ctx.framebuffer                        # (draws what is batched or queued first)
     outside = ~allowed
     assert (fb.color[outside] == (11, 22, 33, 44)).all(), "colour written outside the clip box"
     assert (fb.depth[outside] == 12345).all(), "depth written outside the clip box"

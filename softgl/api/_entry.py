@@ -62,12 +62,15 @@ NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
 
 
 # What a call may change of the state a draw derives (softgl.state.derived.derive builds on the
-# last derived state when only the matrices changed): queries, glBegin/glEnd (whose effects
-# on the current values the derived state does not read) and glMaterial (the materials are
-# packed again for every draw, by value) change nothing of it; the matrix calls the matrices;
-# everything else anything.
+# last derived state when only the matrices changed): queries, the draws and pixel
+# rectangles, glBegin/glEnd (whose effects on the current values the derived state does not
+# read), the raster position and glMaterial (the materials are packed again for every draw,
+# by value) change nothing of it; the matrix calls the matrices; everything else anything.
 _CHANGES_NOTHING = {"glBegin", "glEnd", "glFinish", "glFlush", "glMaterialf", "glMateriali",
-                    "glMaterialfv", "glMaterialiv"}
+                    "glMaterialfv", "glMaterialiv", "glDrawArrays", "glDrawElements",
+                    "glDrawRangeElements", "glMultiDrawArrays", "_rect", "glClear",
+                    "glReadPixels", "glDrawPixels", "glCopyPixels", "glBitmap",
+                    "_raster_pos_entry", "_window_pos_entry"}
 _CHANGES_MATRICES = {"glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glMultMatrixf",
                      "glLoadTransposeMatrixf", "glMultTransposeMatrixf", "glPushMatrix",
                      "glPopMatrix", "glTranslatef", "glScalef", "glRotatef", "glFrustum",

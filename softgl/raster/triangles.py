@@ -45,9 +45,9 @@ class Queue:
         self.n += len(win)
         self.ntris += len(tris)
 
-    def run(self, threads=True):
-        """One launch for all the queued triangles (``threads``: split across threads when it
-        is worth it; the background thread runs its queues whole)."""
+    def run(self):
+        """One launch for all the queued triangles, split across threads when it pays (on the
+        background thread too: part 0 there, the others on the pool)."""
         parts = self.parts
         if len(parts) == 1:
             win, fixed, vary, vary_back, tris, provoking = parts[0]
@@ -71,7 +71,7 @@ class Queue:
                 tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
                 fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
                 *_NO_TEXTURES, False),
-               parts_for(cost) if threads else 1)
+               parts_for(cost))
 
 
 _NO_PLANES = np.empty((0, 2, 3))
@@ -132,7 +132,7 @@ def _hand_off(ctx, q):
 def _run_after(previous, q):
     if previous is not None:
         previous.result()          # (done already: the thread runs in order) its failure, if any
-    q.run(False)
+    q.run()
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

@@ -5,7 +5,8 @@ PyOpenGL), side by side:
 
 Each shape is drawn N times into a 640x480 lit, depth-tested window, small (a few pixels each)
 so that the cost is the draw's and not its pixels'; the time of the N draws plus glFinish, over
-N, is the cost of one draw (the minimum over R repeats, each after a glClear):
+N, is the cost of one draw (the minimum over R repeats, each after a glClear; wall clock and
+CPU time):
 
 - ``quad``: a lit glBegin(GL_QUADS) / glNormal / 4 glVertex / glEnd; ``quad, batched``: the
   same quads back to back (the state shared: Mesa and softgl batch them into one draw);
@@ -112,25 +113,27 @@ def shapes(gl, glu):
 
 
 def measure(gl, glu, draws, repeats):
-    """name -> microseconds per draw (minimum over the repeats)."""
+    """name -> (wall, CPU) microseconds per draw, the minima over the repeats (CPU: the
+    process's, all its threads; on a shared machine the wall clock also counts the time other
+    processes held the cores)."""
     _setup(gl, glu)
     out = {}
     for name, (prepare, draw) in shapes(gl, glu).items():
         prepare()
-        best = float("inf")
+        wall = cpu = float("inf")
         for r in range(repeats + 1):                 # (the first: warm-up)
             gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
             gl.glFinish()
             gl.glPushMatrix()
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             for k in range(draws):
                 draw(k)
             gl.glFinish()
-            dt = time.perf_counter() - t
+            dt, dc = time.perf_counter() - t, time.process_time() - c
             gl.glPopMatrix()
             if r:
-                best = min(best, dt)
-        out[name] = best / draws * 1e6
+                wall, cpu = min(wall, dt), min(cpu, dc)
+        out[name] = (wall / draws * 1e6, cpu / draws * 1e6)
     return out
 
 
@@ -166,9 +169,13 @@ def main(argv=None):
             mesa = mesa_costs(args.draws, args.repeats)
         except Exception as e:                       # (no OSMesa here: softgl alone)
             print(f"(Mesa not measured: {e})")
-    print(f"{'shape':32s} {'softgl us/draw':>15s}" + (f" {'Mesa us/draw':>13s}" if mesa else ""))
-    for name, us in soft.items():
-        print(f"{name:32s} {us:15.1f}" + (f" {mesa[name]:13.1f}" if mesa else ""))
+    print("microseconds per draw, wall clock / CPU time")
+    print(f"{'shape':32s} {'softgl':>15s}" + (f" {'Mesa':>15s}" if mesa else ""))
+    for name, (wall, cpu) in soft.items():
+        line = f"{name:32s} {wall:7.1f} / {cpu:5.1f}"
+        if mesa:
+            line += f" {mesa[name][0]:7.1f} / {mesa[name][1]:5.1f}"
+        print(line)
 
 
 if __name__ == "__main__":

@@ -36,8 +36,19 @@ def _reset_after_fork():
     _background = None
 
 
+def _drain_before_fork():
+    """Let the background thread finish what it was given, so that no context of a forked
+    child waits for work that thread (which the child does not have) was to do."""
+    bg = _background
+    if bg is not None:
+        try:
+            bg.submit(int).result()
+        except RuntimeError:                       # (shut down: nothing runs there)
+            pass
+
+
 if hasattr(os, "register_at_fork"):
-    os.register_at_fork(after_in_child=_reset_after_fork)
+    os.register_at_fork(before=_drain_before_fork, after_in_child=_reset_after_fork)
 
 
 def thread_count():

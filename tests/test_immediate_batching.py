@@ -2,6 +2,8 @@
 (softgl.raster.triangles.Queue): consecutive glBegin/glEnd primitives that share all state are
 drawn as one batch, COLOR-mode triangle launches are run together at a flush; the pixels, the
 state and the GL errors are those of drawing every primitive at its glEnd."""
+import time
+
 import numpy as np
 import pytest
 
@@ -403,3 +405,37 @@ def test_the_queue_keeps_triangles_of_other_state_apart(px):
     assert tuple(img[H - 4, 3, :3]) == (255, 0, 255)     # red + blue
     assert tuple(img[H - 7, 6, :3]) == (0, 255, 255)     # green + blue
     assert tuple(img[H - 2, 1, :3]) == (255, 0, 0)
+
+
+# --- the background thread and processes -----------------------------------------------------
+
+_INHERITED = []
+
+
+def _inherited_image_sum(_):
+    return int(_INHERITED[0].image().sum(dtype=np.int64))
+
+
+def test_a_forked_child_sees_what_the_background_thread_drew_for_an_inherited_context():
+    import multiprocessing as mp
+    if "fork" not in mp.get_all_start_methods():
+        pytest.skip("fork not available here")
+    ctx = softgl.Context(64, 64)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    glu.gluPerspective(40, 1, 0.5, 20)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    glu.gluLookAt(0, 0, 5, 0, 0, 0, 0, 1, 0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    from softgl import _parallel
+    _parallel.background(time.sleep, 0.5)          # (keeps the thread busy past the fork)
+    glu.gluSphere(glu.gluNewQuadric(), 1.5, 64, 40)        # 5,000 triangles: the thread's
+    ctx.flush_pending()
+    _INHERITED[:] = [ctx]
+    try:
+        with mp.get_context("fork").Pool(1) as pool:
+            got = pool.map_async(_inherited_image_sum, [0]).get(timeout=60)
+    finally:
+        _INHERITED.clear()
+    want = int(ctx.image().sum(dtype=np.int64))
+    assert got == [want] and want > 500 * 255

@@ -48,6 +48,12 @@ class Queue:
     def run(self):
         """One launch for all the queued triangles, split across threads when it pays (on the
         background thread too: part 0 there, the others on the pool)."""
+        launch(*self.launch_args())
+
+    def launch_args(self):
+        """(kernel, arguments, parts) of the launch: the queued vertices and triangles joined
+        (by the thread that hands the queue on, so that the background thread only runs the
+        kernel, which releases the GIL)."""
         parts = self.parts
         if len(parts) == 1:
             win, fixed, vary, vary_back, tris, provoking = parts[0]
@@ -66,12 +72,12 @@ class Queue:
         fb = self.fb
         vary = np.ascontiguousarray(vary)
         vary_back = vary if vary_back is None else np.ascontiguousarray(vary_back)
-        launch(_kernels.draw_triangles,
-               (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, self.key[-1],
-                tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
-                fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
-                *_NO_TEXTURES, False),
-               parts_for(cost))
+        return (_kernels.draw_triangles,
+                (fb.color, fb.depth, fb.stencil, win, fixed, vary, vary_back, self.key[-1],
+                 tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
+                 fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
+                 *_NO_TEXTURES, False),
+                parts_for(cost))
 
 
 _NO_PLANES = np.empty((0, 2, 3))
@@ -122,17 +128,18 @@ def _hand_off(ctx, q):
     (the next access to the buffers waits for it: Context.finish_drawing), or now when softgl
     runs on one thread."""
     ctx.queued = None
-    inflight = background(_run_after, ctx.inflight, q)
+    kernel, args, parts = q.launch_args()
+    inflight = background(_launch_after, ctx.inflight, kernel, args, parts)
     if inflight is None:
-        q.run()
+        launch(kernel, args, parts)
     else:
         ctx.inflight = inflight
 
 
-def _run_after(previous, q):
+def _launch_after(previous, kernel, args, parts):
     if previous is not None:
         previous.result()          # (done already: the thread runs in order) its failure, if any
-    q.run()
+    launch(kernel, args, parts)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

@@ -125,15 +125,19 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 def _hand_off(ctx, q):
     """Run the queue ``q`` of ``ctx`` on the background thread, after what is there already
-    (the next access to the buffers waits for it: Context.finish_drawing), or now when softgl
-    runs on one thread."""
+    (the next access to the buffers waits for it: Context.finish_drawing); now, on this
+    thread, when it is big enough to be split across the threads (as a big draw always was:
+    the cores are then the kernel's) or when softgl runs on one thread."""
     ctx.queued = None
     kernel, args, parts = q.launch_args()
-    inflight = background(_launch_after, ctx.inflight, kernel, args, parts)
-    if inflight is None:
-        launch(kernel, args, parts)
-    else:
+    inflight = None if parts > 1 else background(_launch_after, ctx.inflight, kernel, args, 1)
+    if inflight is not None:
         ctx.inflight = inflight
+        return
+    previous, ctx.inflight = ctx.inflight, None
+    if previous is not None:
+        previous.result()                  # (first what the background thread was given)
+    launch(kernel, args, parts)
 
 
 def _launch_after(previous, kernel, args, parts):

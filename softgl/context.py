@@ -80,7 +80,18 @@ class Context:
         self.lists = {}                 # display lists: name -> recorded entries
         self.on_flush = None            # f(): called by glFlush (a GLUT window counts frames)
         self.recorder = None            # record=True: the draw log softgl explain reads
-        self.framebuffer = self._new_framebuffer()
+        # Immediate-mode primitives not drawn yet (softgl.pipeline.Pending, or None): the next
+        # call that may change state or read pixels draws them first (flush_pending).
+        self.pending = None
+        # Triangles set up but not rasterized yet (softgl.raster.triangles.Queue, or None), run
+        # before anything else touches the buffers (the framebuffer property).
+        self.queued = None
+        self.inflight = None            # the queue last handed to the background thread (Future)
+        # What the entry points changed since the last derived state (softgl.state.derived:
+        # CHANGED_*, set by softgl.api._entry), and that state, which derive() builds on.
+        self.changed = 2
+        self.last_draw = None
+        self.buffers = self._new_framebuffer()  # (the framebuffer, as the pipeline draws in it)
         if record:
             self.recorder = Context.recorder_factory(self)
         self.make_current()
@@ -101,11 +112,53 @@ class Context:
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or \
                     not 1 <= v <= MAX_VIEWPORT_DIM:
                 raise ValueError(f"window size {width}x{height} is outside 1..{MAX_VIEWPORT_DIM}")
+        self.finish_drawing()
         self.width, self.height = int(width), int(height)
         self.framebuffer = self._new_framebuffer()
 
+    @property
+    def framebuffer(self):
+        """The colour, depth and stencil buffers (softgl.framebuffer.Framebuffer), with every
+        primitive drawn so far in them (reading it draws the pending batch first)."""
+        if self.pending is not None or self.queued is not None or self.inflight is not None:
+            self.finish_drawing()
+        return self.buffers
+
+    @framebuffer.setter
+    def framebuffer(self, fb):
+        self.finish_drawing()
+        self.buffers = fb
+        self.changed = 2                        # (the clip rectangle and buffer bits)
+
+    def flush_pending(self):
+        """Draw the immediate-mode primitives batched so far (softgl.pipeline.Pending), if any:
+        what a state change, a pixel read, glFlush / glFinish or a context switch does first,
+        as Mesa's FLUSH_VERTICES."""
+        pending = self.pending
+        if pending is not None:
+            self.pending = None
+            pending.draw(self)
+
+    def finish_drawing(self):
+        """Draw everything drawn so far into the buffers: the pending batch, then the queued
+        triangles, after those on the background thread (what glFinish, glFlush and any access
+        to the buffers do first)."""
+        self.flush_pending()
+        inflight = self.inflight
+        if inflight is not None:                # (before the rest: the order of the draws)
+            self.inflight = None
+            inflight.result()
+        queued = self.queued
+        if queued is not None:
+            self.queued = None
+            queued.run()
+
     def make_current(self):
-        """Make this context current in the calling thread."""
+        """Make this context current in the calling thread (the context current before draws
+        what it has batched)."""
+        old = getattr(_tls, "context", None)
+        if old is not None and old is not self:
+            old.finish_drawing()
         _tls.context = self
         return self
 

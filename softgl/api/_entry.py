@@ -1,9 +1,11 @@
 """The wrapper every gl* entry point goes through, and argument conversion helpers.
 
-An entry point is written ``def glFoo(ctx, ...)``; ``@entry`` finds the current context, refuses
-calls between glBegin and glEnd (GL_INVALID_OPERATION) unless the call is allowed there, and turns
-``reject(code)`` into the GL error: recorded for glGetError, and raised as ``softgl.GLError`` when
-``softgl.ERROR_CHECKING`` is true (PyOpenGL's default behaviour).
+An entry point is written ``def glFoo(ctx, ...)``; ``@entry`` finds the current context, draws
+the immediate-mode primitives it has batched (for every call outside glBegin/glEnd but glBegin:
+softgl.pipeline.Pending), refuses calls between glBegin and glEnd (GL_INVALID_OPERATION) unless
+the call is allowed there, and turns ``reject(code)`` into the GL error: recorded for
+glGetError, and raised as ``softgl.GLError`` when ``softgl.ERROR_CHECKING`` is true (PyOpenGL's
+default behaviour).
 """
 import functools
 import numbers
@@ -12,8 +14,9 @@ import sys
 import numpy as np
 
 from .. import constants as C
-from ..context import current
+from ..context import _tls, current
 from ..errors import GLError, _Reject
+from ..state.derived import CHANGED_ANY, CHANGED_MATRICES, CHANGED_NOTHING
 
 
 def reject(code):
@@ -58,6 +61,28 @@ NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
                 "glFeedbackBuffer"}
 
 
+# What a call may change of the state a draw derives (softgl.state.derived.derive builds on the
+# last derived state when only the matrices changed): queries, the draws and pixel
+# rectangles, glBegin/glEnd (whose effects on the current values the derived state does not
+# read), the raster position and glMaterial (the materials are packed again for every draw,
+# by value) change nothing of it; the matrix calls the matrices; everything else anything.
+_CHANGES_NOTHING = {"glBegin", "glEnd", "glFinish", "glFlush", "glMaterialf", "glMateriali",
+                    "glMaterialfv", "glMaterialiv", "glDrawArrays", "glDrawElements",
+                    "glDrawRangeElements", "glMultiDrawArrays", "_rect", "glClear",
+                    "glReadPixels", "glDrawPixels", "glCopyPixels", "glBitmap",
+                    "_raster_pos_entry", "_window_pos_entry"}
+_CHANGES_MATRICES = {"glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glMultMatrixf",
+                     "glLoadTransposeMatrixf", "glMultTransposeMatrixf", "glPushMatrix",
+                     "glPopMatrix", "glTranslatef", "glScalef", "glRotatef", "glFrustum",
+                     "glOrtho"}
+
+
+def _changes(name):
+    if name in _CHANGES_NOTHING or name.startswith(("glGet", "glIs")):
+        return CHANGED_NOTHING
+    return CHANGED_MATRICES if name in _CHANGES_MATRICES else CHANGED_ANY
+
+
 def entry(fn=None, *, in_begin=False, compiled=None):
     """Decorate ``fn(ctx, *args)`` as the gl entry point ``fn(*args)``.
 
@@ -66,13 +91,27 @@ def entry(fn=None, *, in_begin=False, compiled=None):
     glReadPixels, the list commands themselves) say ``compiled=False``."""
     def wrap(f):
         name = f.__name__
+        flushes = name != "glBegin"
+        finishes = name in ("glFinish", "glFlush")
+        changes = _changes(name)
         record = compiled if compiled is not None else not (
             name in NOT_COMPILED or name.startswith(("glGet", "glIs")))
 
         @functools.wraps(f)
         def gl_call(*args, **kwargs):
-            ctx = current()
+            ctx = getattr(_tls, "context", None)
+            if ctx is None:
+                ctx = current()                         # (raises NoContextError)
             st = ctx.state
+            # Batched immediate-mode primitives are drawn before any other call outside
+            # glBegin/glEnd: it may change the state they were derived with or read pixels
+            # (glBegin itself may add to the batch: softgl.pipeline.submit_immediate).
+            if ctx.pending is not None and flushes and st.begin_mode is None:
+                ctx.flush_pending()
+            if changes:
+                ctx.changed |= changes
+            if finishes:
+                ctx.finish_drawing()                    # (the queued triangles too)
             if st.compiling is not None and record and st.begin_mode is None:
                 return st.compiling.record_call(st, gl_call, args, kwargs)
             if st.begin_mode is not None and not in_begin:
@@ -88,12 +127,16 @@ def entry(fn=None, *, in_begin=False, compiled=None):
 # --- argument conversion: a wrong Python type is a TypeError with a readable message ---
 
 def as_enum(v, what="enum"):
+    if type(v) is int:                                  # (the common case, first)
+        return v
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Integral, np.integer)):
         raise TypeError(f"{what} must be a GL enum (int), got {type(v).__name__} {v!r}")
     return int(v)
 
 
 def as_int(v, what="value"):
+    if type(v) is int:
+        return v
     if isinstance(v, (numbers.Integral, np.integer)):
         return int(v)
     if isinstance(v, (numbers.Real, np.floating)) and float(v).is_integer():
@@ -102,6 +145,8 @@ def as_int(v, what="value"):
 
 
 def as_float(v, what="value"):
+    if type(v) is float:
+        return v
     if isinstance(v, (numbers.Real, np.number)) and not isinstance(v, complex):
         return float(v)
     raise TypeError(f"{what} must be a number, got {type(v).__name__} {v!r}")

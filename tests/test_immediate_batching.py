@@ -439,3 +439,20 @@ def test_a_forked_child_sees_what_the_background_thread_drew_for_an_inherited_co
         _INHERITED.clear()
     want = int(ctx.image().sum(dtype=np.int64))
     assert got == [want] and want > 500 * 255
+
+
+@pytest.mark.parametrize("mode", ALL_TRIANGLE_MODES)
+def test_kept_index_arrays_are_those_of_the_split_asked_for(mode):
+    """The assembly keeps small index arrays by (mode, count, split): a clipped quad or quad
+    strip is split along Mesa's clipping pipeline's diagonals, an unclipped one not, whichever
+    was asked for first."""
+    from softgl.primitive import assembly
+    for n in (8, 10):
+        for first in (False, True):
+            assembly._cache.clear()
+            assembly._triangles(mode, n, first)
+            for clipped in (not first, first):
+                got, prov = assembly._triangles(mode, n, clipped)
+                want, wprov = assembly.triangles(mode, n, clipped)
+                np.testing.assert_array_equal(got, want)
+                np.testing.assert_array_equal(prov, wprov)

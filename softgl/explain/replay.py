@@ -237,12 +237,13 @@ def texture_step(d, vl, mode, pl, x, y, height, inv, rgba, point=False):
     tex_row = 2 + int(vl[VARY.TEX]) if ntex else 2
     spec_row = 2 + int(vl[VARY.SPEC]) if spec == SPEC_PLANE else 2
     need_lod = bool(needs_lod(ntex, tu)) and not point
-    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+    tc = _quad_coords(pl, tex_row, ntex, int(x), int(y), int(height), need_lod)
     buf = np.zeros(7)
     buf[:len(rgba)] = rgba
     primary = [float(v) for v in buf[:4]]
     texture_call(np.ascontiguousarray(pl, np.float64), tex_row, ntex, need_lod, tu, tf, texels,
-                 tc, int(x), int(y), int(height), spec, spec_row, float(inv), buf)
+                 K.span_buffer(ntex, 1), int(x), int(y), int(height), spec, spec_row, float(inv),
+                 buf)
     out = [float(v) for v in buf[:4]]
     info = {"primary": primary, "units": []}
     if spec == SPEC_PLANE:
@@ -255,11 +256,37 @@ def texture_step(d, vl, mode, pl, x, y, height, inv, rgba, point=False):
         unit = _unit(t, k, tc)
         unit["before"] = [float(r), float(g), float(b), float(a)]
         tr, tg, tb, ta = (f32(v) for v in unit.pop("_texel"))
-        r, g, b, a = (f32(v) for v in K.tex_env(tu, tf, k, r, g, b, a, tr, tg, tb, ta))
+        env = tf[k, K.TF_ENV_COLOR:K.TF_ENV_COLOR + 4]
+        r, g, b, a = (f32(v) for v in K.tex_env(tu[k, K.TU_ENV], tu[k, K.TU_BASE], *env, r, g, b,
+                                                a, tr, tg, tb, ta))
         unit["after"] = [float(r), float(g), float(b), float(a)]
         info["units"].append(unit)
     info["after"] = out
     return out, info
+
+
+def _quad_coords(pl, tex_row, ntex, x, y, height, need_lod):
+    """float32 (units, 4, 4): each packed unit's interpolated (s, t, r, q) at the fragment
+    ([k, 0]) and, when a level of detail is computed, at the top-left, top-right and
+    bottom-left pixels of its 2x2 quad in llvmpipe's y-down rows ([k, 1..3]) - the coordinates
+    the sampler takes (softgl.fragment._texture: apply_textures' ``tc``), in the same float64
+    arithmetic rounded to float32."""
+    tc = np.zeros((max(ntex, 1), 4, 4), np.float32)
+    points = [(x + 0.5, y + 0.5)]
+    if need_lod:
+        qx = x - (x & 1)                         # the quad's left column
+        yd = height - 1 - y                      # the row, counted from the top
+        ytl = height - 1 - (yd - (yd & 1))       # the quad's top row, in GL's rows
+        points += [(qx + 0.5, ytl + 0.5), (qx + 1.5, ytl + 0.5), (qx + 0.5, ytl - 0.5)]
+    pl = np.asarray(pl, np.float64)
+    for j, (wx, wy) in enumerate(points):
+        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+        inv = 1.0 / oow if oow != 0.0 else 0.0
+        for k in range(ntex):
+            for c in range(4):
+                row = tex_row + 4 * k + c
+                tc[k, j, c] = np.float32((pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv)
+    return tc
 
 
 def _unit(t, k, tc):

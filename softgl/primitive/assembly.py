@@ -128,11 +128,15 @@ def _remember(key, value):
     return value
 
 
+# the modes whose triangles depend on whether the draw goes through Mesa's clipping pipeline
+_SPLIT_BY_CLIPPING = (C.GL_QUADS, C.GL_QUAD_STRIP)
+
+
 def _triangles(mode, n, any_clipped):
     """triangles(), kept for small n."""
     if n > _CACHE_VERTICES:
         return triangles(mode, n, any_clipped)
-    key = (mode, n, any_clipped and mode == C.GL_QUADS)
+    key = (mode, n, any_clipped and mode in _SPLIT_BY_CLIPPING)
     hit = _cache.get(key)
     return hit if hit is not None else _remember(key, triangles(mode, n, any_clipped))
 
@@ -182,10 +186,10 @@ def _triangle_batch(prims, codes, recording):
     with the same mode, count and split is one split shifted to each primitive's rows."""
     n = len(prims)
     split = [recording] * n
-    if not recording and any(p[0] == C.GL_QUADS for p in prims):
+    if not recording and any(p[0] in _SPLIT_BY_CLIPPING for p in prims):
         outside = np.logical_or.reduceat(codes != 0, [p[1] for p in prims]).tolist() \
             if n > 1 else [bool(codes.any())]
-        split = [p[0] == C.GL_QUADS and o for p, o in zip(prims, outside)]
+        split = [p[0] in _SPLIT_BY_CLIPPING and o for p, o in zip(prims, outside)]
     key = (prims, tuple(split)) if n <= 64 else None
     hit = _cache.get(key) if key is not None else None
     if hit is not None:

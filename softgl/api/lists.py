@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import constants as C
 from .. import pipeline
+from ..state.derived import CHANGED_ANY
 from ..state.limits import MAX_LIST_NESTING
 from .eval import evaluate_deferred
 from .geometry import glColor4f
@@ -107,6 +108,9 @@ class RecordedBatch:
         pipeline.draw(ctx, batch)
         if not self.end_of_begin:
             return
+        # the current values the list leaves, set here rather than through entry points: the
+        # next draw derives its state afresh (softgl.state.derived.derive)
+        ctx.changed |= CHANGED_ANY
         if self.final_fogcoord is not None:
             st.fog_coord = self.final_fogcoord
         for u, tc in (self.final_texcoords or {}).items():

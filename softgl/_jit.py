@@ -110,6 +110,6 @@ def announce_compile(*dispatchers):
         return
     with _lock:
         if not _announced and any(_cache_is_cold(d) for d in dispatchers):
-            print("softgl: compiling kernels, first run only (about 15 s) ...", file=sys.stderr,
+            print("softgl: compiling kernels, first run only (15-30 s) ...", file=sys.stderr,
                   flush=True)
             _announced = True

@@ -150,3 +150,38 @@ def clip_direct(clip_from_eye, eye_from_object, pos_obj):
     clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1]
     clip = clip + v[:, 2:3] * mvp[:, 2]
     return clip + v[:, 3:4] * mvp[:, 3]
+
+
+def textured_highlight(fast_path):
+    """A lit quad facing a white light, textured white under GL_SEPARATE_SPECULAR_COLOR: the
+    colour sum (diffuse 1 plus the highlight) exceeds 1, and the write must clamp it."""
+    ctx = softgl.Context(32, 32)
+    glEnable(GL_DEPTH_TEST)
+    if not fast_path:
+        glEnable(GL_ALPHA_TEST)                      # GL_ALWAYS: no effect, but no fast path
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glLightfv(GL_LIGHT0, GL_POSITION, (0, 0, 1, 0))
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, (1, 1, 1, 1))
+    glMaterialfv(GL_FRONT, GL_SPECULAR, (1, 1, 1, 1))
+    glMaterialf(GL_FRONT, GL_SHININESS, 1)
+    glShadeModel(GL_PHONG_WIN)
+    glBindTexture(GL_TEXTURE_2D, glGenTextures(1))
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 np.full((2, 2, 4), 255, np.uint8))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    glEnable(GL_TEXTURE_2D)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glBegin(GL_QUADS)
+    glNormal3f(0, 0, 1)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        glVertex3f(x, y, 0)
+    glEnd()
+    return ctx.image()
+
+
+def test_visibility_pass_clamps_a_colour_sum_above_one():
+    fast, slow = textured_highlight(True), textured_highlight(False)
+    assert (slow[..., :3] == 255).all()                  # saturated everywhere
+    np.testing.assert_array_equal(fast, slow)

@@ -513,9 +513,9 @@ def _make_shade_visible(TEXTURED):
                 if TEXTURED and textured:
                     texture_call(planes[t], tex_row, ntex, need_lod, tu, tf, texels, tc, px, py,
                                  h, spec, 2, inv, rgba)
-                for c in range(4):
-                    if fs[FS.MASK + c] != 0:
-                        color[py, px, c] = unorm8(rgba[c])
+                for c in range(4):                # (clamped as write_plain: the colour sum
+                    if fs[FS.MASK + c] != 0:      # of texturing may exceed 1)
+                        color[py, px, c] = unorm8(min(rgba[c], 1.0))
     return shade_visible
 
 

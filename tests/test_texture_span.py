@@ -12,7 +12,9 @@ import pytest
 
 from softgl import gl
 from softgl._jit import kernel
+from softgl.fragment import _spans
 from softgl.fragment import _texture as K
+from softgl.fragment import _texture_spans as T
 from softgl.fragment.texture import pack_units
 
 
@@ -213,3 +215,153 @@ def test_textured_draws_with_bad_coordinates_stay_in_bounds(min_filter):
         drawn += int((pixels[..., 3] > 0).sum())      # (the clear colour's alpha is 0)
     assert drawn > 17 * 9, "the triangles drew almost nothing: the test would test nothing"
     del ctx
+
+
+# --- the span stages (softgl.fragment._texture_spans) against the per-fragment path ------------
+
+@kernel
+def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out):
+    """texture_colors over the span, its colour rows and 1/(1/w) filled as _spans.prepare
+    fills them (a flat colour)."""
+    n = xe - xs
+    cs = np.empty((_spans.CS_ROWS, n))
+    wy = py + 0.5
+    for i in range(n):
+        wx = (xs + i) + 0.5
+        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+        cs[_spans.INV, i] = 1.0 / oow if oow != 0.0 else 0.0
+        for c in range(4):
+            cs[c, i] = color[c]
+    lv = np.empty((T.LV_ROWS, n + 2), np.int64)
+    pk = np.empty(n, np.uint32)
+    T.texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
+    for i in range(n):
+        for c in range(4):
+            out[i, c] = np.float32(cs[c, i])
+
+
+@kernel
+def _unit_ok(ntex, tu, texels):
+    return T.span_unit_ok(ntex, tu, texels[0])
+
+
+def _compare_stages(ctx, rng, spans=12, planes=None):
+    packed = pack_units(ctx.state)
+    assert _unit_ok(packed.n, packed.tu, packed.texels), "not a case of the span stages"
+    n = 0
+    for _ in range(spans):
+        pl = planes(rng) if planes else \
+            _random_planes(rng, 1, scale=float(np.exp(rng.uniform(-2.5, 3.5))))
+        height = int(rng.integers(5, 400))
+        py = int(rng.integers(0, height))
+        xs = int(rng.integers(0, 40))
+        xe = xs + int(rng.integers(1, 70))
+        color = rng.uniform(0, 1, 4).astype(np.float32)
+        want = np.zeros((xe - xs, 4), np.float32)
+        got = np.ones((xe - xs, 4), np.float32)
+        args = (pl, 2, packed.n, packed.tu, packed.tf, packed.texels, xs, xe, py, height, color)
+        _by_span(*args, want)
+        _by_stages(*args, got)
+        assert np.array_equal(want.view(np.uint32), got.view(np.uint32)), (pl, py, height, xs)
+        n += xe - xs
+    return n
+
+
+STAGE_WRAPS = (gl.GL_REPEAT, gl.GL_CLAMP_TO_EDGE)
+STAGE_CASES = [(mn, mg, ws, wt) for mn in MIN_FILTERS for mg in (gl.GL_NEAREST, gl.GL_LINEAR)
+               for ws in STAGE_WRAPS for wt in STAGE_WRAPS
+               if (mn in (gl.GL_LINEAR, gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_LINEAR))
+               == (mg == gl.GL_LINEAR)]
+
+
+@pytest.mark.parametrize("min_filter, mag_filter, wrap_s, wrap_t", STAGE_CASES)
+def test_stages_match_per_fragment(ctx, min_filter, mag_filter, wrap_s, wrap_t):
+    """Every filter pair the stages take, both wraps on each axis, square and oblong levels
+    (non-power-of-two ones under GL_CLAMP_TO_EDGE), random perspective planes and projective
+    q: the bytes of texture_span + texture_pixel."""
+    rng = np.random.default_rng(min_filter * 11 + mag_filter * 5 + wrap_s * 3 + wrap_t)
+    sizes = [(8, 8), (16, 4), (1, 32), (256, 256)]
+    if wrap_s == wrap_t == gl.GL_CLAMP_TO_EDGE:
+        sizes += [(6, 5), (7, 3)]
+    for w, h in sizes:
+        _texture(rng, gl.GL_TEXTURE_2D, w, h, gl.GL_RGBA, min_filter, mag_filter,
+                 (wrap_s, wrap_t))
+        assert _compare_stages(ctx, rng) > 0
+
+
+@pytest.mark.parametrize("internal", (gl.GL_RGB, gl.GL_RGBA, gl.GL_LUMINANCE,
+                                      gl.GL_LUMINANCE_ALPHA, gl.GL_ALPHA, gl.GL_INTENSITY))
+def test_stages_match_per_fragment_environments(ctx, internal):
+    """Every environment mode on every base format, GL_TEXTURE_ENV_COLOR random."""
+    rng = np.random.default_rng(internal)
+    _texture(rng, gl.GL_TEXTURE_2D, 16, 8, internal, gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    for env in (gl.GL_MODULATE, gl.GL_DECAL, gl.GL_BLEND, gl.GL_REPLACE, gl.GL_ADD):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, env)
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, tuple(rng.uniform(0, 1, 4)))
+        _compare_stages(ctx, rng, spans=6)
+
+
+def test_stages_with_bad_coordinates(ctx):
+    """Planes with NaN, infinite, huge and zero coefficients (and 1/w through 0): the stages
+    stay inside the levels (a stray gather would crash or differ) and still give the
+    per-fragment bytes."""
+    def planes(rng):
+        pl = _random_planes(rng, 1, scale=4.0)
+        for _ in range(int(rng.integers(1, 4))):
+            pl[int(rng.integers(0, pl.shape[0])), int(rng.integers(0, 3))] = \
+                NASTY[int(rng.integers(0, len(NASTY)))]
+        return pl
+
+    rng = np.random.default_rng(13)
+    for min_filter, mag_filter in ((gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR),
+                                   (gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST),
+                                   (gl.GL_LINEAR, gl.GL_LINEAR)):
+        for wrap in STAGE_WRAPS:
+            _texture(rng, gl.GL_TEXTURE_2D, 16, 8, gl.GL_RGB, min_filter, mag_filter,
+                     (wrap, wrap))
+            _compare_stages(ctx, rng, spans=30, planes=planes)
+
+
+def test_stages_take_only_their_case(ctx):
+    """GL_CLAMP, a non-power-of-two GL_REPEAT level, a LOD bias, a mixed filter pair, 1D, wide
+    channels and two units go the per-fragment way."""
+    rng = np.random.default_rng(5)
+
+    def ok():
+        p = pack_units(ctx.state)
+        return bool(_unit_ok(p.n, p.tu, p.texels))
+
+    _texture(rng, gl.GL_TEXTURE_2D, 8, 8, gl.GL_RGB, gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_CLAMP_TO_EDGE))
+    assert ok()
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP)
+    assert not ok()
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_REPEAT)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    assert not ok()
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_LOD_BIAS, 0.5)
+    assert not ok()
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_LOD_BIAS, 0.0)
+    assert ok()
+    _texture(rng, gl.GL_TEXTURE_2D, 6, 4, gl.GL_RGB, gl.GL_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    assert not ok()
+    _texture(rng, gl.GL_TEXTURE_2D, 8, 4, gl.GL_RGB10, gl.GL_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    assert not ok()
+    _texture(rng, gl.GL_TEXTURE_2D, 8, 4, gl.GL_RGB, gl.GL_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    assert ok()
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    _texture(rng, gl.GL_TEXTURE_2D, 8, 4, gl.GL_RGB, gl.GL_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    assert not ok()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    assert ok()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    _texture(rng, gl.GL_TEXTURE_1D, 8, 1, gl.GL_RGB, gl.GL_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    assert not ok()

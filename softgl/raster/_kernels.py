@@ -17,6 +17,7 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragm
                                  write_plain)
 from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
+from ..fragment._texture_spans import LV_ROWS, span_unit_ok, texture_colors
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
@@ -235,6 +236,11 @@ def _make_draw_triangles(TEXTURED):
         spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
         need_lod = _need_lod(ntex, tu)
         tc = span_buffer(ntex, width if TEXTURED and textured else 1)   # (texture_span)
+        # the common case textures a long span stage by stage (fragment._texture_spans)
+        by_stages = TEXTURED and textured and not lit and fs[FS.FOG] == 0 and spec == SPEC_NONE \
+            and span_unit_ok(ntex, tu, texels[0])
+        lv = np.empty((LV_ROWS, width + 4 if by_stages else 1), np.int64)
+        pk = np.empty(width + 4 if by_stages else 1, np.uint32)
         # the depth test may come first (it then decides without the colour: decided once per
         # draw, softgl.fragment.ops)
         early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
@@ -429,8 +435,11 @@ def _make_draw_triangles(TEXTURED):
                 # colour: flat or interpolated (lit per fragment below) ...
                 _spans.prepare(pl, colour, xs, n, py, wy, flat, use_flat and not lit,
                                lit or not use_flat or fog != 0 or textured, depth, fs, mk, zs, cs)
-                # ... then, per fragment, lighting, texturing and the colour sum, and fog
-                if lit or fog != 0 or (TEXTURED and textured):
+                # ... then texturing stage by stage (the common case), or per fragment lighting,
+                # texturing and the colour sum, and fog
+                if TEXTURED and by_stages:
+                    texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
+                elif lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
                         if not mk[i]:
                             continue

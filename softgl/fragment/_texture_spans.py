@@ -1,0 +1,341 @@
+"""Texturing of a long span as stages the compiler vectorises (softgl.fragment._spans' style),
+for the common case: one unit on llvmpipe's 8-bit fixed-point path (softgl.fragment._texture),
+a 2D texture whose wraps are GL_REPEAT (power-of-two levels) or GL_CLAMP_TO_EDGE, no LOD bias
+or clamps, min and mag filters both nearest or both linear, the primary colour interpolated or
+flat (no lighting per fragment, no colour sum, no fog).  ``span_unit_ok`` says, once per draw,
+whether a draw is that case; every other draw textures per fragment as before (texture_span,
+texture_pixel).
+
+The stages over the span [x0, x0 + n) of row py, after _spans.prepare filled the colour rows
+and 1/(1/w) of the span (cs):
+
+1. ``_levels``, per 2x2 quad the span crosses (llvmpipe's y-down quads, helper pixels
+   included): the projected (s, t) of the quad's top-left, top-right and bottom-left pixels
+   from the planes, rho^2, the level and the weight of the next level, written for both
+   pixels of the quad (lv);
+2. ``_sample``, per pixel: (s, t) from the planes and cs[INV], the taps, the gathers of the
+   texels and the 8-bit lerps (two channels per integer: _texture._lerp_lanes), for one level
+   or two, as one RGBA8 word per pixel (pk): one loop for each of nearest / linear and one /
+   two levels, the wraps as selects;
+3. ``_environment``, per channel: the texture environment of the unit (its mode and base
+   format fixed for the span) applied to cs in place.
+
+Operation for operation the arithmetic of texture_span / sample_selected / texture_pixel (same
+expressions, same order, same roundings: the bytes are the same), with the branches made
+selects.  Every texel index stays in its level whatever s and t are (NaN, inf, huge: clamped
+as _texture._safe before the conversion to integers, then wrapped or clamped), and
+span_unit_ok checks the unit's level table against its texel array once per draw.
+"""
+import numpy as np
+from numba.core.cpu import CPUTargetOptions
+from numba.core.options import TargetOptions
+
+from .._jit import _cached, helper, span_helper
+from ._spans import INV, _u
+from ._texture import (_BIG, _CHANNEL_SHIFT, _HALF, _INV255, _LANES, _ONE, BASE_ALPHA,
+                       BASE_INTENSITY, BASE_LUMINANCE_ALPHA, BASE_RGB, BASE_RGBA, ENV_BLEND,
+                       ENV_DECAL, ENV_MODULATE, ENV_REPLACE, MIN_LINEAR,
+                       MIN_LINEAR_MIPMAP_LINEAR, MIN_LINEAR_MIPMAP_NEAREST,
+                       MIN_NEAREST_MIPMAP_LINEAR, TF_ENV_COLOR, TU_BASE, TU_DIMS, TU_ENV,
+                       TU_FIXED, TU_LAST, TU_LEVELS, TU_LOD_ADJUST, TU_MAG, TU_MIN, TU_NEED_LOD,
+                       TU_WRAP_S, TU_WRAP_T, WRAP_CLAMP_TO_EDGE, WRAP_REPEAT, _lerp_lanes, f32)
+
+# The entry point's array arguments never overlap (the raster kernel passes its own scratch and
+# the draw's tables): telling LLVM so (Numba's "noalias" flag, which its njit options do not
+# expose) is what lets it vectorise the loops that gather texels and store the result - it cannot
+# bound an indirect load to check it against the stores at run time.
+if not hasattr(CPUTargetOptions, "noalias"):
+    CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
+span_call = _cached(_nrt=False, noalias=True)
+
+LV_ROWS = 3                  # the level scratch lv: level, level + 1 (or level), weight 0..255
+_MAX_SIZE = 1 << 16
+
+
+@helper
+def span_unit_ok(ntex, tu, tex):
+    """Is packed unit 0 of a draw with ``ntex`` units the case the span stages sample (the
+    module docstring), its levels 0 .. last inside ``tex``?"""
+    if ntex != 1 or tu.shape[0] < 1:
+        return False
+    if tu[0, TU_FIXED] != 1 or tu[0, TU_DIMS] != 2 or tu[0, TU_LOD_ADJUST] != 0:
+        return False
+    ws = tu[0, TU_WRAP_S]
+    wt = tu[0, TU_WRAP_T]
+    if not ((ws == WRAP_REPEAT or ws == WRAP_CLAMP_TO_EDGE) and
+            (wt == WRAP_REPEAT or wt == WRAP_CLAMP_TO_EDGE)):
+        return False
+    minf = tu[0, TU_MIN]
+    min_linear = minf == MIN_LINEAR or minf == MIN_LINEAR_MIPMAP_NEAREST or \
+        minf == MIN_LINEAR_MIPMAP_LINEAR
+    if min_linear != (tu[0, TU_MAG] == 1):
+        return False
+    last = tu[0, TU_LAST]
+    if last < 0 or TU_LEVELS + 3 * last + 2 >= tu.shape[1]:
+        return False
+    for lvl in range(last + 1):
+        off = tu[0, TU_LEVELS + 3 * lvl]
+        w = tu[0, TU_LEVELS + 3 * lvl + 1]
+        h = tu[0, TU_LEVELS + 3 * lvl + 2]
+        if off < 0 or w < 1 or h < 1 or w > _MAX_SIZE or h > _MAX_SIZE or \
+                off + w * h > tex.shape[0]:
+            return False
+        if (ws == WRAP_REPEAT and (w & (w - 1)) != 0) or \
+                (wt == WRAP_REPEAT and (h & (h - 1)) != 0):
+            return False
+    return True
+
+
+@helper
+def _safe(x):
+    """_texture._safe as selects: NaN -> -2^30, clamped to +-2^30."""
+    x = x if x > -_BIG else -_BIG
+    return _BIG if x > _BIG else x
+
+
+@helper
+def _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv):
+    """_texture._coords_at given 1/(1/w): the projected float32 (s, t), 1/q as a select."""
+    s = np.float32((s0 + s1 * wx + s2 * wy) * inv)
+    t = np.float32((t0 + t1 * wx + t2 * wy) * inv)
+    q = np.float32((q0 + q1 * wx + q2 * wy) * inv)
+    iq = f32(_ONE / q)
+    sq = f32(s * iq)
+    tq = f32(t * iq)
+    return (s if q == _ONE else sq), (t if q == _ONE else tq)
+
+
+@helper
+def _inv(o0, o1, o2, wx, wy):
+    oow = o0 + o1 * wx + o2 * wy
+    return 1.0 / oow if oow != 0.0 else 0.0
+
+
+@span_helper
+def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lv):
+    """lv[:, 2 q], lv[:, 2 q + 1] = (level, level + 1 or level, 8-bit weight of level + 1) of
+    the quad q of the span (its left pixel at x = qa + 2 q), as texture_span's _rho and
+    select_level give them (no LOD bias or clamps; the min/mag switch at rho^2 = 1)."""
+    o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
+    s0, s1, s2 = pl[row, 0], pl[row, 1], pl[row, 2]
+    t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
+    q0, q1, q2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
+    wb = wtl - 1.0                              # the quad's bottom row (its centre)
+    for q in range(nq):
+        xl = (qa + 2 * q) + 0.5
+        xr = (qa + 2 * q) + 1.5
+        inv = _inv(o0, o1, o2, xl, wtl)
+        sl, tl = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wtl, inv)
+        inv = _inv(o0, o1, o2, xr, wtl)
+        sr, tr = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xr, wtl, inv)
+        inv = _inv(o0, o1, o2, xl, wb)
+        sb, tb = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wb, inv)
+        # _rho
+        dsdx = f32(sr - sl)
+        dsdy = f32(sb - sl)
+        dtdx = f32(tr - tl)
+        dtdy = f32(tb - tl)
+        ax = f32(dsdx * w)
+        ay = f32(dtdx * h)
+        bx = f32(dsdy * w)
+        by = f32(dtdy * h)
+        a = f32(f32(ax * ax) + f32(ay * ay))
+        b = f32(f32(bx * bx) + f32(by * by))
+        rho = a if a > b else b
+        # select_level: minified when rho^2 > 1 (NaN: magnified, level 0); the exponent and
+        # mantissa of rho^2 (normal or inf when minified) give both mip filters' levels
+        minify = rho > _ONE
+        bits = np.int64(np.float32(rho).view(np.int32))
+        e = (bits >> 23) & 255
+        near = (e - 126) >> 1                   # round(log2 rho), exactly
+        near = 0 if near < 0 else (last if near > last else near)
+        m = np.int32((bits & 0x7FFFFF) | 0x3F800000).view(np.float32)    # in [1, 2)
+        lod = f32(f32(f32(e - 128) + m) * _HALF)        # _fast_log2(rho^2) / 2
+        fl = f32(np.floor(lod))
+        l0 = np.int64(fl)
+        frac = f32(lod - fl)
+        out = (l0 < 0) | (l0 >= last)
+        frac = f32(0.0) if out else frac
+        l0 = 0 if l0 < 0 else (last if l0 >= last else l0)
+        level = l0 if mip_linear else near
+        level = level if minify else 0
+        frac = frac if minify & mip_linear else f32(0.0)
+        w8 = np.int64(f32(frac * f32(256.0)))          # truncated 8-bit weight
+        l1 = level + 1 if frac > f32(0.0) else level
+        j = _u(2 * q)
+        k = _u(2 * q + 1)
+        lv[0, j] = level
+        lv[0, k] = level
+        lv[1, j] = l1
+        lv[1, k] = l1
+        lv[2, j] = w8
+        lv[2, k] = w8
+
+
+@helper
+def _taps(s, n, rep):
+    """_texture._fixed_taps for a power-of-two n under GL_REPEAT (``rep``), any n under
+    GL_CLAMP_TO_EDGE: (i0, i1, weight 0..255)."""
+    ci = np.int64(np.rint(_safe(f32(s * f32(n * 256))))) - 128
+    i0 = ci >> 8
+    wgt = ci & 255
+    m = n - 1
+    r0 = i0 & m
+    r1 = (i0 + 1) & m
+    c0 = 0 if i0 < 0 else (m if i0 > m else i0)
+    i1 = i0 + 1
+    c1 = 0 if i1 < 0 else (m if i1 > m else i1)
+    return (r0 if rep else c0), (r1 if rep else c1), wgt
+
+
+@helper
+def _nearest(s, n, rep):
+    """_texture._nearest_index for a power-of-two n under GL_REPEAT, any n under
+    GL_CLAMP_TO_EDGE."""
+    i = np.int64(np.floor(_safe(f32(s * f32(n)))))
+    c = 0 if i < 0 else (i if i < n else n - 1)
+    return (i & (n - 1)) if rep else c
+
+
+@helper
+def _fetch(tex, off, w, h, rs, rt, linear, s, t):
+    """The 8-bit texel at (s, t) of the level at ``off``, w x h, as lanes (lo, hi):
+    _texture._fixed_level."""
+    if linear:
+        i0, i1, ws = _taps(s, w, rs)
+        j0, j1, wt = _taps(t, h, rt)
+        x00 = np.int64(tex[_u(off + j0 * w + i0)])
+        x01 = np.int64(tex[_u(off + j0 * w + i1)])
+        x10 = np.int64(tex[_u(off + j1 * w + i0)])
+        x11 = np.int64(tex[_u(off + j1 * w + i1)])
+        lo = _lerp_lanes(wt, _lerp_lanes(ws, x00 & _LANES, x01 & _LANES),
+                         _lerp_lanes(ws, x10 & _LANES, x11 & _LANES))
+        hi = _lerp_lanes(wt, _lerp_lanes(ws, (x00 >> 8) & _LANES, (x01 >> 8) & _LANES),
+                         _lerp_lanes(ws, (x10 >> 8) & _LANES, (x11 >> 8) & _LANES))
+        return lo, hi
+    i = _nearest(s, w, rs)
+    j = _nearest(t, h, rt)
+    x = np.int64(tex[_u(off + j * w + i)])
+    return x & _LANES, (x >> 8) & _LANES
+
+
+@span_helper
+def _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, linear, two, pk):
+    """pk[0:n] = the RGBA8 texel of each pixel of the span on its quad's level(s) lv (the
+    quads' pixels from j0 on), as sample_selected gives it (``two``: blended with the next
+    level by the weight lv[2])."""
+    s0, s1, s2 = pl[row, 0], pl[row, 1], pl[row, 2]
+    t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
+    q0, q1, q2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
+    for i in range(n):
+        wx = (x0 + i) + 0.5
+        s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, cs[INV, i])
+        j = _u(i + j0)
+        c = _u(TU_LEVELS + 3 * lv[0, j])
+        lo, hi = _fetch(tex, tu[0, c], tu[0, c + _u(1)], tu[0, c + _u(2)], rs, rt, linear, s, t)
+        if two:
+            c = _u(TU_LEVELS + 3 * lv[1, j])
+            lo1, hi1 = _fetch(tex, tu[0, c], tu[0, c + _u(1)], tu[0, c + _u(2)], rs, rt, linear,
+                              s, t)
+            w8 = lv[2, j]
+            lo = _lerp_lanes(w8, lo, lo1)
+            hi = _lerp_lanes(w8, hi, hi1)
+        pk[i] = np.uint32(lo | (hi << 8))
+
+
+@helper
+def _env_channel(mode, base, c, cc, f, tc, ta):
+    """Channel c of _texture.tex_env: the fragment's channel f, the texel's channel tc and alpha
+    ta, GL_TEXTURE_ENV_COLOR's channel cc (float32)."""
+    if base == BASE_ALPHA:                     # the texture has no colour: Cf passes
+        if c < 3 or mode == ENV_DECAL:
+            return f
+        if mode == ENV_REPLACE:
+            return ta
+        return f32(f * ta)
+    if base == BASE_INTENSITY:
+        if mode == ENV_REPLACE:
+            return tc
+        if mode == ENV_MODULATE:
+            return f32(f * tc)
+        if mode == ENV_DECAL:
+            return f
+        if mode == ENV_BLEND:
+            return f32(f32(cc * tc) + f32(f * f32(_ONE - tc)))
+        return min(f32(f + tc), _ONE)          # ADD
+    has_alpha = base == BASE_RGBA or base == BASE_LUMINANCE_ALPHA
+    if c == 3:
+        if mode == ENV_REPLACE:
+            return ta if has_alpha else f
+        if mode == ENV_DECAL:
+            return f
+        return f32(f * ta) if has_alpha else f
+    if mode == ENV_REPLACE:
+        return tc
+    if mode == ENV_MODULATE:
+        return f32(f * tc)
+    if mode == ENV_DECAL:
+        if base == BASE_RGB:
+            return tc
+        if base == BASE_RGBA:
+            return f32(f32(tc * ta) + f32(f * f32(_ONE - ta)))
+        return f                               # L, LA: the fragment colour (NV_texture_shader)
+    if mode == ENV_BLEND:
+        return f32(f32(cc * tc) + f32(f * f32(_ONE - tc)))
+    return min(f32(f + tc), _ONE)              # ADD
+
+
+@span_helper
+def _environment(cs, pk, n, mode, base, tf):
+    """cs[c, 0:n] = the texture environment of the texels pk applied to the colour, channel by
+    channel (each loop reads and writes one row of cs)."""
+    sa = _CHANNEL_SHIFT[3]
+    for c in range(4):
+        cc = tf[0, TF_ENV_COLOR + c]
+        sc = _CHANNEL_SHIFT[c]
+        for i in range(n):
+            p = np.int64(pk[i])
+            tc = f32((p >> sc) & 255) * _INV255
+            ta = f32((p >> sa) & 255) * _INV255
+            cs[c, i] = _env_channel(mode, base, c, cc, f32(cs[c, i]), tc, ta)
+
+
+@span_call
+def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
+    """Texture the span [x0, x0 + n) of row py (a framebuffer ``height`` high) in cs (the colour
+    rows and 1/(1/w) of _spans.prepare): packed unit 0 (tu, tf, its texels ``tex``), whose
+    (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv (LV_ROWS, >= n + 2) int64
+    and pk (>= n) uint32 are scratch.  For a draw span_unit_ok accepts; the bytes
+    texture_span + texture_pixel give."""
+    if x0 < 0 or n < 1 or n > cs.shape[1] or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
+            n > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or cs.shape[0] <= INV:
+        return
+    wy = py + 0.5
+    rs = tu[0, TU_WRAP_S] == WRAP_REPEAT
+    rt = tu[0, TU_WRAP_T] == WRAP_REPEAT
+    linear = tu[0, TU_MAG] == 1
+    last = tu[0, TU_LAST]
+    minf = tu[0, TU_MIN]
+    mip_linear = minf == MIN_NEAREST_MIPMAP_LINEAR or minf == MIN_LINEAR_MIPMAP_LINEAR
+    two = mip_linear and last > 0 and tu[0, TU_NEED_LOD] == 1
+    qa = x0 - (x0 & 1)
+    nq = (x0 + n - qa + 1) >> 1
+    if tu[0, TU_NEED_LOD] == 1:
+        yd = height - 1 - py                         # the row, counted from the top
+        wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
+        _levels(pl, row, qa, nq, wtl, f32(tu[0, TU_LEVELS + 1]), f32(tu[0, TU_LEVELS + 2]),
+                last, mip_linear, lv)
+    else:
+        for j in range(2 * nq):
+            lv[0, _u(j)] = 0
+    j0 = x0 - qa
+    if linear:
+        if two:
+            _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, True, True, pk)
+        else:
+            _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, True, False, pk)
+    elif two:
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, False, True, pk)
+    else:
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, False, False, pk)
+    _environment(cs, pk, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)

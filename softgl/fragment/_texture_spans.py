@@ -48,7 +48,7 @@ if not hasattr(CPUTargetOptions, "noalias"):
     CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
 span_call = _cached(_nrt=False, noalias=True)
 
-LV_ROWS = 3                  # the level scratch lv: level, level + 1 (or level), weight 0..255
+LV_ROWS = 7                  # the level scratch lv (_levels)
 _MAX_SIZE = 1 << 16
 
 
@@ -112,10 +112,12 @@ def _inv(o0, o1, o2, wx, wy):
 
 
 @span_helper
-def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lv):
-    """lv[:, 2 q], lv[:, 2 q + 1] = (level, level + 1 or level, 8-bit weight of level + 1) of
-    the quad q of the span (its left pixel at x = qa + 2 q), as texture_span's _rho and
-    select_level give them (no LOD bias or clamps; the min/mag switch at rho^2 = 1)."""
+def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, tu, lv):
+    """lv[:, q] = the level of the quad q of the span (its left pixel at x = qa + 2 q) as texel
+    offset, width, height (rows 0-2), the same of the next level (3-5: the
+    level itself when it has weight 0) and the 8-bit weight of the next level (6), as
+    texture_span's _rho and select_level give them (no LOD bias or clamps; the min/mag switch
+    at rho^2 = 1)."""
     o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
     s0, s1, s2 = pl[row, 0], pl[row, 1], pl[row, 2]
     t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
@@ -162,85 +164,96 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lv):
         frac = frac if minify & mip_linear else f32(0.0)
         w8 = np.int64(f32(frac * f32(256.0)))          # truncated 8-bit weight
         l1 = level + 1 if frac > f32(0.0) else level
-        j = _u(2 * q)
-        k = _u(2 * q + 1)
-        lv[0, j] = level
-        lv[0, k] = level
-        lv[1, j] = l1
-        lv[1, k] = l1
-        lv[2, j] = w8
-        lv[2, k] = w8
+        c0 = _u(TU_LEVELS + 3 * level)
+        c1 = _u(TU_LEVELS + 3 * l1)
+        j = _u(q)                # (per quad: storing each value twice, interleaved, cost 4x)
+        for r in range(3):
+            lv[r, j] = tu[0, c0 + _u(r)]
+            lv[3 + r, j] = tu[0, c1 + _u(r)]
+        lv[6, j] = w8
 
 
 @helper
-def _taps(s, n, rep):
-    """_texture._fixed_taps for a power-of-two n under GL_REPEAT (``rep``), any n under
-    GL_CLAMP_TO_EDGE: (i0, i1, weight 0..255)."""
+def _wrap(i, n, cm):
+    """Texel index i wrapped into n texels: ``cm`` 0 for GL_REPEAT (n a power of two: i & (n -
+    1)), -1 for GL_CLAMP_TO_EDGE (clamped to [0, n - 1]); one expression for both, the mask
+    making the clamp a no-op under GL_REPEAT."""
+    top = n - 1
+    i = i & (top | cm)
+    return 0 if i < 0 else (top if i > top else i)
+
+
+@helper
+def _taps(s, n, cm):
+    """_texture._fixed_taps for GL_REPEAT (power-of-two n) or GL_CLAMP_TO_EDGE (``cm``, as
+    _wrap): (i0, i1, weight 0..255)."""
     ci = np.int64(np.rint(_safe(f32(s * f32(n * 256))))) - 128
     i0 = ci >> 8
-    wgt = ci & 255
-    m = n - 1
-    r0 = i0 & m
-    r1 = (i0 + 1) & m
-    c0 = 0 if i0 < 0 else (m if i0 > m else i0)
-    i1 = i0 + 1
-    c1 = 0 if i1 < 0 else (m if i1 > m else i1)
-    return (r0 if rep else c0), (r1 if rep else c1), wgt
+    return _wrap(i0, n, cm), _wrap(i0 + 1, n, cm), ci & 255
 
 
 @helper
-def _nearest(s, n, rep):
-    """_texture._nearest_index for a power-of-two n under GL_REPEAT, any n under
-    GL_CLAMP_TO_EDGE."""
-    i = np.int64(np.floor(_safe(f32(s * f32(n)))))
-    c = 0 if i < 0 else (i if i < n else n - 1)
-    return (i & (n - 1)) if rep else c
+def _nearest(s, n, cm):
+    """_texture._nearest_index for GL_REPEAT (power-of-two n) or GL_CLAMP_TO_EDGE (``cm``)."""
+    return _wrap(np.int64(np.floor(_safe(f32(s * f32(n))))), n, cm)
+
+
+_LANES32 = np.uint32(_LANES)
+_HALF32 = np.uint32(0x00800080)
 
 
 @helper
-def _fetch(tex, off, w, h, rs, rt, linear, s, t):
-    """The 8-bit texel at (s, t) of the level at ``off``, w x h, as lanes (lo, hi):
+def _lerp32(w, a, b):
+    """_texture._lerp_lanes in 32 bits: both lanes' terms stay below 2^16 (a, b <= 255, w <=
+    255), so the word never exceeds 2^32 and nothing carries from one lane into the other."""
+    t = np.uint32(a * np.uint32(256 - w) + b * w + _HALF32)
+    return np.uint32(t >> np.uint32(8)) & _LANES32
+
+
+@helper
+def _fetch(tex, off, w, h, cs_, ct, linear, s, t):
+    """The 8-bit texel at (s, t) of the level at ``off``, w x h, as uint32 lanes (lo, hi):
     _texture._fixed_level."""
     if linear:
-        i0, i1, ws = _taps(s, w, rs)
-        j0, j1, wt = _taps(t, h, rt)
-        x00 = np.int64(tex[_u(off + j0 * w + i0)])
-        x01 = np.int64(tex[_u(off + j0 * w + i1)])
-        x10 = np.int64(tex[_u(off + j1 * w + i0)])
-        x11 = np.int64(tex[_u(off + j1 * w + i1)])
-        lo = _lerp_lanes(wt, _lerp_lanes(ws, x00 & _LANES, x01 & _LANES),
-                         _lerp_lanes(ws, x10 & _LANES, x11 & _LANES))
-        hi = _lerp_lanes(wt, _lerp_lanes(ws, (x00 >> 8) & _LANES, (x01 >> 8) & _LANES),
-                         _lerp_lanes(ws, (x10 >> 8) & _LANES, (x11 >> 8) & _LANES))
+        i0, i1, ws = _taps(s, w, cs_)
+        j0, j1, wt = _taps(t, h, ct)
+        ws = np.uint32(ws)
+        wt = np.uint32(wt)
+        x00 = tex[_u(off + j0 * w + i0)]
+        x01 = tex[_u(off + j0 * w + i1)]
+        x10 = tex[_u(off + j1 * w + i0)]
+        x11 = tex[_u(off + j1 * w + i1)]
+        e = np.uint32(8)
+        lo = _lerp32(wt, _lerp32(ws, x00 & _LANES32, x01 & _LANES32),
+                     _lerp32(ws, x10 & _LANES32, x11 & _LANES32))
+        hi = _lerp32(wt, _lerp32(ws, (x00 >> e) & _LANES32, (x01 >> e) & _LANES32),
+                     _lerp32(ws, (x10 >> e) & _LANES32, (x11 >> e) & _LANES32))
         return lo, hi
-    i = _nearest(s, w, rs)
-    j = _nearest(t, h, rt)
-    x = np.int64(tex[_u(off + j * w + i)])
-    return x & _LANES, (x >> 8) & _LANES
+    i = _nearest(s, w, cs_)
+    j = _nearest(t, h, ct)
+    x = tex[_u(off + j * w + i)]
+    return x & _LANES32, (x >> np.uint32(8)) & _LANES32
 
 
 @span_helper
-def _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, linear, two, pk):
-    """pk[0:n] = the RGBA8 texel of each pixel of the span on its quad's level(s) lv (the
-    quads' pixels from j0 on), as sample_selected gives it (``two``: blended with the next
-    level by the weight lv[2])."""
+def _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, two, pk):
+    """pk[0:n] = the RGBA8 texel of each pixel of the span on its quad's level(s) lv (pixel i in
+    quad (i + j0) // 2), as sample_selected gives it (``two``: blended with the next
+    level by the weight lv[6])."""
     s0, s1, s2 = pl[row, 0], pl[row, 1], pl[row, 2]
     t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
     q0, q1, q2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
     for i in range(n):
         wx = (x0 + i) + 0.5
         s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, cs[INV, i])
-        j = _u(i + j0)
-        c = _u(TU_LEVELS + 3 * lv[0, j])
-        lo, hi = _fetch(tex, tu[0, c], tu[0, c + _u(1)], tu[0, c + _u(2)], rs, rt, linear, s, t)
+        j = _u((i + j0) >> 1)
+        lo, hi = _fetch(tex, lv[0, j], lv[1, j], lv[2, j], rs, rt, linear, s, t)
         if two:
-            c = _u(TU_LEVELS + 3 * lv[1, j])
-            lo1, hi1 = _fetch(tex, tu[0, c], tu[0, c + _u(1)], tu[0, c + _u(2)], rs, rt, linear,
-                              s, t)
-            w8 = lv[2, j]
-            lo = _lerp_lanes(w8, lo, lo1)
-            hi = _lerp_lanes(w8, hi, hi1)
-        pk[i] = np.uint32(lo | (hi << 8))
+            lo1, hi1 = _fetch(tex, lv[3, j], lv[4, j], lv[5, j], rs, rt, linear, s, t)
+            w8 = np.uint32(lv[6, j])
+            lo = _lerp32(w8, lo, lo1)
+            hi = _lerp32(w8, hi, hi1)
+        pk[i] = lo | np.uint32(hi << np.uint32(8))
 
 
 @helper
@@ -311,8 +324,8 @@ def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
             n > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or cs.shape[0] <= INV:
         return
     wy = py + 0.5
-    rs = tu[0, TU_WRAP_S] == WRAP_REPEAT
-    rt = tu[0, TU_WRAP_T] == WRAP_REPEAT
+    rs = 0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1       # (_wrap)
+    rt = 0 if tu[0, TU_WRAP_T] == WRAP_REPEAT else -1
     linear = tu[0, TU_MAG] == 1
     last = tu[0, TU_LAST]
     minf = tu[0, TU_MIN]
@@ -324,18 +337,23 @@ def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
         yd = height - 1 - py                         # the row, counted from the top
         wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
         _levels(pl, row, qa, nq, wtl, f32(tu[0, TU_LEVELS + 1]), f32(tu[0, TU_LEVELS + 2]),
-                last, mip_linear, lv)
+                last, mip_linear, tu, lv)
     else:
-        for j in range(2 * nq):
-            lv[0, _u(j)] = 0
+        off = tu[0, TU_LEVELS]
+        w = tu[0, TU_LEVELS + 1]
+        h = tu[0, TU_LEVELS + 2]
+        for j in range(nq):
+            lv[0, _u(j)] = off
+            lv[1, _u(j)] = w
+            lv[2, _u(j)] = h
     j0 = x0 - qa
     if linear:
         if two:
-            _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, True, True, pk)
+            _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, True, True, pk)
         else:
-            _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, True, False, pk)
+            _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, True, False, pk)
     elif two:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, False, True, pk)
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, False, True, pk)
     else:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tu, tex, rs, rt, False, False, pk)
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, False, False, pk)
     _environment(cs, pk, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)

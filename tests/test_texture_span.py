@@ -241,6 +241,29 @@ def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
 
 
 @kernel
+def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out):
+    """texture_texels over the span, then texel_environment per fragment (draw_triangles_staged's
+    short spans)."""
+    n = xe - xs
+    cs = np.empty((_spans.CS_ROWS, n))
+    wy = py + 0.5
+    for i in range(n):
+        wx = (xs + i) + 0.5
+        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+        cs[_spans.INV, i] = 1.0 / oow if oow != 0.0 else 0.0
+    lv = np.empty((T.LV_ROWS, n + 2), np.int64)
+    pk = np.empty(n, np.uint32)
+    T.texture_texels(pl, tex_row, xs, n, py, height, tu, cs, lv, pk, texels[0])
+    rgba = np.empty(4)
+    for i in range(n):
+        for c in range(4):
+            rgba[c] = color[c]
+        T.texel_environment(tu, tf, pk[i], rgba)
+        for c in range(4):
+            out[i, c] = np.float32(rgba[c])
+
+
+@kernel
 def _unit_ok(ntex, tu, texels):
     return T.span_unit_ok(ntex, tu, texels[0])
 
@@ -248,6 +271,7 @@ def _unit_ok(ntex, tu, texels):
 def _compare_stages(ctx, rng, spans=12, planes=None):
     packed = pack_units(ctx.state)
     assert _unit_ok(packed.n, packed.tu, packed.texels), "not a case of the span stages"
+    assert packed.staged()
     n = 0
     for _ in range(spans):
         pl = planes(rng) if planes else \
@@ -262,6 +286,9 @@ def _compare_stages(ctx, rng, spans=12, planes=None):
         args = (pl, 2, packed.n, packed.tu, packed.tf, packed.texels, xs, xe, py, height, color)
         _by_span(*args, want)
         _by_stages(*args, got)
+        assert np.array_equal(want.view(np.uint32), got.view(np.uint32)), (pl, py, height, xs)
+        got[:] = 1.0
+        _by_texels(*args, got)
         assert np.array_equal(want.view(np.uint32), got.view(np.uint32)), (pl, py, height, xs)
         n += xe - xs
     return n

@@ -3,8 +3,10 @@ for the common case: one unit on llvmpipe's 8-bit fixed-point path (softgl.fragm
 a 2D texture whose wraps are GL_REPEAT (power-of-two levels) or GL_CLAMP_TO_EDGE, no LOD bias
 or clamps, min and mag filters both nearest or both linear, the primary colour interpolated or
 flat (no lighting per fragment, no colour sum, no fog).  ``span_unit_ok`` says, once per draw,
-whether a draw is that case; every other draw textures per fragment as before (texture_span,
-texture_pixel).
+whether a draw is that case: raster._kernels then launches draw_triangles_staged, whose spans
+take their texels from here only (texture_colors for a long span, texture_texels and
+texel_environment per fragment for a short one); every other draw textures per fragment as
+before (texture_span, texture_pixel).
 
 The stages over the span [x0, x0 + n) of row py, after _spans.prepare filled the colour rows
 and 1/(1/w) of the span (cs):
@@ -30,7 +32,7 @@ import numpy as np
 from numba.core.cpu import CPUTargetOptions
 from numba.core.options import TargetOptions
 
-from .._jit import _cached, helper, span_helper
+from .._jit import _cached, helper, kernel, span_helper
 from ._spans import INV, _u
 from ._texture import (_BIG, _CHANNEL_SHIFT, _HALF, _INV255, _LANES, _ONE, BASE_ALPHA,
                        BASE_INTENSITY, BASE_LUMINANCE_ALPHA, BASE_RGB, BASE_RGBA, ENV_BLEND,
@@ -213,26 +215,28 @@ def _lerp32(w, a, b):
 @helper
 def _fetch(tex, off, w, h, cs_, ct, linear, s, t):
     """The 8-bit texel at (s, t) of the level at ``off``, w x h, as uint32 lanes (lo, hi):
-    _texture._fixed_level."""
-    if linear:
-        i0, i1, ws = _taps(s, w, cs_)
-        j0, j1, wt = _taps(t, h, ct)
-        ws = np.uint32(ws)
-        wt = np.uint32(wt)
-        x00 = tex[_u(off + j0 * w + i0)]
-        x01 = tex[_u(off + j0 * w + i1)]
-        x10 = tex[_u(off + j1 * w + i0)]
-        x11 = tex[_u(off + j1 * w + i1)]
-        e = np.uint32(8)
-        lo = _lerp32(wt, _lerp32(ws, x00 & _LANES32, x01 & _LANES32),
-                     _lerp32(ws, x10 & _LANES32, x11 & _LANES32))
-        hi = _lerp32(wt, _lerp32(ws, (x00 >> e) & _LANES32, (x01 >> e) & _LANES32),
-                     _lerp32(ws, (x10 >> e) & _LANES32, (x11 >> e) & _LANES32))
-        return lo, hi
-    i = _nearest(s, w, cs_)
-    j = _nearest(t, h, ct)
-    x = tex[_u(off + j * w + i)]
-    return x & _LANES32, (x >> np.uint32(8)) & _LANES32
+    _texture._fixed_level.  Nearest is the bilinear filter of the nearest texel with itself
+    (weights 0: each lerp gives its first texel exactly), so one loop serves both filters."""
+    i0, i1, ws = _taps(s, w, cs_)
+    j0, j1, wt = _taps(t, h, ct)
+    ni = _nearest(s, w, cs_)
+    nj = _nearest(t, h, ct)
+    i0 = i0 if linear else ni
+    i1 = i1 if linear else ni
+    j0 = j0 if linear else nj
+    j1 = j1 if linear else nj
+    ws = np.uint32(ws if linear else 0)
+    wt = np.uint32(wt if linear else 0)
+    x00 = tex[_u(off + j0 * w + i0)]
+    x01 = tex[_u(off + j0 * w + i1)]
+    x10 = tex[_u(off + j1 * w + i0)]
+    x11 = tex[_u(off + j1 * w + i1)]
+    e = np.uint32(8)
+    lo = _lerp32(wt, _lerp32(ws, x00 & _LANES32, x01 & _LANES32),
+                 _lerp32(ws, x10 & _LANES32, x11 & _LANES32))
+    hi = _lerp32(wt, _lerp32(ws, (x00 >> e) & _LANES32, (x01 >> e) & _LANES32),
+                 _lerp32(ws, (x10 >> e) & _LANES32, (x11 >> e) & _LANES32))
+    return lo, hi
 
 
 @span_helper
@@ -314,12 +318,11 @@ def _environment(cs, pk, n, mode, base, tf):
 
 
 @span_call
-def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
-    """Texture the span [x0, x0 + n) of row py (a framebuffer ``height`` high) in cs (the colour
-    rows and 1/(1/w) of _spans.prepare): packed unit 0 (tu, tf, its texels ``tex``), whose
-    (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv (LV_ROWS, >= n + 2) int64
-    and pk (>= n) uint32 are scratch.  For a draw span_unit_ok accepts; the bytes
-    texture_span + texture_pixel give."""
+def texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex):
+    """pk[0:n] = the RGBA8 texels of packed unit 0 (tu, its texels ``tex``) at the pixels
+    [x0, x0 + n) of row py (a framebuffer ``height`` high), whose 1/(1/w) are cs[INV, 0:n];
+    its (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv (LV_ROWS, >= n + 2)
+    int64 is scratch.  For a draw span_unit_ok accepts; the texels texture_span gives."""
     if x0 < 0 or n < 1 or n > cs.shape[1] or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
             n > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or cs.shape[0] <= INV:
         return
@@ -347,13 +350,38 @@ def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
             lv[1, _u(j)] = w
             lv[2, _u(j)] = h
     j0 = x0 - qa
-    if linear:
-        if two:
-            _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, True, True, pk)
-        else:
-            _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, True, False, pk)
-    elif two:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, False, True, pk)
+    if two:
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, True, pk)
     else:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, False, False, pk)
+        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, False, pk)
+
+
+@span_call
+def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
+    """Texture the span [x0, x0 + n) of row py in cs (the colour rows and 1/(1/w) of
+    _spans.prepare): texture_texels, then the unit's environment (tf: its GL_TEXTURE_ENV_COLOR),
+    channel by channel.  The bytes texture_span + texture_pixel give."""
+    if n < 1 or n > pk.shape[0] or n > cs.shape[1] or cs.shape[0] <= INV or tu.shape[0] < 1 or \
+            tf.shape[0] < 1:
+        return
+    texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex)
     _environment(cs, pk, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
+
+
+@span_helper
+def texel_environment(tu, tf, p, rgba):
+    """rgba[0:4] = the environment of packed unit 0 applied to the fragment colour rgba and
+    the RGBA8 texel p (a texel of texture_texels): texture_pixel's result, per fragment."""
+    mode = tu[0, TU_ENV]
+    base = tu[0, TU_BASE]
+    x = np.int64(p)
+    ta = f32((x >> _CHANNEL_SHIFT[3]) & 255) * _INV255
+    for c in range(4):
+        tc = f32((x >> _CHANNEL_SHIFT[c]) & 255) * _INV255
+        rgba[c] = _env_channel(mode, base, c, tf[0, TF_ENV_COLOR + c], f32(rgba[c]), tc, ta)
+
+
+@kernel
+def stages_ok(ntex, tu, texels):
+    """span_unit_ok from Python (once per packed texture state)."""
+    return span_unit_ok(ntex, tu, texels[0])

@@ -12,6 +12,7 @@ from .. import constants as C
 from ..state.texture import (ENV_MODES, MAX_TEXTURE_LEVELS, MAX_TEXTURE_UNITS, MIN_FILTERS,
                              WRAPS)
 from . import _texture as K
+from ._texture_spans import stages_ok
 
 _BASE_CODES = {C.GL_ALPHA: K.BASE_ALPHA, C.GL_LUMINANCE: K.BASE_LUMINANCE,
                C.GL_LUMINANCE_ALPHA: K.BASE_LUMINANCE_ALPHA, C.GL_INTENSITY: K.BASE_INTENSITY,
@@ -33,6 +34,14 @@ class PackedTextures:
         self.tu = tu
         self.tf = tf
         self.texels = texels
+        self._staged = None
+
+    def staged(self):
+        """Can draws of this state take their texels from fragment._texture_spans alone (one
+        unit of its case: span_unit_ok)?  Asked once."""
+        if self._staged is None:
+            self._staged = bool(stages_ok(self.n, self.tu, self.texels))
+        return self._staged
 
 
 def pack_object(obj):

@@ -17,7 +17,8 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragm
                                  write_plain)
 from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
-from ..fragment._texture_spans import LV_ROWS, span_unit_ok, texture_colors
+from ..fragment._texture_spans import (LV_ROWS, span_unit_ok, texel_environment, texture_colors,
+                                       texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
@@ -50,6 +51,18 @@ def textures_or_sum(d, textures):
     as texture_args gives them), or GL_SEPARATE_SPECULAR_COLOR's colour sum?"""
     return (textures is not None and textures[0] > 0) or \
         bool(d.separate_specular)
+
+
+def triangle_kernel(d, textures, mode, vl, fs):
+    """The variant of draw_triangles for a draw (``textures`` as texture_args gives them, the
+    draw's varying layout ``vl`` and fragment state ``fs``): untextured, staged (COLOR mode,
+    the one unit a case of fragment._texture_spans, no colour sum, no fog) or textured."""
+    if not textures_or_sum(d, textures):
+        return draw_triangles
+    if mode == COLOR and d.textures is not None and d.textures.staged() and \
+            fs[FS.FOG] == 0 and vl[VARY.SPEC] < 0:
+        return draw_triangles_staged
+    return draw_triangles_textured
 
 
 # What draw_triangles does with a covered pixel.
@@ -164,10 +177,13 @@ def _setup_planes(pl, win, vary, i0, i1, i2, ax, ay, bx, by, cx, cy, offset_fact
         pl[1, 0] += m * offset_factor + offset_units
 
 
-def _make_draw_triangles(TEXTURED):
-    """draw_triangles, or with TEXTURED its variant that textures: TEXTURED is a constant of the
-    kernel, so the variant without texturing never compiles the texture code (seconds of the
-    first run).  The drivers launch the textured one only for draws that texture."""
+def _make_draw_triangles(TEXTURED, STAGED):
+    """draw_triangles, or with TEXTURED its variant that textures, or with STAGED too its
+    variant for the common case of fragment._texture_spans (one unit, COLOR mode, no colour sum,
+    no fog: triangle_kernel), which takes every texel from there and none per fragment.
+    TEXTURED and STAGED are constants of the kernel, so a variant never compiles the texture
+    code it does not run (seconds of the first run).  The drivers launch each variant only for
+    the draws it serves."""
     @kernel
     def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
                        cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
@@ -236,11 +252,13 @@ def _make_draw_triangles(TEXTURED):
         spec_row = 2 + vl[VARY.SPEC] if spec == SPEC_PLANE else 2
         need_lod = _need_lod(ntex, tu)
         tc = span_buffer(ntex, width if TEXTURED and textured else 1)   # (texture_span)
-        # the common case textures a long span stage by stage (fragment._texture_spans)
-        by_stages = TEXTURED and textured and not lit and fs[FS.FOG] == 0 and spec == SPEC_NONE \
-            and span_unit_ok(ntex, tu, texels[0])
-        lv = np.empty((LV_ROWS, width + 4 if by_stages else 1), np.int64)
-        pk = np.empty(width + 4 if by_stages else 1, np.uint32)
+        # (STAGED: the scratch of fragment._texture_spans)
+        lv = np.empty((LV_ROWS, width + 4 if STAGED else 1), np.int64)
+        pk = np.empty(width + 4 if STAGED else 1, np.uint32)
+        if STAGED:
+            if not (textured and mode == COLOR and spec == SPEC_NONE and fs[FS.FOG] == 0 and
+                    span_unit_ok(ntex, tu, texels[0])):
+                return                     # (triangle_kernel launches it for these draws only)
         # the depth test may come first (it then decides without the colour: decided once per
         # draw, softgl.fragment.ops)
         early_z = mode != VISIBILITY and fs[FS.EARLY_Z] != 0
@@ -414,11 +432,22 @@ def _make_draw_triangles(TEXTURED):
                                 rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
                         # ... then texturing and the colour sum, then the fragment colour
                         if TEXTURED and textured:
-                            if sampled < 0:   # the texels from here to the span's end, by quads
-                                texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc, px,
-                                             xe, py, height, spec, spec_row)
-                                sampled = px
-                            texture_pixel(tc, px - sampled, spec, rgba)
+                            if STAGED:        # the texels from here to the span's end
+                                if sampled < 0:
+                                    for j in range(xe - px):
+                                        wj = (px + j) + 0.5
+                                        oow = pl[0, 0] + pl[0, 1] * wj + pl[0, 2] * wy
+                                        cs[_spans.INV, j] = 1.0 / oow if oow != 0.0 else 0.0
+                                    texture_texels(pl, tex_row, px, xe - px, py, height, tu, cs,
+                                                   lv, pk, texels[0])
+                                    sampled = px
+                                texel_environment(tu, tf, pk[px - sampled], rgba)
+                            else:
+                                if sampled < 0:   # the texels from here to the span's end
+                                    texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc,
+                                                 px, xe, py, height, spec, spec_row)
+                                    sampled = px
+                                texture_pixel(tc, px - sampled, spec, rgba)
                         fragment_color(pl, fog_row, fog, wx, wy, inv, fsf, rgba)
                         if direct:            # the depth test passed above: write, as fragment()
                             write_plain(px, py, z24, rgba[0], rgba[1], rgba[2], rgba[3], color,
@@ -437,7 +466,7 @@ def _make_draw_triangles(TEXTURED):
                                lit or not use_flat or fog != 0 or textured, depth, fs, mk, zs, cs)
                 # ... then texturing stage by stage (the common case), or per fragment lighting,
                 # texturing and the colour sum, and fog
-                if TEXTURED and by_stages:
+                if STAGED:
                     texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
                 elif lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
@@ -465,8 +494,9 @@ def _make_draw_triangles(TEXTURED):
     return draw_triangles
 
 
-draw_triangles = _make_draw_triangles(False)
-draw_triangles_textured = _make_draw_triangles(True)
+draw_triangles = _make_draw_triangles(False, False)
+draw_triangles_textured = _make_draw_triangles(True, False)
+draw_triangles_staged = _make_draw_triangles(True, True)
 
 
 @helper

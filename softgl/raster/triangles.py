@@ -158,8 +158,7 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
     vary_back = vary if verts.vary_back is None else np.ascontiguousarray(verts.vary_back)
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
-    kernel = _kernels.draw_triangles_textured if _kernels.textures_or_sum(d, textures) else \
-        _kernels.draw_triangles
+    kernel = _kernels.triangle_kernel(d, textures, mode, verts.vl, fs)
     launch(kernel,
            (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,

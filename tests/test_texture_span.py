@@ -232,8 +232,8 @@ def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
         cs[_spans.INV, i] = 1.0 / oow if oow != 0.0 else 0.0
         for c in range(4):
             cs[c, i] = color[c]
-    lv = np.empty((T.LV_ROWS, n + 2), np.int64)
-    pk = np.empty(n, np.uint32)
+    lv = np.empty((T.LV_ROWS, n + 2), np.int32)
+    pk = np.empty(n + 2, np.uint32)
     T.texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
     for i in range(n):
         for c in range(4):
@@ -245,20 +245,14 @@ def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
     """texture_texels over the span, then texel_environment per fragment (draw_triangles_staged's
     short spans)."""
     n = xe - xs
-    cs = np.empty((_spans.CS_ROWS, n))
-    wy = py + 0.5
-    for i in range(n):
-        wx = (xs + i) + 0.5
-        oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
-        cs[_spans.INV, i] = 1.0 / oow if oow != 0.0 else 0.0
-    lv = np.empty((T.LV_ROWS, n + 2), np.int64)
-    pk = np.empty(n, np.uint32)
-    T.texture_texels(pl, tex_row, xs, n, py, height, tu, cs, lv, pk, texels[0])
+    lv = np.empty((T.LV_ROWS, n + 2), np.int32)
+    pk = np.empty(n + 2, np.uint32)
+    T.texture_texels(pl, tex_row, xs, n, py, height, tu, lv, pk, texels[0])
     rgba = np.empty(4)
     for i in range(n):
         for c in range(4):
             rgba[c] = color[c]
-        T.texel_environment(tu, tf, pk[i], rgba)
+        T.texel_environment(tu, tf, pk[i + (xs & 1)], rgba)
         for c in range(4):
             out[i, c] = np.float32(rgba[c])
 

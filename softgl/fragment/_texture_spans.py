@@ -50,7 +50,8 @@ if not hasattr(CPUTargetOptions, "noalias"):
     CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
 span_call = _cached(_nrt=False, noalias=True)
 
-LV_ROWS = 7                  # the level scratch lv (_levels)
+_I = np.int32                # integer arithmetic in 32 bits (8 lanes where 64 bits give 4)
+LV_ROWS = 7                  # the level scratch lv (_levels), int32
 _MAX_SIZE = 1 << 16
 
 
@@ -80,7 +81,7 @@ def span_unit_ok(ntex, tu, tex):
         w = tu[0, TU_LEVELS + 3 * lvl + 1]
         h = tu[0, TU_LEVELS + 3 * lvl + 2]
         if off < 0 or w < 1 or h < 1 or w > _MAX_SIZE or h > _MAX_SIZE or \
-                off + w * h > tex.shape[0]:
+                off + w * h > tex.shape[0] or off + w * h >= (1 << 31):
             return False
         if (ws == WRAP_REPEAT and (w & (w - 1)) != 0) or \
                 (wt == WRAP_REPEAT and (h & (h - 1)) != 0):
@@ -149,23 +150,23 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, tu, lv):
         # select_level: minified when rho^2 > 1 (NaN: magnified, level 0); the exponent and
         # mantissa of rho^2 (normal or inf when minified) give both mip filters' levels
         minify = rho > _ONE
-        bits = np.int64(np.float32(rho).view(np.int32))
-        e = (bits >> 23) & 255
-        near = (e - 126) >> 1                   # round(log2 rho), exactly
-        near = 0 if near < 0 else (last if near > last else near)
-        m = np.int32((bits & 0x7FFFFF) | 0x3F800000).view(np.float32)    # in [1, 2)
-        lod = f32(f32(f32(e - 128) + m) * _HALF)        # _fast_log2(rho^2) / 2
+        bits = np.float32(rho).view(np.int32)
+        e = _I(_I(bits >> _I(23)) & _I(255))
+        near = _I(_I(e - _I(126)) >> _I(1))           # round(log2 rho), exactly
+        near = _I(0) if near < _I(0) else (last if near > last else near)
+        m = np.int32(_I(bits & _I(0x7FFFFF)) | _I(0x3F800000)).view(np.float32)    # in [1, 2)
+        lod = f32(f32(f32(_I(e - _I(128))) + m) * _HALF)        # _fast_log2(rho^2) / 2
         fl = f32(np.floor(lod))
-        l0 = np.int64(fl)
+        l0 = _I(fl)                                    # (|lod| <= 64)
         frac = f32(lod - fl)
-        out = (l0 < 0) | (l0 >= last)
+        out = (l0 < _I(0)) | (l0 >= last)
         frac = f32(0.0) if out else frac
-        l0 = 0 if l0 < 0 else (last if l0 >= last else l0)
+        l0 = _I(0) if l0 < _I(0) else (last if l0 >= last else l0)
         level = l0 if mip_linear else near
-        level = level if minify else 0
+        level = level if minify else _I(0)
         frac = frac if minify & mip_linear else f32(0.0)
-        w8 = np.int64(f32(frac * f32(256.0)))          # truncated 8-bit weight
-        l1 = level + 1 if frac > f32(0.0) else level
+        w8 = _I(f32(frac * f32(256.0)))               # truncated 8-bit weight
+        l1 = _I(level + _I(1)) if frac > f32(0.0) else level
         c0 = _u(TU_LEVELS + 3 * level)
         c1 = _u(TU_LEVELS + 3 * l1)
         j = _u(q)                # (per quad: storing each value twice, interleaved, cost 4x)
@@ -179,25 +180,32 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, tu, lv):
 def _wrap(i, n, cm):
     """Texel index i wrapped into n texels: ``cm`` 0 for GL_REPEAT (n a power of two: i & (n -
     1)), -1 for GL_CLAMP_TO_EDGE (clamped to [0, n - 1]); one expression for both, the mask
-    making the clamp a no-op under GL_REPEAT."""
-    top = n - 1
-    i = i & (top | cm)
-    return 0 if i < 0 else (top if i > top else i)
+    making the clamp a no-op under GL_REPEAT.  (int32 throughout.)"""
+    top = _I(n - _I(1))
+    i = _I(i & _I(top | cm))
+    return _I(0) if i < _I(0) else (top if i > top else i)
 
 
 @helper
 def _taps(s, n, cm):
     """_texture._fixed_taps for GL_REPEAT (power-of-two n) or GL_CLAMP_TO_EDGE (``cm``, as
-    _wrap): (i0, i1, weight 0..255)."""
-    ci = np.int64(np.rint(_safe(f32(s * f32(n * 256))))) - 128
-    i0 = ci >> 8
-    return _wrap(i0, n, cm), _wrap(i0 + 1, n, cm), ci & 255
+    _wrap): (i0, i1, weight 0..255), int32 (|ci| <= 2^30 + 128 after _safe)."""
+    ci = _I(_I(np.rint(_safe(f32(s * f32(n * 256))))) - _I(128))
+    i0 = _I(ci >> _I(8))
+    return _wrap(i0, n, cm), _wrap(_I(i0 + _I(1)), n, cm), _I(ci & _I(255))
 
 
 @helper
 def _nearest(s, n, cm):
     """_texture._nearest_index for GL_REPEAT (power-of-two n) or GL_CLAMP_TO_EDGE (``cm``)."""
-    return _wrap(np.int64(np.floor(_safe(f32(s * f32(n))))), n, cm)
+    return _wrap(_I(np.floor(_safe(f32(s * f32(n))))), n, cm)
+
+
+@helper
+def _at(off, w, i, j):
+    """The index of texel (i, j) of the level at ``off``, w texels wide (int32: span_unit_ok
+    keeps the levels below 2^31 texels)."""
+    return _u(_I(off + _I(_I(j * w) + i)))
 
 
 _LANES32 = np.uint32(_LANES)
@@ -215,49 +223,57 @@ def _lerp32(w, a, b):
 @helper
 def _fetch(tex, off, w, h, cs_, ct, linear, s, t):
     """The 8-bit texel at (s, t) of the level at ``off``, w x h, as uint32 lanes (lo, hi):
-    _texture._fixed_level.  Nearest is the bilinear filter of the nearest texel with itself
-    (weights 0: each lerp gives its first texel exactly), so one loop serves both filters."""
-    i0, i1, ws = _taps(s, w, cs_)
-    j0, j1, wt = _taps(t, h, ct)
-    ni = _nearest(s, w, cs_)
-    nj = _nearest(t, h, ct)
-    i0 = i0 if linear else ni
-    i1 = i1 if linear else ni
-    j0 = j0 if linear else nj
-    j1 = j1 if linear else nj
-    ws = np.uint32(ws if linear else 0)
-    wt = np.uint32(wt if linear else 0)
-    x00 = tex[_u(off + j0 * w + i0)]
-    x01 = tex[_u(off + j0 * w + i1)]
-    x10 = tex[_u(off + j1 * w + i0)]
-    x11 = tex[_u(off + j1 * w + i1)]
-    e = np.uint32(8)
-    lo = _lerp32(wt, _lerp32(ws, x00 & _LANES32, x01 & _LANES32),
-                 _lerp32(ws, x10 & _LANES32, x11 & _LANES32))
-    hi = _lerp32(wt, _lerp32(ws, (x00 >> e) & _LANES32, (x01 >> e) & _LANES32),
-                 _lerp32(ws, (x10 >> e) & _LANES32, (x11 >> e) & _LANES32))
-    return lo, hi
+    _texture._fixed_level.  (``linear`` is a constant where the sample loops inline it.)"""
+    if linear:
+        i0, i1, ws = _taps(s, w, cs_)
+        j0, j1, wt = _taps(t, h, ct)
+        ws = np.uint32(ws)
+        wt = np.uint32(wt)
+        x00 = tex[_at(off, w, i0, j0)]
+        x01 = tex[_at(off, w, i1, j0)]
+        x10 = tex[_at(off, w, i0, j1)]
+        x11 = tex[_at(off, w, i1, j1)]
+        e = np.uint32(8)
+        lo = _lerp32(wt, _lerp32(ws, x00 & _LANES32, x01 & _LANES32),
+                     _lerp32(ws, x10 & _LANES32, x11 & _LANES32))
+        hi = _lerp32(wt, _lerp32(ws, (x00 >> e) & _LANES32, (x01 >> e) & _LANES32),
+                     _lerp32(ws, (x10 >> e) & _LANES32, (x11 >> e) & _LANES32))
+        return lo, hi
+    x = tex[_at(off, w, _nearest(s, w, cs_), _nearest(t, h, ct))]
+    return x & _LANES32, (x >> np.uint32(8)) & _LANES32
+
+
+@helper
+def _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, wx, wy, tex, lv, j, rs, rt, linear,
+           two):
+    """The RGBA8 texel of the pixel at (wx, wy) on its quad's level(s) lv[:, j]."""
+    s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, _inv(o0, o1, o2, wx, wy))
+    lo, hi = _fetch(tex, lv[0, j], lv[1, j], lv[2, j], rs, rt, linear, s, t)
+    if two:
+        lo1, hi1 = _fetch(tex, lv[3, j], lv[4, j], lv[5, j], rs, rt, linear, s, t)
+        w8 = np.uint32(lv[6, j])
+        lo = _lerp32(w8, lo, lo1)
+        hi = _lerp32(w8, hi, hi1)
+    return lo | np.uint32(hi << np.uint32(8))
 
 
 @span_helper
-def _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, two, pk):
-    """pk[0:n] = the RGBA8 texel of each pixel of the span on its quad's level(s) lv (pixel i in
-    quad (i + j0) // 2), as sample_selected gives it (``two``: blended with the next
-    level by the weight lv[6])."""
+def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, pk):
+    """pk[2 q], pk[2 q + 1] = the RGBA8 texels of the two pixels of quad q in this row (x = qa
+    + 2 q and qa + 2 q + 1) on the quad's level(s) lv[:, q], as sample_selected gives them
+    (``two``: blended with the next level by the weight lv[6]).  A quad per iteration: its
+    level is read once (read per pixel, lv[:, i // 2] was a gather of each row)."""
+    o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
     s0, s1, s2 = pl[row, 0], pl[row, 1], pl[row, 2]
     t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
     q0, q1, q2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
-    for i in range(n):
-        wx = (x0 + i) + 0.5
-        s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, cs[INV, i])
-        j = _u((i + j0) >> 1)
-        lo, hi = _fetch(tex, lv[0, j], lv[1, j], lv[2, j], rs, rt, linear, s, t)
-        if two:
-            lo1, hi1 = _fetch(tex, lv[3, j], lv[4, j], lv[5, j], rs, rt, linear, s, t)
-            w8 = np.uint32(lv[6, j])
-            lo = _lerp32(w8, lo, lo1)
-            hi = _lerp32(w8, hi, hi1)
-        pk[i] = lo | np.uint32(hi << np.uint32(8))
+    for q in range(nq):
+        j = _u(q)
+        x = qa + 2 * q
+        pk[_u(2 * q)] = _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, x + 0.5, wy, tex,
+                               lv, j, rs, rt, linear, two)
+        pk[_u(2 * q + 1)] = _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, x + 1.5, wy,
+                                   tex, lv, j, rs, rt, linear, two)
 
 
 @helper
@@ -303,32 +319,33 @@ def _env_channel(mode, base, c, cc, f, tc, ta):
 
 
 @span_helper
-def _environment(cs, pk, n, mode, base, tf):
-    """cs[c, 0:n] = the texture environment of the texels pk applied to the colour, channel by
-    channel (each loop reads and writes one row of cs)."""
+def _environment(cs, pk, j0, n, mode, base, tf):
+    """cs[c, 0:n] = the texture environment of the texels pk[j0:j0 + n] applied to the colour,
+    channel by channel (each loop reads and writes one row of cs)."""
     sa = _CHANNEL_SHIFT[3]
     for c in range(4):
         cc = tf[0, TF_ENV_COLOR + c]
         sc = _CHANNEL_SHIFT[c]
         for i in range(n):
-            p = np.int64(pk[i])
+            p = np.int64(pk[_u(i + j0)])
             tc = f32((p >> sc) & 255) * _INV255
             ta = f32((p >> sa) & 255) * _INV255
             cs[c, i] = _env_channel(mode, base, c, cc, f32(cs[c, i]), tc, ta)
 
 
 @span_call
-def texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex):
-    """pk[0:n] = the RGBA8 texels of packed unit 0 (tu, its texels ``tex``) at the pixels
-    [x0, x0 + n) of row py (a framebuffer ``height`` high), whose 1/(1/w) are cs[INV, 0:n];
-    its (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv (LV_ROWS, >= n + 2)
-    int64 is scratch.  For a draw span_unit_ok accepts; the texels texture_span gives."""
-    if x0 < 0 or n < 1 or n > cs.shape[1] or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
-            n > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or cs.shape[0] <= INV:
+def texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex):
+    """pk[j] = the RGBA8 texel of packed unit 0 (tu, its texels ``tex``) at pixel x0 - (x0 & 1)
+    + j of row py (a framebuffer ``height`` high), for the whole quads of the pixels [x0, x0 +
+    n) (pk: >= n + 2); its (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv
+    (LV_ROWS, >= n + 2) int32 is scratch.  For a draw span_unit_ok accepts; the texels
+    texture_span gives."""
+    if x0 < 0 or n < 1 or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
+            n + 2 > pk.shape[0] or row < 1 or row + 4 > pl.shape[0]:
         return
     wy = py + 0.5
-    rs = 0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1       # (_wrap)
-    rt = 0 if tu[0, TU_WRAP_T] == WRAP_REPEAT else -1
+    rs = _I(0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1)       # (_wrap)
+    rt = _I(0 if tu[0, TU_WRAP_T] == WRAP_REPEAT else -1)
     linear = tu[0, TU_MAG] == 1
     last = tu[0, TU_LAST]
     minf = tu[0, TU_MIN]
@@ -340,7 +357,7 @@ def texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex):
         yd = height - 1 - py                         # the row, counted from the top
         wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
         _levels(pl, row, qa, nq, wtl, f32(tu[0, TU_LEVELS + 1]), f32(tu[0, TU_LEVELS + 2]),
-                last, mip_linear, tu, lv)
+                _I(last), mip_linear, tu, lv)
     else:
         off = tu[0, TU_LEVELS]
         w = tu[0, TU_LEVELS + 1]
@@ -349,11 +366,15 @@ def texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex):
             lv[0, _u(j)] = off
             lv[1, _u(j)] = w
             lv[2, _u(j)] = h
-    j0 = x0 - qa
-    if two:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, True, pk)
+    if linear:                       # (a loop for each: the flags are constants in it)
+        if two:
+            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, True, pk)
+        else:
+            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, False, pk)
+    elif two:
+        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, True, pk)
     else:
-        _sample(pl, row, x0, n, wy, cs, lv, j0, tex, rs, rt, linear, False, pk)
+        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, False, pk)
 
 
 @span_call
@@ -361,11 +382,11 @@ def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
     """Texture the span [x0, x0 + n) of row py in cs (the colour rows and 1/(1/w) of
     _spans.prepare): texture_texels, then the unit's environment (tf: its GL_TEXTURE_ENV_COLOR),
     channel by channel.  The bytes texture_span + texture_pixel give."""
-    if n < 1 or n > pk.shape[0] or n > cs.shape[1] or cs.shape[0] <= INV or tu.shape[0] < 1 or \
-            tf.shape[0] < 1:
+    if x0 < 0 or n < 1 or n + 2 > pk.shape[0] or n > cs.shape[1] or cs.shape[0] <= INV or \
+            tu.shape[0] < 1 or tf.shape[0] < 1:
         return
-    texture_texels(pl, row, x0, n, py, height, tu, cs, lv, pk, tex)
-    _environment(cs, pk, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
+    texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex)
+    _environment(cs, pk, x0 & 1, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
 
 
 @span_helper

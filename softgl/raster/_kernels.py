@@ -253,7 +253,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
         need_lod = _need_lod(ntex, tu)
         tc = span_buffer(ntex, width if TEXTURED and textured else 1)   # (texture_span)
         # (STAGED: the scratch of fragment._texture_spans)
-        lv = np.empty((LV_ROWS, width + 4 if STAGED else 1), np.int64)
+        lv = np.empty((LV_ROWS, width + 4 if STAGED else 1), np.int32)
         pk = np.empty(width + 4 if STAGED else 1, np.uint32)
         if STAGED:
             if not (textured and mode == COLOR and spec == SPEC_NONE and fs[FS.FOG] == 0 and
@@ -433,14 +433,10 @@ def _make_draw_triangles(TEXTURED, STAGED):
                         # ... then texturing and the colour sum, then the fragment colour
                         if TEXTURED and textured:
                             if STAGED:        # the texels from here to the span's end
-                                if sampled < 0:
-                                    for j in range(xe - px):
-                                        wj = (px + j) + 0.5
-                                        oow = pl[0, 0] + pl[0, 1] * wj + pl[0, 2] * wy
-                                        cs[_spans.INV, j] = 1.0 / oow if oow != 0.0 else 0.0
-                                    texture_texels(pl, tex_row, px, xe - px, py, height, tu, cs,
-                                                   lv, pk, texels[0])
-                                    sampled = px
+                                if sampled < 0:   # (pk from the quad of px on)
+                                    texture_texels(pl, tex_row, px, xe - px, py, height, tu, lv,
+                                                   pk, texels[0])
+                                    sampled = px - (px & 1)
                                 texel_environment(tu, tf, pk[px - sampled], rgba)
                             else:
                                 if sampled < 0:   # the texels from here to the span's end

@@ -242,8 +242,8 @@ def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
 
 @kernel
 def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out):
-    """texture_texels over the span, then texel_environment per fragment (draw_triangles_staged's
-    short spans)."""
+    """texture_texels over the span (texel_at per fragment for a unit without a level of
+    detail), then texel_environment per fragment (draw_triangles_staged's short spans)."""
     n = xe - xs
     lv = np.empty((T.LV_ROWS, n + 2), np.int32)
     pk = np.empty(n + 2, np.uint32)
@@ -252,7 +252,13 @@ def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
     for i in range(n):
         for c in range(4):
             rgba[c] = color[c]
-        T.texel_environment(tu, tf, pk[i + (xs & 1)], rgba)
+        p = pk[i + (xs & 1)]
+        if tu[0, K.TU_NEED_LOD] == 0:     # (the route of draw_triangles_staged then)
+            wx = (xs + i) + 0.5
+            wy = py + 0.5
+            oow = pl[0, 0] + pl[0, 1] * wx + pl[0, 2] * wy
+            p = T.texel_at(pl, tex_row, wx, wy, 1.0 / oow if oow != 0.0 else 0.0, tu, texels[0])
+        T.texel_environment(tu, tf, p, rgba)
         for c in range(4):
             out[i, c] = np.float32(rgba[c])
 

@@ -4,8 +4,9 @@ a 2D texture whose wraps are GL_REPEAT (power-of-two levels) or GL_CLAMP_TO_EDGE
 or clamps, min and mag filters both nearest or both linear, the primary colour interpolated or
 flat (no lighting per fragment, no colour sum, no fog).  ``span_unit_ok`` says, once per draw,
 whether a draw is that case: raster._kernels then launches draw_triangles_staged, whose spans
-take their texels from here only (texture_colors for a long span, texture_texels and
-texel_environment per fragment for a short one); every other draw textures per fragment as
+take their texels from here only (texture_colors for a long span; for a short one
+texture_texels, or texel_at per fragment when the unit needs no level of detail, then
+texel_environment per fragment); every other draw textures per fragment as
 before (texture_span, texture_pixel).
 
 The stages over the span [x0, x0 + n) of row py, after _spans.prepare filled the colour rows
@@ -400,6 +401,36 @@ def texel_environment(tu, tf, p, rgba):
     for c in range(4):
         tc = f32((x >> _CHANNEL_SHIFT[c]) & 255) * _INV255
         rgba[c] = _env_channel(mode, base, c, tf[0, TF_ENV_COLOR + c], f32(rgba[c]), tc, ta)
+
+
+@span_helper
+def covered(mk, n):
+    """Does the span's mask mk[0:n] (after the early depth test) keep any pixel?"""
+    k = 0
+    for i in range(n):
+        k += np.int32(mk[i])
+    return k > 0
+
+
+@span_call
+def texel_at(pl, row, wx, wy, inv, tu, tex):
+    """The RGBA8 texel of packed unit 0 at the pixel (wx, wy), 1/(1/w) = inv there, for a unit
+    that computes no level of detail (level 0, the mag filter): a fragment of a short span
+    needs no quad then, and this costs less than texture_texels' setup."""
+    if row < 1 or row + 4 > pl.shape[0] or tu.shape[0] < 1:
+        return np.uint32(0)
+    s, t = _coords(pl[row, 0], pl[row, 1], pl[row, 2], pl[row + 1, 0], pl[row + 1, 1],
+                   pl[row + 1, 2], pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2], wx, wy, inv)
+    rs = _I(0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1)
+    rt = _I(0 if tu[0, TU_WRAP_T] == WRAP_REPEAT else -1)
+    off = _I(tu[0, TU_LEVELS])
+    w = _I(tu[0, TU_LEVELS + 1])
+    h = _I(tu[0, TU_LEVELS + 2])
+    if tu[0, TU_MAG] == 1:
+        lo, hi = _fetch(tex, off, w, h, rs, rt, True, s, t)
+    else:
+        lo, hi = _fetch(tex, off, w, h, rs, rt, False, s, t)
+    return lo | np.uint32(hi << np.uint32(8))
 
 
 @kernel

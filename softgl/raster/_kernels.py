@@ -17,8 +17,8 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragm
                                  write_plain)
 from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
-from ..fragment._texture_spans import (LV_ROWS, span_unit_ok, texel_environment, texture_colors,
-                                       texture_texels)
+from ..fragment._texture_spans import (LV_ROWS, covered, span_unit_ok, texel_at,
+                                       texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
@@ -432,12 +432,16 @@ def _make_draw_triangles(TEXTURED, STAGED):
                                 rgba[c] = (pl[row, 0] + pl[row, 1] * wx + pl[row, 2] * wy) * inv
                         # ... then texturing and the colour sum, then the fragment colour
                         if TEXTURED and textured:
-                            if STAGED:        # the texels from here to the span's end
-                                if sampled < 0:   # (pk from the quad of px on)
-                                    texture_texels(pl, tex_row, px, xe - px, py, height, tu, lv,
-                                                   pk, texels[0])
-                                    sampled = px - (px & 1)
-                                texel_environment(tu, tf, pk[px - sampled], rgba)
+                            if STAGED:
+                                if not need_lod:  # (no quad: the texel of this pixel)
+                                    texel_environment(tu, tf, texel_at(pl, tex_row, wx, wy, inv,
+                                                                       tu, texels[0]), rgba)
+                                else:             # the texels from here to the span's end
+                                    if sampled < 0:   # (pk from the quad of px on)
+                                        texture_texels(pl, tex_row, px, xe - px, py, height, tu,
+                                                       lv, pk, texels[0])
+                                        sampled = px - (px & 1)
+                                    texel_environment(tu, tf, pk[px - sampled], rgba)
                             else:
                                 if sampled < 0:   # the texels from here to the span's end
                                     texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, tc,
@@ -463,7 +467,9 @@ def _make_draw_triangles(TEXTURED, STAGED):
                 # ... then texturing stage by stage (the common case), or per fragment lighting,
                 # texturing and the colour sum, and fog
                 if STAGED:
-                    texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
+                    if covered(mk, n):           # (not a span the depth test hid entirely)
+                        texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs,
+                                       lv, pk)
                 elif lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
                         if not mk[i]:

@@ -234,7 +234,8 @@ def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
             cs[c, i] = color[c]
     lv = np.empty((T.LV_ROWS, n + 2), np.int32)
     pk = np.empty(n + 2, np.uint32)
-    T.texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv, pk)
+    T.texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv,
+                     np.empty(T.LT_SIZE, np.int32), pk)
     for i in range(n):
         for c in range(4):
             out[i, c] = np.float32(cs[c, i])
@@ -247,7 +248,8 @@ def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
     n = xe - xs
     lv = np.empty((T.LV_ROWS, n + 2), np.int32)
     pk = np.empty(n + 2, np.uint32)
-    T.texture_texels(pl, tex_row, xs, n, py, height, tu, lv, pk, texels[0])
+    T.texture_texels(pl, tex_row, xs, n, py, height, tu, lv, np.empty(T.LT_SIZE, np.int32), pk,
+                     texels[0])
     rgba = np.empty(4)
     for i in range(n):
         for c in range(4):

@@ -53,6 +53,7 @@ span_call = _cached(_nrt=False, noalias=True)
 
 _I = np.int32                # integer arithmetic in 32 bits (8 lanes where 64 bits give 4)
 LV_ROWS = 7                  # the level scratch lv (_levels), int32
+LT_SIZE = 48                 # the level table scratch lt (3 per level), int32
 _MAX_SIZE = 1 << 16
 
 
@@ -116,7 +117,7 @@ def _inv(o0, o1, o2, wx, wy):
 
 
 @span_helper
-def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, tu, lv):
+def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv):
     """lv[:, q] = the level of the quad q of the span (its left pixel at x = qa + 2 q) as texel
     offset, width, height (rows 0-2), the same of the next level (3-5: the
     level itself when it has weight 0) and the 8-bit weight of the next level (6), as
@@ -168,12 +169,12 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, tu, lv):
         frac = frac if minify & mip_linear else f32(0.0)
         w8 = _I(f32(frac * f32(256.0)))               # truncated 8-bit weight
         l1 = _I(level + _I(1)) if frac > f32(0.0) else level
-        c0 = _u(TU_LEVELS + 3 * level)
-        c1 = _u(TU_LEVELS + 3 * l1)
+        c0 = _u(3 * level)
+        c1 = _u(3 * l1)
         j = _u(q)                # (per quad: storing each value twice, interleaved, cost 4x)
         for r in range(3):
-            lv[r, j] = tu[0, c0 + _u(r)]
-            lv[3 + r, j] = tu[0, c1 + _u(r)]
+            lv[r, j] = lt[c0 + _u(r)]
+            lv[3 + r, j] = lt[c1 + _u(r)]
         lv[6, j] = w8
 
 
@@ -335,14 +336,15 @@ def _environment(cs, pk, j0, n, mode, base, tf):
 
 
 @span_call
-def texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex):
+def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex):
     """pk[j] = the RGBA8 texel of packed unit 0 (tu, its texels ``tex``) at pixel x0 - (x0 & 1)
     + j of row py (a framebuffer ``height`` high), for the whole quads of the pixels [x0, x0 +
     n) (pk: >= n + 2); its (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv
-    (LV_ROWS, >= n + 2) int32 is scratch.  For a draw span_unit_ok accepts; the texels
-    texture_span gives."""
+    (LV_ROWS, >= n + 2) and lt (>= 3 * (last level + 1)) int32 are scratch.  For a draw
+    span_unit_ok accepts; the texels texture_span gives."""
     if x0 < 0 or n < 1 or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
-            n + 2 > pk.shape[0] or row < 1 or row + 4 > pl.shape[0]:
+            n + 2 > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or \
+            3 * tu[0, TU_LAST] + 3 > lt.shape[0]:
         return
     wy = py + 0.5
     rs = _I(0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1)       # (_wrap)
@@ -357,8 +359,10 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex):
     if tu[0, TU_NEED_LOD] == 1:
         yd = height - 1 - py                         # the row, counted from the top
         wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
+        for i in range(3 * last + 3):      # the levels' offsets and sizes in 32 bits
+            lt[_u(i)] = tu[0, _u(TU_LEVELS + i)]
         _levels(pl, row, qa, nq, wtl, f32(tu[0, TU_LEVELS + 1]), f32(tu[0, TU_LEVELS + 2]),
-                _I(last), mip_linear, tu, lv)
+                _I(last), mip_linear, lt, lv)
     else:
         off = tu[0, TU_LEVELS]
         w = tu[0, TU_LEVELS + 1]
@@ -379,14 +383,14 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex):
 
 
 @span_call
-def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, pk):
+def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, lt, pk):
     """Texture the span [x0, x0 + n) of row py in cs (the colour rows and 1/(1/w) of
     _spans.prepare): texture_texels, then the unit's environment (tf: its GL_TEXTURE_ENV_COLOR),
     channel by channel.  The bytes texture_span + texture_pixel give."""
     if x0 < 0 or n < 1 or n + 2 > pk.shape[0] or n > cs.shape[1] or cs.shape[0] <= INV or \
             tu.shape[0] < 1 or tf.shape[0] < 1:
         return
-    texture_texels(pl, row, x0, n, py, height, tu, lv, pk, tex)
+    texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex)
     _environment(cs, pk, x0 & 1, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
 
 

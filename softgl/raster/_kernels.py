@@ -17,7 +17,7 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragm
                                  write_plain)
 from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
-from ..fragment._texture_spans import (LV_ROWS, covered, span_unit_ok, texel_at,
+from ..fragment._texture_spans import (LT_SIZE, LV_ROWS, covered, span_unit_ok, texel_at,
                                        texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
@@ -254,6 +254,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
         tc = span_buffer(ntex, width if TEXTURED and textured else 1)   # (texture_span)
         # (STAGED: the scratch of fragment._texture_spans)
         lv = np.empty((LV_ROWS, width + 4 if STAGED else 1), np.int32)
+        lt = np.empty(LT_SIZE if STAGED else 1, np.int32)
         pk = np.empty(width + 4 if STAGED else 1, np.uint32)
         if STAGED:
             if not (textured and mode == COLOR and spec == SPEC_NONE and fs[FS.FOG] == 0 and
@@ -439,7 +440,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
                                 else:             # the texels from here to the span's end
                                     if sampled < 0:   # (pk from the quad of px on)
                                         texture_texels(pl, tex_row, px, xe - px, py, height, tu,
-                                                       lv, pk, texels[0])
+                                                       lv, lt, pk, texels[0])
                                         sampled = px - (px & 1)
                                     texel_environment(tu, tf, pk[px - sampled], rgba)
                             else:
@@ -469,7 +470,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
                 if STAGED:
                     if covered(mk, n):           # (not a span the depth test hid entirely)
                         texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs,
-                                       lv, pk)
+                                       lv, lt, pk)
                 elif lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
                         if not mk[i]:

@@ -14,14 +14,17 @@ and 1/(1/w) of the span (cs):
 
 1. ``_levels``, per 2x2 quad the span crosses (llvmpipe's y-down quads, helper pixels
    included): the projected (s, t) of the quad's top-left, top-right and bottom-left pixels
-   from the planes, rho^2, the level and the weight of the next level, written for both
-   pixels of the quad (lv);
-2. ``_sample``, per pixel: (s, t) from the planes and cs[INV], the taps, the gathers of the
-   texels and the 8-bit lerps (two channels per integer: _texture._lerp_lanes), for one level
-   or two, as one RGBA8 word per pixel (pk): one loop for each of nearest / linear and one /
-   two levels, the wraps as selects;
+   from the planes, rho^2, the level and the weight of the next level, as the levels' texel
+   offsets and sizes (from lt, the level table in 32 bits) per quad (lv);
+2. ``_sample``, per quad, its two pixels in this row: (s, t) from the planes, the taps, the
+   gathers of the texels and the 8-bit lerps (two channels per 32-bit word), for one level or
+   two, as one RGBA8 word per pixel (pk): one loop for each of nearest / linear and one / two
+   levels, one wrap expression for GL_REPEAT and GL_CLAMP_TO_EDGE;
 3. ``_environment``, per channel: the texture environment of the unit (its mode and base
    format fixed for the span) applied to cs in place.
+
+The integer arithmetic is 32-bit, so that the loops run 8 pixels per instruction (AVX2 width;
+the IR has <8 x i32>, <8 x float>, <8 x double> and llvm.masked.gather.v8i32).
 
 Operation for operation the arithmetic of texture_span / sample_selected / texture_pixel (same
 expressions, same order, same roundings: the bytes are the same), with the branches made

@@ -20,12 +20,26 @@ _BUTTONS = {1: G.GLUT_LEFT_BUTTON, 2: G.GLUT_MIDDLE_BUTTON, 3: G.GLUT_RIGHT_BUTT
             4: 3, 5: 4}                      # freeglut reports the wheel as buttons 3 and 4
 
 
+def _present(view, holder, image):
+    """Show ``image`` ((H, W, 3 or 4) uint8, top row first) in the Tk label ``view``: pasted into
+    the PhotoImage ``holder["photo"]`` shows already (a fifth of the cost of a new PhotoImage
+    per frame: 0.7 against 3.7 ms at 300x300), a new one only when the size changes."""
+    from PIL import Image, ImageTk
+    frame = Image.fromarray(image[..., :3])
+    photo = holder.get("photo")
+    if photo is not None and (photo.width(), photo.height()) == frame.size:
+        photo.paste(frame)
+        return
+    holder["photo"] = ImageTk.PhotoImage(frame)
+    view.configure(image=holder["photo"], width=frame.size[0], height=frame.size[1])
+
+
 def run_window(state):
     """Run the main loop of GLUT ``state`` in a Tk window until it is closed or the program
     leaves (glutLeaveMainLoop, sys.exit); an exception in a callback ends it and propagates."""
     try:
         import tkinter as tk
-        from PIL import ImageTk, Image
+        from PIL import ImageTk  # noqa: F401 - _present needs it: fail here, with the message
     except ImportError as e:                 # Python without Tk
         raise RuntimeError(f"softgl run --window needs Tk (tkinter): {e}") from None
     try:
@@ -55,9 +69,7 @@ def run_window(state):
     def show():
         state.render_frame(shown["index"])
         shown["index"] += 1
-        image = Image.fromarray(win.context.image()[..., :3])
-        shown["photo"] = ImageTk.PhotoImage(image)
-        view.configure(image=shown["photo"], width=win.width, height=win.height)
+        _present(view, shown, win.context.image())
 
     @guarded
     def tick():
@@ -169,7 +181,7 @@ class LiveWindow:
         self.size = (width, height)
         self.queue = []
         self.closed = False
-        self.photo = None
+        self.shown = {}
 
         def mods(event):
             return dict(shift=bool(event.state & 0x1), ctrl=bool(event.state & 0x4),
@@ -206,10 +218,7 @@ class LiveWindow:
         """Show ``image`` ((H, W, 3 or 4) uint8, top row first)."""
         if self.closed:
             return
-        from PIL import Image, ImageTk
-        self.photo = ImageTk.PhotoImage(Image.fromarray(image[..., :3]))
-        h, w = image.shape[:2]
-        self.view.configure(image=self.photo, width=w, height=h)
+        _present(self.view, self.shown, image)
         self.root.update()
 
     def events(self):

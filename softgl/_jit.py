@@ -24,7 +24,7 @@ _lock = threading.Lock()
 # The layers above the pipeline: no kernel reads anything of theirs (layers point down), so an
 # edit there keeps the compiled kernels.
 _ENTRY_LAYERS = {"api", "glu", "glut", "toolkits", "gl.py", "run.py", "cli.py", "demo.py",
-                 "viewer.py", "__main__.py", "mesh.py", "batch.py", "lab.py", "explain"}
+                 "viewer.py", "__main__.py", "_warm.py", "mesh.py", "batch.py", "lab.py", "explain"}
 
 
 def _source_hash():

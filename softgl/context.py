@@ -3,7 +3,7 @@ import threading
 
 import numpy as np
 
-from . import errors
+from . import _warm, errors
 from .framebuffer import ACCUM_CHOICES, DEPTH_CHOICES, STENCIL_CHOICES, Framebuffer
 from .state import MAX_VIEWPORT_DIM, State
 
@@ -95,6 +95,7 @@ class Context:
         if record:
             self.recorder = Context.recorder_factory(self)
         self.make_current()
+        _warm.maybe_start()             # a first run: compile on the other cores too
 
     def _new_framebuffer(self):
         try:

@@ -64,8 +64,8 @@ def test_fragment_equation_matches_the_vertex_equation(seed):
     out = np.empty(4)
     for i in range(n):
         for is_back, expected in ((False, front[i]), (True, back[i])):
-            _equation.shade(*pos[i, :3], *normal[i], *color[i], is_back, packed, count, material,
-                           model, out, True)
+            _equation.shade(*pos[i, :3], *_equation.unit_normal(*normal[i]), *color[i], is_back,
+                            packed, count, material, model, out)
             np.testing.assert_allclose(out, expected, atol=1e-9, err_msg=f"vertex {i} back={is_back}")
 
 

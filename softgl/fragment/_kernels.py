@@ -13,7 +13,7 @@ varyings are plane equations ``pl`` whose rows the layout VARY names.
 import numpy as np
 
 from .._jit import _cached, helper, kernel, span_helper
-from ..lighting._equation import shade
+from ..lighting._equation import shade, unit_normal
 from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
 from ._texture import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, TU_NEED_LOD, texture_pixel,  # noqa: F401
                        texture_span)
@@ -150,10 +150,12 @@ def _lit(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
     e = 2 + vl[VARY.EYE]
     n = 2 + vl[VARY.NORMAL]
     c = 2 + vl[VARY.COLOR]
+    nx, ny, nz = unit_normal(at(pl, n, wx, wy) * inv, at(pl, n + 1, wx, wy) * inv,
+                             at(pl, n + 2, wx, wy) * inv)
     shade(at(pl, e, wx, wy) * inv, at(pl, e + 1, wx, wy) * inv, at(pl, e + 2, wx, wy) * inv,
-          at(pl, n, wx, wy) * inv, at(pl, n + 1, wx, wy) * inv, at(pl, n + 2, wx, wy) * inv,
-          at(pl, c, wx, wy) * inv, at(pl, c + 1, wx, wy) * inv, at(pl, c + 2, wx, wy) * inv,
-          at(pl, c + 3, wx, wy) * inv, back, lights, nlights, material, model, out, True)
+          nx, ny, nz, at(pl, c, wx, wy) * inv, at(pl, c + 1, wx, wy) * inv,
+          at(pl, c + 2, wx, wy) * inv, at(pl, c + 3, wx, wy) * inv, back, lights, nlights,
+          material, model, out)
 
 
 @span_helper
@@ -163,12 +165,14 @@ def lit_triangle(planes, t, vl, wx, wy, inv, back, lights, nlights, material, mo
     e = 2 + vl[VARY.EYE]
     n = 2 + vl[VARY.NORMAL]
     c = 2 + vl[VARY.COLOR]
+    nx, ny, nz = unit_normal(_at3(planes, t, n, wx, wy) * inv,
+                             _at3(planes, t, n + 1, wx, wy) * inv,
+                             _at3(planes, t, n + 2, wx, wy) * inv)
     shade(_at3(planes, t, e, wx, wy) * inv, _at3(planes, t, e + 1, wx, wy) * inv,
-          _at3(planes, t, e + 2, wx, wy) * inv, _at3(planes, t, n, wx, wy) * inv,
-          _at3(planes, t, n + 1, wx, wy) * inv, _at3(planes, t, n + 2, wx, wy) * inv,
+          _at3(planes, t, e + 2, wx, wy) * inv, nx, ny, nz,
           _at3(planes, t, c, wx, wy) * inv, _at3(planes, t, c + 1, wx, wy) * inv,
           _at3(planes, t, c + 2, wx, wy) * inv, _at3(planes, t, c + 3, wx, wy) * inv, back,
-          lights, nlights, material, model, out, True)
+          lights, nlights, material, model, out)
 
 
 @helper

@@ -14,20 +14,25 @@ from ..state.layout import CM_AMBIENT, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR, LIG
 
 
 @helper
-def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, material, model, out,
-          renormalize):
+def unit_normal(nx, ny, nz):
+    """The normal made unit length (per fragment, before ``shade``; per vertex GL uses the
+    normal as it comes); a zero normal as it is."""
+    length = math.sqrt(nx * nx + ny * ny + nz * nz)
+    if length > 0.0:
+        return nx / length, ny / length, nz / length
+    return nx, ny, nz
+
+
+@helper
+def shade(ex, ey, ez, nx, ny, nz, cr, cg, cb, ca, back, lights, nlights, material, model, out):
     """Light one point: eye position (ex, ey, ez), normal (nx, ny, nz), vertex colour (for
-    colour material); ``back``: the back face of a two-sided polygon; ``renormalize``: make the
-    normal unit length first (per fragment; per vertex GL uses the normal as it comes).
-    Writes r, g, b, a clamped to [0, 1] into out[0:4].  An ``out`` of 7 entries asks for
+    colour material); ``back``: the back face of a two-sided polygon.  Writes r, g, b, a
+    clamped to [0, 1] into out[0:4].  An ``out`` of 7 entries asks for
     GL_SEPARATE_SPECULAR_COLOR (2.14.1): the specular terms are left out of out[0:4] and their
-    sum, clamped, goes to out[4:7] (the secondary colour, added after texturing)."""
-    if renormalize:
-        length = math.sqrt(nx * nx + ny * ny + nz * nz)
-        if length > 0.0:
-            nx /= length
-            ny /= length
-            nz /= length
+    sum, clamped, goes to out[4:7] (the secondary colour, added after texturing).
+
+    Every caller passes the same argument types (``back`` a bool computed at run time, not a
+    constant): Numba compiles an inlined helper once per signature, most of a second each."""
     face = 0
     if back:
         face = 1

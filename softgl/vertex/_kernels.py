@@ -109,18 +109,15 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
             for c in range(4):
                 out_front[i, c] = min(max(np.float64(f32(color[ci, c])), 0.0), 1.0)
             continue
-        shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3], False,
-              lights, nlights, material, model, rgba, False)
-        for c in range(4):                       # colours are single precision in GL
-            out_front[i, c] = np.float64(f32(rgba[c]))
-        if separate:
-            for c in range(3):
-                out_spec[i, c] = np.float64(f32(rgba[4 + c]))
-        if two_side:
-            shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2], color[ci, 3],
-                  True, lights, nlights, material, model, rgba, False)
-            for c in range(4):
-                out_back[i, c] = np.float64(f32(rgba[c]))
+        for face in range(2 if two_side else 1):    # the front, then the back (two-sided)
+            back = face == 1        # (a run-time bool: one compiled shade for every caller)
+            shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2],
+                  color[ci, 3], back, lights, nlights, material, model, rgba)
+            for c in range(4):                       # colours are single precision in GL
+                if back:
+                    out_back[i, c] = np.float64(f32(rgba[c]))
+                else:
+                    out_front[i, c] = np.float64(f32(rgba[c]))
             if separate:
                 for c in range(3):
-                    out_spec[i, 3 + c] = np.float64(f32(rgba[4 + c]))
+                    out_spec[i, 3 * face + c] = np.float64(f32(rgba[4 + c]))

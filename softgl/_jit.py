@@ -48,6 +48,31 @@ def cache_dir():
 CACHE_DIR = cache_dir()
 
 
+def _wide_vectors():
+    """On a CPU with AVX-512, let LLVM vectorise with 512-bit registers: its tuning for these
+    CPUs prefers 256-bit ones, and the span stages (softgl.fragment._spans) then run 25% slower
+    (blending 1080p: 6.1 against 8.3 ms).  Set through Numba's CPU features before its first
+    compilation, unless the user set them (NUMBA_CPU_FEATURES) or SOFTGL_VECTOR_BITS=256 asks
+    for LLVM's choice.  The results are the same either way (no fast-math: the lanes compute
+    what the scalar code computes)."""
+    if os.environ.get("NUMBA_CPU_FEATURES") or _numba_config.CPU_FEATURES or \
+            os.environ.get("SOFTGL_VECTOR_BITS") == "256":
+        return
+    try:
+        import llvmlite.binding as llvm
+        features = llvm.get_host_cpu_features()
+        if not features.get("avx512f"):
+            return
+        flat = features.flatten() + ",-prefer-256-bit"
+    except Exception:                                 # noqa: BLE001 - LLVM's own choice
+        return
+    os.environ["NUMBA_CPU_FEATURES"] = flat           # (Numba re-reads its settings from here)
+    _numba_config.CPU_FEATURES = flat
+
+
+_wide_vectors()
+
+
 def _cached(**options):
     def decorate(fn):
         # Numba picks a function's cache directory when caching is enabled, i.e. here; point it

@@ -192,3 +192,16 @@ def test_span_colours_are_the_per_fragment_colours():
             flat = rng.random(4)
             expect = _colors_both(pl, 5, W - 6, 3.5, flat, use_flat, cs)
             assert np.array_equal(cs[:, :W - 6], expect, equal_nan=True)
+
+
+@numba.njit(cache=False)
+def _units():
+    out = np.empty(256)
+    for k in range(256):
+        out[k] = _spans._unit(np.uint32(k))
+    return out
+
+
+def test_a_byte_as_a_unit_value_is_the_division_for_every_byte():
+    # the blend reads the framebuffer's bytes as k / 255.0 without dividing (_spans._unit)
+    assert np.array_equal(_units(), np.arange(256) / 255.0)

@@ -292,6 +292,52 @@ def _factor(k0, k1, k2, k3, k4, s, d, sa, da):
     return k0 + _term(k1, s) + _term(k2, d) + _term(k3, sa) + _term(k4, da)
 
 
+_INV255 = 1.0 / 255.0
+
+
+@helper
+def _unit(k):
+    """k / 255.0 of a byte k, without a division: the quotient rounded towards k/255 and
+    corrected once by its remainder gives the same double as the division for every k in
+    0..255 (checked for all 256 in tests/test_spans.py)."""
+    x = np.float64(k)
+    q = x * _INV255
+    return q + (x - q * 255.0) * _INV255
+
+
+@span_helper
+def _blend_alpha_write(cs, color32, py, x0, n, mk, cm, fsf):
+    """_blend_write when both factors depend on the source alpha alone (GL_ZERO, GL_ONE,
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, the constant ones) and the equation is GL_FUNC_ADD:
+    each factor k0 + k3 a (the other terms, exactly 0, left out: the sums are the same but for
+    the sign of a zero, which no byte shows), about a third of the general loop's work."""
+    keep = ~cm
+    S = FSF.BLEND_SRC_K
+    D = FSF.BLEND_DST_K
+    s0r, s0g, s0b, s0a, s3 = fsf[S], fsf[S + 1], fsf[S + 2], fsf[S + 3], fsf[S + 6]
+    d0r, d0g, d0b, d0a, d3 = fsf[D], fsf[D + 1], fsf[D + 2], fsf[D + 3], fsf[D + 6]
+    for i in range(n):
+        j = _u(x0 + i)
+        old = color32[py, j]
+        r = _clamp01(cs[R, i])
+        g = _clamp01(cs[G, i])
+        b = _clamp01(cs[B, i])
+        a = _clamp01(cs[A, i])
+        dr = _unit(old & np.uint32(0xFF))
+        dg = _unit((old >> np.uint32(8)) & np.uint32(0xFF))
+        db = _unit((old >> np.uint32(16)) & np.uint32(0xFF))
+        da = _unit(old >> np.uint32(24))
+        ts = _term(s3, a)
+        td = _term(d3, a)
+        r = _clamp01(r * (s0r + ts) + dr * (d0r + td))
+        g = _clamp01(g * (s0g + ts) + dg * (d0g + td))
+        b = _clamp01(b * (s0b + ts) + db * (d0b + td))
+        a = _clamp01(a * (s0a + ts) + da * (d0a + td))
+        p = np.uint32(_to8(r)) | (np.uint32(_to8(g)) << np.uint32(8)) | \
+            (np.uint32(_to8(b)) << np.uint32(16)) | (np.uint32(_to8(a)) << np.uint32(24))
+        color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
+
+
 @span_helper
 def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
     """Blending (4.1.8: the factors and equation of the draw, with the colour read back from
@@ -313,10 +359,10 @@ def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
         g = _clamp01(cs[G, i])
         b = _clamp01(cs[B, i])
         a = _clamp01(cs[A, i])
-        dr = np.float64(old & np.uint32(0xFF)) / 255.0
-        dg = np.float64((old >> np.uint32(8)) & np.uint32(0xFF)) / 255.0
-        db = np.float64((old >> np.uint32(16)) & np.uint32(0xFF)) / 255.0
-        da = np.float64(old >> np.uint32(24)) / 255.0
+        dr = _unit(old & np.uint32(0xFF))
+        dg = _unit((old >> np.uint32(8)) & np.uint32(0xFF))
+        db = _unit((old >> np.uint32(16)) & np.uint32(0xFF))
+        da = _unit(old >> np.uint32(24))
         sat = min(a, 1.0 - da)
         fr = _factor(s0r, s1, s2, s3, s4, r, dr, a, da)
         fg = _factor(s0g, s1, s2, s3, s4, g, dg, a, da)
@@ -382,7 +428,13 @@ def operations(zs, cs, color, color32, depth, stencil, py, x0, n, mk, fs, fsf):
         _logic_write(cs, color, py, x0, n, mk, fs)
         return
     cm = _color_mask(fs)
-    if fs[FS.BLEND] != 0:
+    if fs[FS.BLEND] != 0 and fs[FS.BLEND_EQUATION] == 0 and fsf[FSF.BLEND_SRC_K + 4] == 0.0 and \
+            fsf[FSF.BLEND_SRC_K + 5] == 0.0 and fsf[FSF.BLEND_SRC_K + 7] == 0.0 and \
+            fsf[FSF.BLEND_DST_K + 4] == 0.0 and fsf[FSF.BLEND_DST_K + 5] == 0.0 and \
+            fsf[FSF.BLEND_DST_K + 7] == 0.0 and fs[FS.BLEND_SRC] != _SATURATE and \
+            fs[FS.BLEND_DST] != _SATURATE:
+        _blend_alpha_write(cs, color32, py, x0, n, mk, cm, fsf)
+    elif fs[FS.BLEND] != 0:
         _blend_write(cs, color32, py, x0, n, mk, cm, fs[FS.BLEND_SRC], fs[FS.BLEND_DST],
                      fs[FS.BLEND_EQUATION], fsf)
     else:

@@ -12,9 +12,11 @@ import numpy as np
 from .._jit import helper, kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment import _spans
-from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, compare, fragment,
+from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _at3, compare, fragment,
                                  fragment_color, lit_call, lit_triangle, texture_call, unorm8,
                                  write_plain)
+from ..lighting._equation import unit_normal
+from ..lighting import _spans as _lit_spans
 from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
 from ..state.texture import MAX_TEXTURE_UNITS
@@ -473,6 +475,53 @@ def _plane(pl, c, v0, v1, v2, dx1, dy1, dx2, dy2, inv_area, fx0, fy0):
     pl[c, 2] = dqdy
 
 
+@helper
+def _visible_row(ids, planes, back, vl, py, x0, x1, inp, xs):
+    """The fragments of row py (x0 <= x < x1) that a triangle won, densely into ``inp``
+    (softgl.lighting._spans INP_* rows: as lit_triangle interpolates them) and their x into
+    ``xs``; returns how many."""
+    e = 2 + vl[VARY.EYE]
+    nr = 2 + vl[VARY.NORMAL]
+    c = 2 + vl[VARY.COLOR]
+    wy = py + 0.5
+    n = 0
+    cap = min(inp.shape[1], xs.shape[0])
+    for px in range(x0, x1):
+        t = ids[py, px]
+        if t < 0 or t >= planes.shape[0] or n >= cap:
+            continue
+        wx = px + 0.5
+        oow = planes[t, 0, 0] + planes[t, 0, 1] * wx + planes[t, 0, 2] * wy
+        inv = 1.0 / oow if oow != 0.0 else 0.0
+        inp[_lit_spans.INP_EX, n] = _at3(planes, t, e, wx, wy) * inv
+        inp[_lit_spans.INP_EY, n] = _at3(planes, t, e + 1, wx, wy) * inv
+        inp[_lit_spans.INP_EZ, n] = _at3(planes, t, e + 2, wx, wy) * inv
+        nx, ny, nz = unit_normal(_at3(planes, t, nr, wx, wy) * inv,
+                                 _at3(planes, t, nr + 1, wx, wy) * inv,
+                                 _at3(planes, t, nr + 2, wx, wy) * inv)
+        inp[_lit_spans.INP_NX, n] = nx
+        inp[_lit_spans.INP_NY, n] = ny
+        inp[_lit_spans.INP_NZ, n] = nz
+        for k in range(4):
+            inp[_lit_spans.INP_R + k, n] = _at3(planes, t, c + k, wx, wy) * inv
+        inp[_lit_spans.INP_FACE, n] = 1.0 if back[t] else 0.0
+        xs[n] = px
+        n += 1
+    return n
+
+
+@helper
+def _write_lit(acc, mat, xs, n, py, color, fs):
+    """The lit colours (clamped as shade clamps them) written at their pixels through the
+    colour mask."""
+    for i in range(n):
+        px = xs[i]
+        for k in range(4):
+            if fs[FS.MASK + k] != 0:
+                v = acc[k, i] if k < 3 else mat[_lit_spans.MAT_ALPHA, i]
+                color[py, px, k] = unorm8(min(min(max(v, 0.0), 1.0), 1.0))
+
+
 def _make_shade_visible(TEXTURED):
     """shade_visible, or with TEXTURED its variant that textures: TEXTURED is a constant of the
     kernel, so the variant without texturing never compiles the texture code (seconds of the
@@ -497,10 +546,29 @@ def _make_shade_visible(TEXTURED):
         tex_row = 2 + vl[VARY.TEX] if ntex > 0 else 2
         need_lod = _need_lod(ntex, tu)
         tc = span_buffer(ntex, 1)
+        # untextured: a row's fragments lit together (softgl.lighting._spans), gathered densely
+        by_span = not (TEXTURED and textured)
+        m = w if by_span else 1
+        inp = np.empty((_lit_spans.INP_ROWS, m))
+        mat = np.empty((_lit_spans.MAT_ROWS, m))
+        geo = np.empty((_lit_spans.GEO_ROWS, m))
+        hil = np.empty((_lit_spans.HIL_ROWS, m))
+        acc0 = np.empty((_lit_spans.ACC_ROWS, m))
+        acc1 = np.empty((_lit_spans.ACC_ROWS, m))
+        xs = np.empty(m, np.int64)
         for py in range(max(rect[1], 0), min(rect[3], h)):
             if (py >> BAND_BITS) % nbands != band:
                 continue
             wy = py + 0.5
+            if by_span:
+                n = _visible_row(ids, planes, back, vl, py, max(rect[0], 0), min(rect[2], w),
+                                 inp, xs)
+                if n == 0:
+                    continue
+                which = _lit_spans.shade_span(inp, mat, geo, hil, acc0, acc1, n, lights,
+                                              nlights, material, model, False)
+                _write_lit(acc1 if which == 1 else acc0, mat, xs, n, py, color, fs)
+                continue
             for px in range(max(rect[0], 0), min(rect[2], w)):
                 t = ids[py, px]
                 if t < 0 or t >= planes.shape[0]:

@@ -38,6 +38,7 @@ def run_window(state):
     """Run the main loop of GLUT ``state`` in a Tk window until it is closed or the program
     leaves (glutLeaveMainLoop, sys.exit); an exception in a callback ends it and propagates."""
     try:
+        import _tkinter
         import tkinter as tk
         from PIL import ImageTk  # noqa: F401 - _present needs it: fail here, with the message
     except ImportError as e:                 # Python without Tk
@@ -73,11 +74,19 @@ def run_window(state):
 
     @guarded
     def tick():
+        # the window's own events first (keys, mouse, resizing) and Tk's idle work (mapping,
+        # geometry, redrawing): a redraw scheduled without a timer's delay would otherwise
+        # keep Tk from doing either
+        while root.tk.dooneevent(_tkinter.WINDOW_EVENTS | _tkinter.DONT_WAIT):
+            if outcome:
+                return
+        root.update_idletasks()
         state.run_idle()
         state.fire_timers(state.elapsed_ms())
         if state.any_redisplay():
             show()
-        root.after(1 if state.idle is not None else 8, tick)
+        # with an idle callback, redraw at once (a 1 ms timer made gears run at 134 fps)
+        root.after(0 if state.idle is not None else 8, tick)
 
     def modifiers(event):
         state.modifiers = (G.GLUT_ACTIVE_SHIFT if event.state & 0x1 else 0) | \

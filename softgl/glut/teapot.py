@@ -8,6 +8,8 @@ from the cross product of the two tangents, in single precision.  The solid teap
 texture coordinates: every patch's grid point (row u, column v) gets (u, v) / (n - 1), the same
 for each copy of a patch (freeglut copies the first patch's); the wire one has none.
 """
+import functools
+
 import numpy as np
 
 from .. import constants as C
@@ -141,12 +143,22 @@ def texcoords(n, patches):
     return np.tile(one, (patches, 1))
 
 
-def draw_teapot(size, wire):
+@functools.lru_cache(maxsize=32)
+def _teapot(size, wire):
+    """(vertices, normals, index parts, texture coordinates or None) of a teapot, kept per size:
+    a program draws the same teapots every frame (the Red Book's teapots.c 24 a frame), and
+    tessellating one costs a millisecond or two of NumPy."""
     n = WIRE_DIVISIONS if wire else SOLID_DIVISIONS
     verts, norms = tessellate(size, n)
     patches = len(verts) // (n * n)
     if wire:
-        _draw(verts, norms, C.GL_LINE_STRIP, parts=_wire_indices(n, patches))
+        return verts, norms, _wire_indices(n, patches), None
+    return verts, norms, _solid_indices(n, patches), texcoords(n, patches)
+
+
+def draw_teapot(size, wire):
+    verts, norms, parts, tex = _teapot(float(size), bool(wire))
+    if wire:
+        _draw(verts, norms, C.GL_LINE_STRIP, parts=parts)
     else:
-        _draw(verts, norms, C.GL_TRIANGLES, parts=_solid_indices(n, patches),
-              texcoords=texcoords(n, patches))
+        _draw(verts, norms, C.GL_TRIANGLES, parts=parts, texcoords=tex)

@@ -247,11 +247,10 @@ class FrameSink:
         self._partial = f"{output}.part{os.path.splitext(output)[1]}" if output else None
 
     def __call__(self, index, image):
-        rgb = np.ascontiguousarray(image[..., :3])
-        self.last = rgb
+        self.last = image                   # (a copy already: its RGB is taken when written)
         self.count += 1
         if self.kind in (".gif", ".mp4"):
-            self._write(rgb)
+            self._write(np.ascontiguousarray(image[..., :3]))
         if self.progress:
             n = max(self.expected, self.count)
             done = int(30 * self.count / n)
@@ -307,7 +306,7 @@ class FrameSink:
             os.replace(self._partial, self.output)
         elif self.kind is not None and self.last is not None:
             from PIL import Image
-            Image.fromarray(self.last).save(self.output)
+            Image.fromarray(np.ascontiguousarray(self.last[..., :3])).save(self.output)
 
 
 def _program_traceback(exc):

@@ -6,6 +6,8 @@ callbacks, and each redisplay is shown.  No GL driver is involved: softgl render
 """
 import time
 
+import numpy as np
+
 from .glut import constants as G
 from .glut.window import LeaveMainLoop, config
 
@@ -25,7 +27,12 @@ def _present(view, holder, image):
     the PhotoImage ``holder["photo"]`` shows already (a fifth of the cost of a new PhotoImage
     per frame: 0.7 against 3.7 ms at 300x300), a new one only when the size changes."""
     from PIL import Image, ImageTk
-    frame = Image.fromarray(image[..., :3])
+    h, w = image.shape[:2]
+    if image.ndim == 3 and image.shape[2] == 4 and image.flags.c_contiguous:
+        # RGBA8 pixels read as RGB in one pass (the raw decoder skips every fourth byte)
+        frame = Image.frombuffer("RGB", (w, h), image, "raw", "RGBX", 0, 1)
+    else:
+        frame = Image.fromarray(np.ascontiguousarray(image[..., :3]))
     photo = holder.get("photo")
     if photo is not None and (photo.width(), photo.height()) == frame.size:
         photo.paste(frame)

@@ -22,7 +22,7 @@ import numpy as np
 from .primitive import assembly, clip, feedback
 from .primitive.primitives import LINES, POINTS
 from .raster import lines, points, triangles
-from .state.derived import derive
+from .state.derived import CHANGED_ANY, CHANGED_NOTHING, derive
 from .vertex import stage as vertex
 
 
@@ -47,6 +47,10 @@ class Batch:
         # a sequence indexed by unit of (N, 4) / (1, 4) arrays, or None for the current ones
         self.texcoord = texcoord
         self.fogcoord = fogcoord        # (N,) glFogCoord values, or None for the current one
+        # primitives batched across matrix and glMaterial changes (Pending): (seg (S + 1,)
+        # int64, (Draw, ...) S): rows seg[s] .. seg[s + 1] - 1 take the matrices and material
+        # of the s-th derived state (the rest of the state is the same); None: one for all
+        self.segments = None
         # set by the vertex stage (softgl.vertex.stage.run)
         self.pos_clip = None            # (N, 4) clip space
         self.win = None                 # (N, 4) window x, y, z, 1/w
@@ -111,8 +115,12 @@ def vertex_only(ctx, batch):
 
 # --- batching immediate-mode primitives (Mesa's vbo module) -----------------------------------
 
-# A batch is drawn once it holds this many vertices (the per-vertex arrays stay bounded).
+# A batch is drawn once it holds this many vertices (the per-vertex arrays stay bounded); one
+# of several segments (primitives of different matrices or materials) once it holds
+# SEGMENTED_VERTICES, so that the raster queue's background thread gets its triangles while
+# the program draws on (softgl.raster.triangles).
 BATCH_VERTICES = 1 << 16
+SEGMENTED_VERTICES = 4096
 
 
 def submit_immediate(ctx, batch):
@@ -122,15 +130,28 @@ def submit_immediate(ctx, batch):
     at its first glEnd; every other call that can change state or read pixels draws the batch
     first (softgl.api._entry, Context.framebuffer, flush_pending)."""
     pending = ctx.pending
-    if pending is not None and pending.add(batch):
-        return
+    d = None
+    if pending is not None:
+        if ctx.changed == CHANGED_NOTHING:
+            if pending.add(batch):
+                return
+        elif not ctx.changed & CHANGED_ANY and pending.takes(batch):
+            # only the matrices or the materials changed (the calls that change them leave
+            # the batch pending: softgl.api._entry): the primitive joins with its own
+            with np.errstate(all="ignore"):
+                d = derive(ctx)
+            if pending.add(batch, d):
+                if pending.n >= SEGMENTED_VERTICES:
+                    ctx.flush_pending()      # (its triangles rasterize while the program goes on)
+                return
     ctx.flush_pending()
     if ctx.recorder is not None or feedback.recorder(ctx) is not None or batch.materials \
             or batch.elements is not None:
-        draw(ctx, batch)                     # recorded per draw, or lit per vertex in NumPy
+        draw(ctx, batch, d)                  # recorded per draw, or lit per vertex in NumPy
         return
-    with np.errstate(all="ignore"):
-        d = derive(ctx)
+    if d is None:
+        with np.errstate(all="ignore"):
+            d = derive(ctx)
     if d.empty:
         return
     if d.phong and batch.mode in assembly.TRIANGLE_MODES:
@@ -151,12 +172,18 @@ class Pending:
     glMaterial of its own, has per-vertex texture coordinates for the same units, and its
     colour can go with the others': one constant colour for all, or per-vertex colours (a
     constant one repeated) when GL_COLOR_MATERIAL is off or every primitive's colours vary.
-    Primitives with per-vertex fog coordinates (glFogCoord inside glBegin/glEnd) stay alone."""
+    Primitives with per-vertex fog coordinates (glFogCoord inside glBegin/glEnd) stay alone.
 
-    __slots__ = ("d", "kind", "batches", "n", "color", "varying", "units")
+    Across changes of the matrices and the materials (the state Draw.joins allows to differ):
+    a primitive joins with the state derived for it, a segment of its own from the first
+    primitive drawn with that state on (Batch.segments: the vertex stage takes each segment's
+    matrices and material; the stages after it read none of them)."""
+
+    __slots__ = ("d", "kind", "batches", "n", "color", "varying", "units", "last", "segments")
 
     def __init__(self, d, batch):
-        self.d = d
+        self.d = self.last = d
+        self.segments = None                 # [(first batch, Draw), ...] once a second one
         self.kind = _KIND[batch.mode]
         self.batches = [batch]
         self.n = len(batch.pos_obj)
@@ -164,12 +191,21 @@ class Pending:
         self.color = None if self.varying else tuple(batch.color[0].tolist())
         self.units = _units(batch.texcoord)
 
-    def add(self, batch):
-        """Join ``batch`` when it can be drawn with the others; False when not."""
+    def takes(self, batch):
+        """``batch`` may join, with derived state of its own (the caller derives it)."""
+        return _KIND[batch.mode] == self.kind and not batch.materials and \
+            batch.elements is None and self.d.joinable
+
+    def add(self, batch, d=None):
+        """Join ``batch`` when it can be drawn with the others (with the derived state ``d``,
+        when given: the matrices or the materials changed); False when not."""
         n = len(batch.pos_obj)
         if _KIND[batch.mode] != self.kind or batch.materials or batch.elements is not None or \
                 self.n + n > BATCH_VERTICES or _units(batch.texcoord) != self.units or \
                 batch.fogcoord is not None or self.batches[0].fogcoord is not None:
+            return False
+        new_segment = d is not None and d is not self.last
+        if new_segment and not self.d.joins(d):
             return False
         varying = len(batch.color) > 1
         if varying or self.varying:
@@ -181,6 +217,11 @@ class Pending:
                 return False
             self.color = None
         self.varying = self.varying or varying
+        if new_segment:
+            if self.segments is None:
+                self.segments = [(0, self.d)]
+            self.segments.append((len(self.batches), d))
+            self.last = d
         self.batches.append(batch)
         self.n += n
         return True
@@ -211,6 +252,10 @@ class Pending:
                       np.concatenate([np.broadcast_to(b.normal, (len(b.pos_obj), 3))
                                       for b in batches]), texcoord=texcoord,
                       prims=tuple(prims))
+        if self.segments is not None:
+            rows = np.cumsum([0] + [len(b.pos_obj) for b in batches])
+            batch.segments = (np.append(rows[[i for i, _ in self.segments]], rows[-1]),
+                              tuple(e for _, e in self.segments))
         draw(ctx, batch, self.d)
 
 

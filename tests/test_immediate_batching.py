@@ -295,8 +295,10 @@ def test_draws_with_their_own_matrix_and_material_are_queued_and_run_as_one():
             if flush_each:
                 gl.glFlush()
         if not flush_each:
+            # one batch of six segments (a matrix and a material each), one queued launch
+            assert ctx.pending is not None and len(ctx.pending.segments) == 6
             ctx.flush_pending()
-            assert ctx.queued is not None and len(ctx.queued.parts) == 6
+            assert ctx.queued is not None and len(ctx.queued.parts) == 1
         images.append(ctx.image().copy())
     assert (images[0][..., :3] > 30).any()
     np.testing.assert_array_equal(images[0], images[1])

@@ -16,7 +16,7 @@ import numpy as np
 from .. import constants as C
 from ..context import _tls, current
 from ..errors import GLError, _Reject
-from ..state.derived import CHANGED_ANY, CHANGED_MATRICES, CHANGED_NOTHING
+from ..state.derived import CHANGED_ANY, CHANGED_MATERIALS, CHANGED_MATRICES, CHANGED_NOTHING
 
 
 def reject(code):
@@ -64,10 +64,11 @@ NOT_COMPILED = {"glReadPixels", "glFinish", "glFlush", "glEnableClientState",
 # What a call may change of the state a draw derives (softgl.state.derived.derive builds on the
 # last derived state when only the matrices changed): queries, the draws and pixel
 # rectangles, glBegin/glEnd (whose effects on the current values the derived state does not
-# read), the raster position and glMaterial (the materials are packed again for every draw,
-# by value) change nothing of it; the matrix calls the matrices; everything else anything.
-_CHANGES_NOTHING = {"glBegin", "glEnd", "glFinish", "glFlush", "glMaterialf", "glMateriali",
-                    "glMaterialfv", "glMaterialiv", "glDrawArrays", "glDrawElements",
+# read) and the raster position change nothing of it; glMaterial says CHANGED_MATERIALS (the
+# materials are packed again for every draw, by value: the flag tells a pending batch to
+# derive the next primitive's state); the matrix calls the matrices; everything else anything.
+_MATERIALS = {"glMaterialf", "glMateriali", "glMaterialfv", "glMaterialiv"}
+_CHANGES_NOTHING = {"glBegin", "glEnd", "glFinish", "glFlush", "glDrawArrays", "glDrawElements",
                     "glDrawRangeElements", "glMultiDrawArrays", "_rect", "glClear",
                     "glReadPixels", "glDrawPixels", "glCopyPixels", "glBitmap",
                     "_raster_pos_entry", "_window_pos_entry"}
@@ -77,9 +78,17 @@ _CHANGES_MATRICES = {"glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glMultM
                      "glOrtho"}
 
 
+# The calls that leave the batched immediate-mode primitives pending (softgl.pipeline.Pending
+# takes the next primitive with the matrices and materials they set: its state is derived at
+# its glEnd; the batch is drawn first when they cannot go together).
+_DEFERS = _MATERIALS | _CHANGES_MATRICES
+
+
 def _changes(name):
     if name in _CHANGES_NOTHING or name.startswith(("glGet", "glIs")):
         return CHANGED_NOTHING
+    if name in _MATERIALS:
+        return CHANGED_MATERIALS
     return CHANGED_MATRICES if name in _CHANGES_MATRICES else CHANGED_ANY
 
 
@@ -91,7 +100,7 @@ def entry(fn=None, *, in_begin=False, compiled=None):
     glReadPixels, the list commands themselves) say ``compiled=False``."""
     def wrap(f):
         name = f.__name__
-        flushes = name != "glBegin"
+        flushes = name != "glBegin" and name not in _DEFERS
         finishes = name in ("glFinish", "glFlush")
         changes = _changes(name)
         record = compiled if compiled is not None else not (

@@ -11,7 +11,7 @@ glFlush).  The kernel sees each triangle as it would alone, so the pixels are th
 """
 import numpy as np
 
-from .._parallel import background, launch, parts_for
+from .._parallel import background, launch, parts_for, thread_count
 from ..state.layout import CULL_NONE
 from ..vertex.viewport import SUBPIXEL_BITS
 from . import _kernels
@@ -46,8 +46,8 @@ class Queue:
         self.ntris += len(tris)
 
     def run(self):
-        """One launch for all the queued triangles, split across threads when it pays (on the
-        background thread too: part 0 there, the others on the pool)."""
+        """One launch for all the queued triangles, split across threads when it pays: the
+        caller waits for it (glFinish, a pixel read), so the other cores would be idle."""
         launch(*self.launch_args())
 
     def launch_args(self):
@@ -77,9 +77,20 @@ class Queue:
                  tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
                  fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
                  *_NO_TEXTURES, False),
-                parts_for(cost))
+                split_parts(cost))
 
 
+def split_parts(cost_ns):
+    """How many bands a queued launch is split into, from its estimated serial time: one per
+    SPLIT_PART_NS, at most the threads.  Lower than softgl._parallel.parts_for's threshold: a
+    queued launch runs where no one waits for its parts to wake - on the background thread
+    while the program draws on, or when the program waits for all of it anyway."""
+    if cost_ns < 2 * SPLIT_PART_NS:
+        return 1
+    return int(max(1, min(thread_count(), cost_ns // SPLIT_PART_NS)))
+
+
+SPLIT_PART_NS = 500_000
 _NO_PLANES = np.empty((0, 2, 3))
 _NO_BACK = np.zeros(0, np.bool_)
 
@@ -125,12 +136,12 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 def _hand_off(ctx, q):
     """Run the queue ``q`` of ``ctx`` on the background thread, after what is there already
-    (the next access to the buffers waits for it: Context.finish_drawing); now, on this
-    thread, when it is big enough to be split across the threads (as a big draw always was:
-    the cores are then the kernel's) or when softgl runs on one thread."""
+    (the next access to the buffers waits for it: Context.finish_drawing), split into bands
+    there when it pays (part 0 on the background thread, the others on the pool, while this
+    thread goes on); now, on this thread, when softgl runs on one thread."""
     ctx.queued = None
     kernel, args, parts = q.launch_args()
-    inflight = None if parts > 1 else background(_launch_after, ctx.inflight, kernel, args, 1)
+    inflight = background(_launch_after, ctx.inflight, kernel, args, parts)
     if inflight is not None:
         ctx.inflight = inflight
         return

@@ -28,8 +28,9 @@ from ..vertex.transform import clip_from_object_f32
 from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
 from .limits import MAX_LIGHTS
 
-# What changed since the last derived state (Context.changed, or-ed in by the entry points).
-CHANGED_NOTHING, CHANGED_MATRICES, CHANGED_ANY = 0, 1, 2
+# What changed since the last derived state (Context.changed, or-ed in by the entry points):
+# CHANGED_MATERIALS says a glMaterial call came (the materials are packed by value in any case).
+CHANGED_NOTHING, CHANGED_MATRICES, CHANGED_ANY, CHANGED_MATERIALS = 0, 1, 2, 4
 
 _CULL = {C.GL_FRONT: CULL_FRONT, C.GL_BACK: CULL_BACK, C.GL_FRONT_AND_BACK: CULL_BOTH}
 NO_LIGHTS = (np.zeros((MAX_LIGHTS, LIGHT.SIZE)), 0, np.zeros((2, MATERIAL.SIZE)),
@@ -127,6 +128,18 @@ class Draw:
         self.separate_specular = self.lit and \
             lm.color_control == C.GL_SEPARATE_SPECULAR_COLOR
         self._model_cm = None
+        # the Draws built on this one by _updated share this token: their state differs only
+        # in the matrices and the materials (and the units' current texture coordinates)
+        self._full = object()
+        # its primitives may be batched with those of such Draws (softgl.pipeline.Pending):
+        # no state other than the vertex stage's transform and lighting reads the matrices
+        self.joinable = self.textures is None and self.clip_planes is None and \
+            not self.fog and not self.phong
+
+    def joins(self, other):
+        """The primitives of ``other`` can be batched with this one's, each drawn with its own
+        matrices and material (softgl.pipeline.Pending)."""
+        return self.joinable and other._full is self._full
 
     def _updated(self, st, matrices):
         """This draw's state after the matrices changed (``matrices``) or nothing did but the

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from .._jit import kernel
+from .._jit import helper, kernel
 from ..lighting._equation import shade
 from .outcodes import (GUARD_BAND, NON_FINITE, OUT_BOTTOM, OUT_FAR, OUT_GUARD_BAND, OUT_LEFT,
                        OUT_NEAR, OUT_RIGHT, OUT_TOP, OUT_W, W_MIN)
@@ -20,14 +20,17 @@ from .viewport import snap
 
 
 @kernel
-def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
-                 lit, two_side, lights, nlights, material, model,
+def vertex_stage(pos, normal, color, seg, mvps, mvs, nmats, nscales, materials, normalize,
+                 vp_scale, vp_trans, lit, two_side, lights, nlights, model,
                  out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
                  out_normal, out_spec, part, parts):
     """pos (N, 4) object space; normal (N, 3) and color (N, 4), or one row each for every
-    vertex; mvp (4, 4) float32 clip_from_object;
-    mv (4, 4) eye_from_object; nmat (3, 3) the normal matrix (inverse transpose); nscale: the
-    GL_RESCALE_NORMAL factor (0 for none); normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
+    vertex.  The vertices come in S segments, each drawn with its own matrices and material
+    (draws batched across matrix and glMaterial changes: softgl.pipeline.Pending): segment s
+    holds the rows seg[s] .. seg[s + 1] - 1 and takes mvps[s] (4, 4) float32 clip_from_object,
+    mvs[s] (4, 4) eye_from_object, nmats[s] (3, 3) the normal matrix (inverse transpose),
+    nscales[s] the GL_RESCALE_NORMAL factor (0 for none) and materials[s] (2, MATERIAL.SIZE).
+    normalize: GL_NORMALIZE; vp_scale / vp_trans (3,)
     float32 viewport transform.  Writes clip (N, 4), window x, y, z, 1/w (N, 4), their snapped
     x, y (N, 2), outcodes (N,)
     and, when ``lit``, the lit front (and back) colours, else the clamped colour; out_eye /
@@ -39,10 +42,33 @@ def vertex_stage(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale,
     want_eye = out_eye.shape[0] == n
     per_vertex_color = color.shape[0] == n
     per_vertex_normal = normal.shape[0] == n
-    f32 = np.float32
+    nseg = mvps.shape[0]
+    if seg.shape[0] < nseg + 1 or mvs.shape[0] < nseg or nmats.shape[0] < nseg or \
+            nscales.shape[0] < nseg or materials.shape[0] < nseg:
+        return
     separate = lit and out_spec.shape[0] == n
     rgba = np.empty(7 if separate else 4)
-    for i in range(part * n // parts, (part + 1) * n // parts):
+    start, end = part * n // parts, (part + 1) * n // parts
+    for s in range(nseg):
+        lo, hi = max(seg[s], start), min(seg[s + 1], end)
+        if lo < hi:
+            _segment(pos, normal, color, mvps[s], mvs[s], nmats[s], nscales[s], normalize,
+                     vp_scale, vp_trans, lit, two_side, lights, nlights, materials[s], model,
+                     out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
+                     out_normal, out_spec, lo, hi, want_eye, per_vertex_color,
+                     per_vertex_normal, separate, rgba)
+
+
+@helper
+def _segment(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
+             lit, two_side, lights, nlights, material, model,
+             out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
+             out_normal, out_spec, lo, hi, want_eye, per_vertex_color, per_vertex_normal,
+             separate, rgba):
+    """The vertices lo .. hi - 1 of vertex_stage, all of one segment (inlined: one call per
+    segment, not per vertex)."""
+    f32 = np.float32
+    for i in range(lo, hi):
         ci = i if per_vertex_color else 0
         ni = i if per_vertex_normal else 0
         # clip = MVP v in float32, summed left to right as Mesa's vertex program does

@@ -58,10 +58,10 @@ def run(d, batch, lit, want_eye):
     spec = np.empty((n, 6)) if separate else _NO_ROWS
     launch(_kernels.vertex_stage, (
         np.ascontiguousarray(batch.pos_obj, np.float64), np.ascontiguousarray(batch.normal, np.float64),
-        np.ascontiguousarray(batch.color, np.float64), d.clip_from_object, d.eye_from_object,
-        *((d.normal_matrix, d.rescale) if lit or want_eye else _NO_NORMALS), d.normalize,
+        np.ascontiguousarray(batch.color, np.float64),
+        *_segments(d, batch, n, material, lit or want_eye), d.normalize,
         d.vp_scale, d.vp_trans, lit, two_side,
-        lights, nlights, material, model,
+        lights, nlights, model,
         clip_out, win, fixed, codes, front, back, eye, normal_eye, spec),
         parts_for(n * (VERTEX_LIT_NS if lit else VERTEX_NS)))
     batch.pos_clip, batch.win, batch.fixed, batch.codes = clip_out, win, fixed, codes
@@ -80,6 +80,28 @@ def run(d, batch, lit, want_eye):
     if d.fog_coord is not None:         # GL_FOG_COORD source: |glFogCoord|, as Mesa 22 takes it
         given = d.fog_coord if batch.fogcoord is None else batch.fogcoord
         batch.fog = np.abs(np.broadcast_to(np.float32(given), (n,))).astype(np.float64)
+
+
+def _segments(d, batch, n, material, normals):
+    """The vertex kernel's per-segment arguments (seg, mvps, mvs, nmats, nscales, materials):
+    one segment of ``d``'s matrices and ``material`` for every row, or those of each Draw of
+    batch.segments (primitives batched across matrix and glMaterial changes, each segment
+    with its own derived state; their other state is d's).  ``normals``: the normal matrices
+    are needed (lit, or the eye normals are)."""
+    if batch.segments is None:
+        nmat, nscale = (d.normal_matrix, d.rescale) if normals else _NO_NORMALS
+        return (np.array((0, n), np.int64), d.clip_from_object[None], d.eye_from_object[None],
+                nmat[None], np.array((nscale,)), material[None])
+    seg, ds = batch.segments
+    if normals:
+        nm = [e._normals for e in ds]
+        nmats, nscales = np.stack([m for m, _ in nm]), np.array([k for _, k in nm], np.float64)
+    else:
+        nmats, nscales = np.broadcast_to(_NO_NORMALS[0], (len(ds), 3, 3)).copy(), \
+            np.zeros(len(ds))
+    return (seg, np.stack([e.clip_from_object for e in ds]),
+            np.stack([e.eye_from_object for e in ds]), nmats, nscales,
+            np.stack([e.material for e in ds]))
 
 
 def clip_plane_distances(d, pos_obj):

@@ -27,24 +27,26 @@ _pool_lock = threading.Lock()
 
 
 _background = None
+_bands = []                              # the band threads (band_threads), one executor each
 
 
 def _reset_after_fork():
-    global _pool, _pool_lock, _background
+    global _pool, _pool_lock, _background, _bands
     _pool = None                         # (executor, size): its threads did not survive the fork
     _pool_lock = threading.Lock()
     _background = None
+    _bands = []
 
 
 def _drain_before_fork():
-    """Let the background thread finish what it was given, so that no context of a forked
-    child waits for work that thread (which the child does not have) was to do."""
-    bg = _background
-    if bg is not None:
-        try:
-            bg.submit(int).result()
-        except RuntimeError:                       # (shut down: nothing runs there)
-            pass
+    """Let the background and band threads finish what they were given, so that no context of
+    a forked child waits for work those threads (which the child does not have) were to do."""
+    for bg in [_background] + list(_bands):
+        if bg is not None:
+            try:
+                bg.submit(int).result()
+            except RuntimeError:                   # (shut down: nothing runs there)
+                pass
 
 
 if hasattr(os, "register_at_fork"):
@@ -111,3 +113,23 @@ def background(fn, *args):
         if _background is None:
             _background = ThreadPoolExecutor(1, thread_name_prefix="softgl-raster")
         return _background.submit(fn, *args)
+
+
+def band_threads(fn, per_band, *args):
+    """Run ``fn(per_band[b], *args, b, n)`` on band thread b for every band b of n =
+    len(per_band) - n threads, each taking its work in the order it is given - and return
+    their Futures.  The raster queue splits its launches there, band b of each on thread b
+    (softgl.raster.triangles): the bands of a launch own disjoint rows, so each thread keeps
+    primitive order for its rows alone, and no thread waits for another."""
+    n = len(per_band)
+    with _pool_lock:
+        while len(_bands) < n:
+            _bands.append(ThreadPoolExecutor(1, thread_name_prefix=f"softgl-band{len(_bands)}"))
+        threads = _bands[:n]
+    return [t.submit(fn, per_band[b], *args, b, n) for b, t in enumerate(threads)]
+
+
+def run_part(kernel, args, part, parts):
+    """``kernel(*args, part, parts)`` for one part, here."""
+    announce_compile(kernel)
+    kernel(*args, part, parts)

@@ -86,7 +86,7 @@ class Context:
         # Triangles set up but not rasterized yet (softgl.raster.triangles.Queue, or None), run
         # before anything else touches the buffers (the framebuffer property).
         self.queued = None
-        self.inflight = None            # the queue last handed to the background thread (Future)
+        self.inflight = None            # the queue last handed to the band threads (.result())
         # What the entry points changed since the last derived state (softgl.state.derived:
         # CHANGED_*, set by softgl.api._entry), and that state, which derive() builds on.
         self.changed = 2

@@ -194,23 +194,15 @@ def _triangle_batch(prims, codes, recording):
     hit = _cache.get(key) if key is not None else None
     if hit is not None:
         return hit
-    tris, provoking = [], []
-    i = 0
-    while i < n:
-        mode, start, count = prims[i]
-        j = i + 1
-        while j < n and prims[j][0] == mode and prims[j][2] == count and split[j] == split[i]:
-            j += 1
-        t, p = _triangles(mode, count, split[i])
-        if j - i == 1:
-            tris.append(t + start)
-            provoking.append(p + start)
-        else:                                  # (the rows of a run are consecutive)
-            shift = start + count * np.arange(j - i)
-            tris.append((t[None] + shift[:, None, None]).reshape(-1, 3))
-            provoking.append((p[None] + shift[:, None]).reshape(-1))
-        i = j
-    out = (np.concatenate(tris), np.concatenate(provoking))
+    # each primitive's kept triangles, shifted to its rows: one concatenation and one shift
+    tris, provoking, ntris = [], [], []
+    for (mode, start, count), sp in zip(prims, split):
+        t, p = _triangles(mode, count, sp)
+        tris.append(t)
+        provoking.append(p)
+        ntris.append(len(p))
+    shift = np.repeat(np.array([p[1] for p in prims], np.int64), ntris)
+    out = (np.concatenate(tris) + shift[:, None], np.concatenate(provoking) + shift)
     total = prims[-1][1] + prims[-1][2] - prims[0][1]
     return _remember(key, out) if key is not None and total <= _CACHE_VERTICES else out
 

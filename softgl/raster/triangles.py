@@ -8,10 +8,13 @@ rasterizes them at a flush: a launch that differs from the queued ones only in i
 triangles joins them, and the queue is run as one launch, in primitive order, when a launch
 with other arguments comes or anything else touches the buffers (Context.framebuffer, glFinish,
 glFlush).  The kernel sees each triangle as it would alone, so the pixels are the same.
+A queue handed on while the program draws on is split into bands of rows, one per thread,
+band b of every launch on band thread b (softgl._parallel.band_threads): as llvmpipe's
+threads own their tiles, no thread waits for another, and each keeps primitive order.
 """
 import numpy as np
 
-from .._parallel import background, launch, parts_for, thread_count
+from .._parallel import band_threads, launch, parts_for, run_part, thread_count
 from ..state.layout import CULL_NONE
 from ..vertex.viewport import SUBPIXEL_BITS
 from . import _kernels
@@ -24,7 +27,7 @@ _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
 
 # The queue is run once it holds this many vertices; from this many triangles on, it is run
-# on the background thread (softgl._parallel.background) while the program draws on.
+# on the band threads (softgl._parallel.band_threads) while the program draws on.
 QUEUE_VERTICES = 1 << 18
 BACKGROUND_TRIANGLES = 4096
 
@@ -52,8 +55,8 @@ class Queue:
 
     def launch_args(self):
         """(kernel, arguments, parts) of the launch: the queued vertices and triangles joined
-        (by the thread that hands the queue on, so that the background thread only runs the
-        kernel, which releases the GIL)."""
+        (by the thread that hands the queue on, so that the band threads only run the
+        kernel, which releases the GIL); the parts are those split_parts gives."""
         parts = self.parts
         if len(parts) == 1:
             win, fixed, vary, vary_back, tris, provoking = parts[0]
@@ -81,10 +84,10 @@ class Queue:
 
 
 def split_parts(cost_ns):
-    """How many bands a queued launch is split into, from its estimated serial time: one per
-    SPLIT_PART_NS, at most the threads.  Lower than softgl._parallel.parts_for's threshold: a
-    queued launch runs where no one waits for its parts to wake - on the background thread
-    while the program draws on, or when the program waits for all of it anyway."""
+    """How many parts the queue's last launch is split into when the program waits for it
+    (Queue.run: glFinish, a pixel read), from its estimated serial time: one per
+    SPLIT_PART_NS, at most the threads.  Lower than softgl._parallel.parts_for's threshold:
+    the other cores would be idle meanwhile."""
     if cost_ns < 2 * SPLIT_PART_NS:
         return 1
     return int(max(1, min(thread_count(), cost_ns // SPLIT_PART_NS)))
@@ -135,26 +138,49 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 
 def _hand_off(ctx, q):
-    """Run the queue ``q`` of ``ctx`` on the background thread, after what is there already
-    (the next access to the buffers waits for it: Context.finish_drawing), split into bands
-    there when it pays (part 0 on the background thread, the others on the pool, while this
-    thread goes on); now, on this thread, when softgl runs on one thread."""
+    """Run the queue ``q`` of ``ctx`` on the band threads (softgl._parallel.band_threads),
+    band b of its rows on thread b, after what they were given already (the next access to
+    the buffers waits for it: Context.finish_drawing), while this thread goes on; now, on
+    this thread, when softgl runs on one thread."""
     ctx.queued = None
-    kernel, args, parts = q.launch_args()
-    inflight = background(_launch_after, ctx.inflight, kernel, args, parts)
-    if inflight is not None:
-        ctx.inflight = inflight
+    kernel, args, _ = q.launch_args()
+    previous, bands = ctx.inflight, thread_count()
+    if previous is not None and (bands <= 1 or len(previous.futures) != bands):
+        ctx.inflight = None
+        previous.result()                  # (first what the threads were given)
+        previous = None
+    if bands > 1:
+        ctx.inflight = Bands(band_threads(
+            _band_after, previous.futures if previous is not None else [None] * bands,
+            kernel, args))
         return
-    previous, ctx.inflight = ctx.inflight, None
-    if previous is not None:
-        previous.result()                  # (first what the background thread was given)
-    launch(kernel, args, parts)
+    launch(kernel, args, 1)
 
 
-def _launch_after(previous, kernel, args, parts):
+class Bands:
+    """The queued launches handed to the band threads: the Future of the last one on each."""
+
+    __slots__ = ("futures",)
+
+    def __init__(self, futures):
+        self.futures = futures
+
+    def result(self):
+        """Wait for every band; then re-raise the first failure, if any."""
+        error = None
+        for f in self.futures:
+            try:
+                f.result()
+            except BaseException as e:     # noqa: B036 (re-raised below, once all are done)
+                error = error or e
+        if error is not None:
+            raise error
+
+
+def _band_after(previous, kernel, args, band, bands):
     if previous is not None:
         previous.result()          # (done already: the thread runs in order) its failure, if any
-    launch(kernel, args, parts)
+    run_part(kernel, args, band, bands)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

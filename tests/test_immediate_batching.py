@@ -459,3 +459,169 @@ def test_kept_index_arrays_are_those_of_the_split_asked_for(mode):
                 want, wprov = assembly.triangles(mode, n, clipped)
                 np.testing.assert_array_equal(got, want)
                 np.testing.assert_array_equal(prov, wprov)
+
+
+# --- batching across matrix and glMaterial changes (segments) ---------------------------------
+
+_CUBE = [((0, 0, 1), ((-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1))),
+         ((0, 0, -1), ((-1, -1, -1), (-1, 1, -1), (1, 1, -1), (1, -1, -1))),
+         ((0, 1, 0), ((-1, 1, -1), (-1, 1, 1), (1, 1, 1), (1, 1, -1))),
+         ((1, 0, 0), ((1, -1, -1), (1, 1, -1), (1, 1, 1), (1, -1, 1)))]
+
+SEGMENT_CASES = ["lit", "unlit", "two-sided", "normalize", "rescale", "color material",
+                 "singular", "smooth colours", "separate specular"]
+
+
+def _objects(variant, flush_each, n=8):
+    """n objects, each with its own matrix and material: GLU spheres and glBegin/glEnd cubes
+    (with glFlush after each when ``flush_each``: every one drawn alone)."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    glu.gluPerspective(45, 64 / 48, 0.5, 20)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    if variant != "unlit":
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2, 3, 4, 1))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    if variant == "two-sided":
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    if variant == "normalize":
+        gl.glEnable(gl.GL_NORMALIZE)
+    if variant == "rescale":
+        gl.glEnable(gl.GL_RESCALE_NORMAL)
+    if variant == "color material":
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    if variant == "separate specular":
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    gl.glColor3f(0.9, 0.6, 0.2)
+    q = glu.gluNewQuadric()
+    for i in range(n):
+        gl.glPushMatrix()
+        gl.glTranslatef(-2.4 + 0.7 * i, 0.4 * (i % 3) - 0.4, -0.2 * i)
+        gl.glRotatef(25.0 * i, 1, 1, 0)
+        scale = 0.5 + 0.1 * i
+        gl.glScalef(scale, 0.0 if variant == "singular" and i % 3 == 1 else scale, scale)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.1 * i, 0.5, 0.9 - 0.1 * i, 1))
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.9, 0.1 * i, 0.3, 1))
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 10 + 10 * i)
+        if i % 2 == 0:
+            glu.gluSphere(q, 0.6, 10, 7)
+        else:
+            gl.glBegin(gl.GL_QUADS)
+            for k, (nrm, face) in enumerate(_CUBE):
+                gl.glNormal3f(*nrm)
+                for v in face:
+                    if variant == "smooth colours":
+                        gl.glColor3f(0.2 + 0.2 * k, (v[0] + 1) / 2, (v[1] + 1) / 2)
+                    gl.glVertex3f(*(0.5 * c for c in v))
+            gl.glEnd()
+        gl.glPopMatrix()
+        if flush_each:
+            gl.glFlush()
+
+
+@pytest.mark.parametrize("variant", SEGMENT_CASES)
+def test_draws_batched_across_matrices_and_materials_give_the_pixels_of_each_alone(variant):
+    images = []
+    for flush_each in (False, True):
+        ctx = softgl.Context(64, 48)
+        _objects(variant, flush_each)
+        if not flush_each:
+            assert ctx.pending is not None and ctx.pending.segments is not None and \
+                len(ctx.pending.segments) > 1, "the objects were not batched"
+        images.append((ctx.image().copy(), ctx.framebuffer.depth.copy()))
+    (c0, d0), (c1, d1) = images
+    assert (c0[..., :3] > 30).any()
+    np.testing.assert_array_equal(c0, c1)
+    np.testing.assert_array_equal(d0, d1)
+
+
+@pytest.mark.parametrize("state", ["fog", "clip plane", "texture"])
+def test_state_that_reads_the_matrices_draws_the_batch_before_the_next_matrix(state):
+    """Fog (the eye depth), user clip planes (eye space) and texturing keep one matrix per
+    batch: a primitive after a matrix change draws the batch first."""
+    images = []
+    for flush_each in (False, True):
+        ctx = softgl.Context(64, 48)
+        if state == "fog":
+            gl.glEnable(gl.GL_FOG)
+            gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+            gl.glFogf(gl.GL_FOG_START, 4.0)
+            gl.glFogf(gl.GL_FOG_END, 9.0)
+        elif state == "clip plane":
+            gl.glClipPlane(gl.GL_CLIP_PLANE0, (1, 0.3, 0, 0.2))
+            gl.glEnable(gl.GL_CLIP_PLANE0)
+        else:
+            tex = np.random.default_rng(3).integers(0, 256, (8, 8, 4), dtype=np.uint8)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 8, 0, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, tex)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+            gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        _objects("lit", flush_each, n=5)
+        if not flush_each:
+            assert ctx.pending is not None and ctx.pending.segments is None
+        images.append(ctx.image().copy())
+    assert (images[0][..., :3] > 30).any()
+    np.testing.assert_array_equal(images[0], images[1])
+
+
+def test_a_matrix_error_is_raised_at_its_call_with_a_batch_pending():
+    ctx = softgl.Context(32, 32)
+    softgl.ERROR_CHECKING = False
+    try:
+        gl.glColor3f(1, 1, 1)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for v in ((-1, -1, 0), (1, -1, 0), (0, 1, 0)):
+            gl.glVertex3f(*v)
+        gl.glEnd()
+        assert ctx.pending is not None
+        gl.glPopMatrix()                        # the modelview stack holds one matrix
+        assert gl.glGetError() == gl.GL_STACK_UNDERFLOW
+    finally:
+        softgl.ERROR_CHECKING = True
+    assert ctx.image()[..., :3].any()
+
+
+def test_normal_matrices_of_all_segments_are_those_of_each():
+    from softgl.geometry.matrices import normal_matrix
+    from softgl.vertex.stage import normal_matrices
+    rng = np.random.default_rng(1)
+    ms = rng.normal(size=(300, 4, 4)) * rng.choice([1e-8, 1.0, 1e8], size=(300, 1, 1))
+    ms[0] = 0.0
+    ms[1, 0, 0] = np.nan
+    ms[2, 3] = ms[2, 2]                                   # singular
+    ms[3, 1, 1] = np.inf
+    ms[4] = np.eye(4)
+    with np.errstate(all="ignore"):
+        got = normal_matrices(ms)
+        want = np.stack([normal_matrix(m, False, False)[0] for m in ms])
+    assert got.tobytes() == want.tobytes()
+    np.testing.assert_array_equal(got[0], np.eye(3))
+
+
+def test_the_vertex_kernel_ignores_segments_that_do_not_fit_its_arrays():
+    from softgl.vertex import _kernels
+    n = 4
+    out = [np.full((n, 4), -7.0), np.full((n, 4), -7.0), np.full((n, 2), -7, np.int64),
+           np.full(n, -7, np.int64), np.full((n, 4), -7.0)]
+    mvp = np.eye(4, dtype=np.float32)[None].repeat(2, 0)
+    for seg in (np.array([0], np.int64), np.array([0, 2], np.int64)):   # too short for 2
+        _kernels.vertex_stage(np.ones((n, 4)), np.ones((1, 3)), np.ones((1, 4)), seg, mvp,
+                              np.eye(4)[None].repeat(2, 0), np.eye(3)[None].repeat(2, 0),
+                              np.zeros(2), np.zeros((2, 2, 17)), False,
+                              np.ones(3, np.float32), np.zeros(3, np.float32), False, False,
+                              np.zeros((8, 25)), 0, np.zeros(8), *out, np.zeros((0, 4)),
+                              np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 6)), 0, 1)
+    assert all((o == -7).all() for o in out)
+    # segments past the rows are cut to them
+    _kernels.vertex_stage(np.ones((n, 4)), np.ones((1, 3)), np.ones((1, 4)),
+                          np.array([0, 2, 99], np.int64), mvp, np.eye(4)[None].repeat(2, 0),
+                          np.eye(3)[None].repeat(2, 0), np.zeros(2), np.zeros((2, 2, 17)),
+                          False, np.ones(3, np.float32), np.zeros(3, np.float32), False,
+                          False, np.zeros((8, 25)), 0, np.zeros(8), *out, np.zeros((0, 4)),
+                          np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 6)), 0, 1)
+    np.testing.assert_array_equal(out[0], np.ones((n, 4)))

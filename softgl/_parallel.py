@@ -27,7 +27,7 @@ _pool_lock = threading.Lock()
 
 
 _background = None
-_bands = []                              # the band threads (band_threads), one executor each
+_bands = []                              # the band threads (band_thread), one executor each
 
 
 def _reset_after_fork():
@@ -115,18 +115,15 @@ def background(fn, *args):
         return _background.submit(fn, *args)
 
 
-def band_threads(fn, per_band, *args):
-    """Run ``fn(per_band[b], *args, b, n)`` on band thread b for every band b of n =
-    len(per_band) - n threads, each taking its work in the order it is given - and return
-    their Futures.  The raster queue splits its launches there, band b of each on thread b
-    (softgl.raster.triangles): the bands of a launch own disjoint rows, so each thread keeps
-    primitive order for its rows alone, and no thread waits for another."""
-    n = len(per_band)
+def band_thread(b):
+    """Band thread b: one thread taking its work in the order it is given.  The raster queue
+    splits its launches there, band b of each on thread b (softgl.raster.triangles): the
+    bands of a launch own disjoint rows, so each thread keeps primitive order for its rows
+    alone, and no thread waits for another."""
     with _pool_lock:
-        while len(_bands) < n:
+        while len(_bands) <= b:
             _bands.append(ThreadPoolExecutor(1, thread_name_prefix=f"softgl-band{len(_bands)}"))
-        threads = _bands[:n]
-    return [t.submit(fn, per_band[b], *args, b, n) for b, t in enumerate(threads)]
+        return _bands[b]
 
 
 def run_part(kernel, args, part, parts):

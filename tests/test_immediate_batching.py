@@ -431,7 +431,8 @@ def test_a_forked_child_sees_what_the_background_thread_drew_for_an_inherited_co
     gl.glEnable(gl.GL_LIGHT0)
     from softgl import _parallel
     # (keeps the band threads busy past the fork)
-    _parallel.band_threads(lambda _, band, bands: time.sleep(0.5), [None] * 2)
+    for band in range(2):
+        _parallel.band_thread(band).submit(time.sleep, 0.5)
     glu.gluSphere(glu.gluNewQuadric(), 1.5, 64, 40)        # 5,000 triangles: the thread's
     ctx.flush_pending()
     _INHERITED[:] = [ctx]

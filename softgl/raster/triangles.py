@@ -9,12 +9,13 @@ triangles joins them, and the queue is run as one launch, in primitive order, wh
 with other arguments comes or anything else touches the buffers (Context.framebuffer, glFinish,
 glFlush).  The kernel sees each triangle as it would alone, so the pixels are the same.
 A queue handed on while the program draws on is split into bands of rows, one per thread,
-band b of every launch on band thread b (softgl._parallel.band_threads): as llvmpipe's
-threads own their tiles, no thread waits for another, and each keeps primitive order.
+band b of every launch on band thread b (softgl._parallel.band_thread): as llvmpipe's
+threads own their tiles, no thread waits for another, and each keeps primitive order
+(a launch of many tiny triangles, which costs more split, runs whole after all bands).
 """
 import numpy as np
 
-from .._parallel import band_threads, launch, parts_for, run_part, thread_count
+from .._parallel import band_thread, launch, parts_for, run_part, thread_count
 from ..state.layout import CULL_NONE
 from ..vertex.viewport import SUBPIXEL_BITS
 from . import _kernels
@@ -27,7 +28,7 @@ _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
 
 # The queue is run once it holds this many vertices; from this many triangles on, it is run
-# on the band threads (softgl._parallel.band_threads) while the program draws on.
+# on the band threads (softgl._parallel.band_thread) while the program draws on.
 QUEUE_VERTICES = 1 << 18
 BACKGROUND_TRIANGLES = 4096
 
@@ -51,16 +52,18 @@ class Queue:
     def run(self):
         """One launch for all the queued triangles, split across threads when it pays: the
         caller waits for it (glFinish, a pixel read), so the other cores would be idle."""
-        launch(*self.launch_args())
+        kernel, args, ntris, area = self.launch_args()
+        launch(kernel, args, split_parts(ntris * TRIANGLE_NS + area * PIXEL_NS)
+               if worth_splitting(ntris, area) else 1)
 
     def launch_args(self):
-        """(kernel, arguments, parts) of the launch: the queued vertices and triangles joined
-        (by the thread that hands the queue on, so that the band threads only run the
-        kernel, which releases the GIL); the parts are those split_parts gives."""
+        """(kernel, arguments, triangles, pixels of their draws' boxes) of the launch: the
+        queued vertices and triangles joined (by the thread that hands the queue on, so that
+        the band threads only run the kernel, which releases the GIL)."""
         parts = self.parts
         if len(parts) == 1:
             win, fixed, vary, vary_back, tris, provoking = parts[0]
-            cost = len(tris) * TRIANGLE_NS + _area(pixel_box(fixed, self.args[0])) * PIXEL_NS
+            area = _area(pixel_box(fixed, self.args[0]))
         else:
             counts = [len(p[0]) for p in parts]
             starts = np.cumsum([0] + counts[:-1])
@@ -70,7 +73,7 @@ class Queue:
             vary_back = None if parts[0][3] is None else np.concatenate([p[3] for p in parts])
             tris = np.concatenate([p[4] + s for p, s in zip(parts, starts.tolist())])
             provoking = np.concatenate([p[5] + s for p, s in zip(parts, starts.tolist())])
-            cost = len(tris) * TRIANGLE_NS + _boxes_area(fixed, starts, self.args[0]) * PIXEL_NS
+            area = _boxes_area(fixed, starts, self.args[0])
         rect, cull, front_ccw, two_side, use_flat, factor, units, fs, fsf, lighting = self.args
         fb = self.fb
         vary = np.ascontiguousarray(vary)
@@ -80,7 +83,7 @@ class Queue:
                  tris, provoking, rect, cull, front_ccw, two_side, use_flat, factor, units, fs,
                  fsf, _kernels.COLOR, _NO_IDS, _NO_PLANES, _NO_BACK, *lighting,
                  *_NO_TEXTURES, False),
-                split_parts(cost))
+                len(tris), area)
 
 
 def split_parts(cost_ns):
@@ -138,27 +141,44 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 
 def _hand_off(ctx, q):
-    """Run the queue ``q`` of ``ctx`` on the band threads (softgl._parallel.band_threads),
-    band b of its rows on thread b, after what they were given already (the next access to
-    the buffers waits for it: Context.finish_drawing), while this thread goes on; now, on
-    this thread, when softgl runs on one thread."""
+    """Run the queue ``q`` of ``ctx`` on the band threads (softgl._parallel.band_thread) while
+    this thread goes on, after what they were given already (the next access to the buffers
+    waits for it: Context.finish_drawing): band b of its rows on thread b when splitting pays
+    (worth_splitting), else whole on thread 0 once every band is done with what came
+    before; now, on this thread, when softgl runs on one thread."""
     ctx.queued = None
-    kernel, args, _ = q.launch_args()
+    kernel, args, ntris, area = q.launch_args()
     previous, bands = ctx.inflight, thread_count()
     if previous is not None and (bands <= 1 or len(previous.futures) != bands):
         ctx.inflight = None
         previous.result()                  # (first what the threads were given)
         previous = None
-    if bands > 1:
-        ctx.inflight = Bands(band_threads(
-            _band_after, previous.futures if previous is not None else [None] * bands,
-            kernel, args))
+    if bands <= 1:
+        launch(kernel, args, 1)
         return
-    launch(kernel, args, 1)
+    before = previous.futures if previous is not None else [None] * bands
+    if worth_splitting(ntris, area):
+        futures = [band_thread(b).submit(_part_after, (before[b],), kernel, args, b, bands)
+                   for b in range(bands)]
+    else:
+        futures = [band_thread(0).submit(_part_after, before, kernel, args, 0, 1)] * bands
+    ctx.inflight = Bands(futures)
+
+
+def worth_splitting(ntris, area):
+    """Bands of rows pay for a launch of ``ntris`` triangles whose boxes hold ``area`` pixels
+    when its pixels are most of its work: every band walks every triangle to its bounding box
+    (about BAND_TRIANGLE_NS each; a million tiny triangles cost more split than whole)."""
+    pixels = area * PIXEL_NS
+    return pixels >= SPLIT_MIN_NS and pixels >= 4 * ntris * BAND_TRIANGLE_NS
+
+
+BAND_TRIANGLE_NS, SPLIT_MIN_NS = 10, 500_000
 
 
 class Bands:
-    """The queued launches handed to the band threads: the Future of the last one on each."""
+    """The queued launches handed to the band threads: for each band, the Future of the last
+    launch that writes its rows."""
 
     __slots__ = ("futures",)
 
@@ -177,10 +197,11 @@ class Bands:
             raise error
 
 
-def _band_after(previous, kernel, args, band, bands):
-    if previous is not None:
-        previous.result()          # (done already: the thread runs in order) its failure, if any
-    run_part(kernel, args, band, bands)
+def _part_after(before, kernel, args, part, parts):
+    for f in set(before):
+        if f is not None:
+            f.result()             # (the rows' earlier launches; their failure, if any)
+    run_part(kernel, args, part, parts)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

@@ -51,6 +51,9 @@ class Batch:
         # int64, (Draw, ...) S): rows seg[s] .. seg[s + 1] - 1 take the matrices and material
         # of the s-th derived state (the rest of the state is the same); None: one for all
         self.segments = None
+        # the batches Pending joined, as ((first row, rows, their prims from row 0), ...):
+        # the assembly keeps each one's triangles (a GLU shape's repeat), or None
+        self.groups = None
         # set by the vertex stage (softgl.vertex.stage.run)
         self.pos_clip = None            # (N, 4) clip space
         self.win = None                 # (N, 4) window x, y, z, 1/w
@@ -231,13 +234,16 @@ class Pending:
         if len(batches) == 1:
             draw(ctx, batches[0], self.d)
             return
-        prims, start = [], 0
+        prims, groups, start, whole = [], [], 0, True
         for b in batches:
             count = len(b.pos_obj)
             if b.prims is None:
                 prims.append((b.mode, start, count))
+                groups.append((start, count, ((b.mode, 0, count),)))
             else:
                 prims.extend((m, start + s, c) for m, s, c in b.prims)
+                groups.append((start, count, b.prims))
+                whole = whole and all(c for _, _, c in b.prims)
             start += count
         if self.color is not None:
             color = batches[0].color
@@ -252,6 +258,7 @@ class Pending:
                       np.concatenate([np.broadcast_to(b.normal, (len(b.pos_obj), 3))
                                       for b in batches]), texcoord=texcoord,
                       prims=tuple(prims))
+        batch.groups = tuple(groups) if whole else None
         if self.segments is not None:
             rows = np.cumsum([0] + [len(b.pos_obj) for b in batches])
             batch.segments = (np.append(rows[[i for i, _ in self.segments]], rows[-1]),

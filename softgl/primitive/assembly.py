@@ -163,7 +163,11 @@ def assemble(d, batch, verts, recording=False):
     mode = batch.mode
     fill = d.polygon_mode == (C.GL_FILL, C.GL_FILL)
     if mode in TRIANGLE_MODES and fill:
-        tris, provoking = _triangle_batch(batch.prims, verts.codes, recording)
+        groups = getattr(batch, "groups", None)
+        if groups is not None and 4 * len(groups) <= len(batch.prims):   # (GLU shapes)
+            tris, provoking = _grouped_triangles(batch.groups, verts.codes, recording)
+        else:
+            tris, provoking = _triangle_batch(batch.prims, verts.codes, recording)
         return [Primitives(TRIANGLES, tris, provoking, verts)]
     if mode in POINT_MODES:
         return [Primitives(POINTS, np.arange(len(verts.pos_clip)), None, verts)]
@@ -177,6 +181,21 @@ def assemble(d, batch, verts, recording=False):
     for m, start, count in batch.prims:
         out.extend(_primitive(d, m, None, start, count, verts, recording))
     return out
+
+
+def _grouped_triangles(groups, codes, recording):
+    """_triangle_batch of the joined batches ((first row, rows, prims from row 0), ...): each
+    batch's triangles as it would have them alone (kept: a GLU shape's prims repeat), shifted
+    to its rows - the same arrays as _triangle_batch of all the prims."""
+    tris, provoking, ntris, starts = [], [], [], []
+    for start, count, prims in groups:
+        t, p = _triangle_batch(prims, codes[start:start + count], recording)
+        tris.append(t)
+        provoking.append(p)
+        ntris.append(len(p))
+        starts.append(start)
+    shift = np.repeat(np.array(starts, np.int64), ntris)
+    return np.concatenate(tris) + shift[:, None], np.concatenate(provoking) + shift
 
 
 def _triangle_batch(prims, codes, recording):
@@ -194,15 +213,23 @@ def _triangle_batch(prims, codes, recording):
     hit = _cache.get(key) if key is not None else None
     if hit is not None:
         return hit
-    # each primitive's kept triangles, shifted to its rows: one concatenation and one shift
-    tris, provoking, ntris = [], [], []
-    for (mode, start, count), sp in zip(prims, split):
-        t, p = _triangles(mode, count, sp)
-        tris.append(t)
-        provoking.append(p)
-        ntris.append(len(p))
-    shift = np.repeat(np.array([p[1] for p in prims], np.int64), ntris)
-    out = (np.concatenate(tris) + shift[:, None], np.concatenate(provoking) + shift)
+    tris, provoking = [], []
+    i = 0
+    while i < n:
+        mode, start, count = prims[i]
+        j = i + 1
+        while j < n and prims[j][0] == mode and prims[j][2] == count and split[j] == split[i]:
+            j += 1
+        t, p = _triangles(mode, count, split[i])
+        if j - i == 1:
+            tris.append(t + start)
+            provoking.append(p + start)
+        else:                                  # (the rows of a run are consecutive)
+            shift = start + count * np.arange(j - i)
+            tris.append((t[None] + shift[:, None, None]).reshape(-1, 3))
+            provoking.append((p[None] + shift[:, None]).reshape(-1))
+        i = j
+    out = (np.concatenate(tris), np.concatenate(provoking))
     total = prims[-1][1] + prims[-1][2] - prims[0][1]
     return _remember(key, out) if key is not None and total <= _CACHE_VERTICES else out
 

@@ -120,10 +120,10 @@ def vertex_only(ctx, batch):
 
 # A batch is drawn once it holds this many vertices (the per-vertex arrays stay bounded); one
 # of several segments (primitives of different matrices or materials) once it holds
-# SEGMENTED_VERTICES, so that the raster queue's background thread gets its triangles while
+# SEGMENTED_VERTICES, so that the raster queue's band threads get its triangles while
 # the program draws on (softgl.raster.triangles).
 BATCH_VERTICES = 1 << 16
-SEGMENTED_VERTICES = 4096
+SEGMENTED_VERTICES = 8192
 
 
 def submit_immediate(ctx, batch):

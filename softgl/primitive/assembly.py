@@ -163,7 +163,11 @@ def assemble(d, batch, verts, recording=False):
     mode = batch.mode
     fill = d.polygon_mode == (C.GL_FILL, C.GL_FILL)
     if mode in TRIANGLE_MODES and fill:
-        tris, provoking = _triangle_batch(batch.prims, verts.codes, recording)
+        groups = getattr(batch, "groups", None)
+        if groups is not None and 4 * len(groups) <= len(batch.prims):   # (GLU shapes)
+            tris, provoking = _grouped_triangles(batch.groups, verts.codes, recording)
+        else:
+            tris, provoking = _triangle_batch(batch.prims, verts.codes, recording)
         return [Primitives(TRIANGLES, tris, provoking, verts)]
     if mode in POINT_MODES:
         return [Primitives(POINTS, np.arange(len(verts.pos_clip)), None, verts)]
@@ -177,6 +181,21 @@ def assemble(d, batch, verts, recording=False):
     for m, start, count in batch.prims:
         out.extend(_primitive(d, m, None, start, count, verts, recording))
     return out
+
+
+def _grouped_triangles(groups, codes, recording):
+    """_triangle_batch of the joined batches ((first row, rows, prims from row 0), ...): each
+    batch's triangles as it would have them alone (kept: a GLU shape's prims repeat), shifted
+    to its rows - the same arrays as _triangle_batch of all the prims."""
+    tris, provoking, ntris, starts = [], [], [], []
+    for start, count, prims in groups:
+        t, p = _triangle_batch(prims, codes[start:start + count], recording)
+        tris.append(t)
+        provoking.append(p)
+        ntris.append(len(p))
+        starts.append(start)
+    shift = np.repeat(np.array(starts, np.int64), ntris)
+    return np.concatenate(tris) + shift[:, None], np.concatenate(provoking) + shift
 
 
 def _triangle_batch(prims, codes, recording):

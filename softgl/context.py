@@ -3,7 +3,7 @@ import threading
 
 import numpy as np
 
-from . import errors
+from . import _warm, errors
 from .framebuffer import ACCUM_CHOICES, DEPTH_CHOICES, STENCIL_CHOICES, Framebuffer
 from .state import MAX_VIEWPORT_DIM, State
 
@@ -86,7 +86,7 @@ class Context:
         # Triangles set up but not rasterized yet (softgl.raster.triangles.Queue, or None), run
         # before anything else touches the buffers (the framebuffer property).
         self.queued = None
-        self.inflight = None            # the queue last handed to the background thread (Future)
+        self.inflight = None            # the queue last handed to the band threads (.result())
         # What the entry points changed since the last derived state (softgl.state.derived:
         # CHANGED_*, set by softgl.api._entry), and that state, which derive() builds on.
         self.changed = 2
@@ -95,6 +95,7 @@ class Context:
         if record:
             self.recorder = Context.recorder_factory(self)
         self.make_current()
+        _warm.maybe_start()             # a first run: compile on the other cores too
 
     def _new_framebuffer(self):
         try:

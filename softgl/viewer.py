@@ -6,6 +6,8 @@ callbacks, and each redisplay is shown.  No GL driver is involved: softgl render
 """
 import time
 
+import numpy as np
+
 from .glut import constants as G
 from .glut.window import LeaveMainLoop, config
 
@@ -20,12 +22,32 @@ _BUTTONS = {1: G.GLUT_LEFT_BUTTON, 2: G.GLUT_MIDDLE_BUTTON, 3: G.GLUT_RIGHT_BUTT
             4: 3, 5: 4}                      # freeglut reports the wheel as buttons 3 and 4
 
 
+def _present(view, holder, image):
+    """Show ``image`` ((H, W, 3 or 4) uint8, top row first) in the Tk label ``view``: pasted into
+    the PhotoImage ``holder["photo"]`` shows already (a fifth of the cost of a new PhotoImage
+    per frame: 0.7 against 3.7 ms at 300x300), a new one only when the size changes."""
+    from PIL import Image, ImageTk
+    h, w = image.shape[:2]
+    if image.ndim == 3 and image.shape[2] == 4 and image.flags.c_contiguous:
+        # RGBA8 pixels read as RGB in one pass (the raw decoder skips every fourth byte)
+        frame = Image.frombuffer("RGB", (w, h), image, "raw", "RGBX", 0, 1)
+    else:
+        frame = Image.fromarray(np.ascontiguousarray(image[..., :3]))
+    photo = holder.get("photo")
+    if photo is not None and (photo.width(), photo.height()) == frame.size:
+        photo.paste(frame)
+        return
+    holder["photo"] = ImageTk.PhotoImage(frame)
+    view.configure(image=holder["photo"], width=frame.size[0], height=frame.size[1])
+
+
 def run_window(state):
     """Run the main loop of GLUT ``state`` in a Tk window until it is closed or the program
     leaves (glutLeaveMainLoop, sys.exit); an exception in a callback ends it and propagates."""
     try:
+        import _tkinter
         import tkinter as tk
-        from PIL import ImageTk, Image
+        from PIL import ImageTk  # noqa: F401 - _present needs it: fail here, with the message
     except ImportError as e:                 # Python without Tk
         raise RuntimeError(f"softgl run --window needs Tk (tkinter): {e}") from None
     try:
@@ -55,17 +77,23 @@ def run_window(state):
     def show():
         state.render_frame(shown["index"])
         shown["index"] += 1
-        image = Image.fromarray(win.context.image()[..., :3])
-        shown["photo"] = ImageTk.PhotoImage(image)
-        view.configure(image=shown["photo"], width=win.width, height=win.height)
+        _present(view, shown, win.context.image())
 
     @guarded
     def tick():
+        # the window's own events first (keys, mouse, resizing) and Tk's idle work (mapping,
+        # geometry, redrawing): a redraw scheduled without a timer's delay would otherwise
+        # keep Tk from doing either
+        while root.tk.dooneevent(_tkinter.WINDOW_EVENTS | _tkinter.DONT_WAIT):
+            if outcome:
+                return
+        root.update_idletasks()
         state.run_idle()
         state.fire_timers(state.elapsed_ms())
         if state.any_redisplay():
             show()
-        root.after(1 if state.idle is not None else 8, tick)
+        # with an idle callback, redraw at once (a 1 ms timer made gears run at 134 fps)
+        root.after(0 if state.idle is not None else 8, tick)
 
     def modifiers(event):
         state.modifiers = (G.GLUT_ACTIVE_SHIFT if event.state & 0x1 else 0) | \
@@ -169,7 +197,7 @@ class LiveWindow:
         self.size = (width, height)
         self.queue = []
         self.closed = False
-        self.photo = None
+        self.shown = {}
 
         def mods(event):
             return dict(shift=bool(event.state & 0x1), ctrl=bool(event.state & 0x4),
@@ -206,10 +234,7 @@ class LiveWindow:
         """Show ``image`` ((H, W, 3 or 4) uint8, top row first)."""
         if self.closed:
             return
-        from PIL import Image, ImageTk
-        self.photo = ImageTk.PhotoImage(Image.fromarray(image[..., :3]))
-        h, w = image.shape[:2]
-        self.view.configure(image=self.photo, width=w, height=h)
+        _present(self.view, self.shown, image)
         self.root.update()
 
     def events(self):

@@ -17,15 +17,18 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def test_the_list_is_what_the_lecture_scene_compiles():
     entries = _warm.load_list()
     assert len(entries) >= 5
-    names = {(m, a) for m, a, _ in entries}
+    names = {(m, a) for m, a, _, _ in entries}
     assert ("softgl.raster._kernels", "draw_triangles") in names
     assert ("softgl.raster._kernels", "draw_triangles_textured") in names
     softgl.Context(64, 48)
     lecture_scene(gl, glu, 64, 48)
     gl.glFinish()
-    for module, attr, sig in entries:
+    assert {(m, a) for m, a, _, first in entries if first} == _warm.FIRST
+    for module, attr, sig, first in entries:
         d = _warm._dispatcher(module, attr)
         assert d is not None, f"{module}.{attr} is not a kernel any more: run tools/record_kernels.py"
+        if first:      # compiled inside another kernel (loaded whole from the cache): as a call
+            d.compile(sig)
         assert tuple(sig) in d.overloads, \
             f"{module}.{attr} is called with other argument types now: run tools/record_kernels.py"
 
@@ -112,10 +115,10 @@ def test_no_helper_with_softgl_no_warm(tmp_path):
 
 
 def test_a_helper_compiles_its_entries_into_the_cache(tmp_path):
-    first = [e for e in _warm.load_list() if e[1] == "unorm8"]
-    assert first, "the list has lost its smallest kernel: pick another for this test"
-    listed = tmp_path / "list.pkl"
-    listed.write_bytes(pickle.dumps(first))
+    from numba import types
+    listed = tmp_path / "list.pkl"          # one small kernel, a float argument
+    listed.write_bytes(pickle.dumps([("softgl.fragment._kernels", "unorm8", (types.float64,),
+                                      False)]))
     cache = tmp_path / "cache"
     env = dict(os.environ, SOFTGL_CACHE_DIR=str(cache), SOFTGL_WARM_LIST=str(listed),
                SOFTGL_WARM_CHILD="1")
@@ -132,3 +135,43 @@ def test_a_helper_compiles_its_entries_into_the_cache(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], env=dict(env, SOFTGL_NO_WARM="1"),
                          cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.stdout.strip() == "0", out.stderr
+
+
+class _FakeCache:
+    def __init__(self):
+        self.calls = 0
+
+    def load_overload(self, sig, target_context):
+        self.calls += 1
+        return None if self.calls == 1 else "loaded"
+
+
+class _FakeDispatcher:
+    def __init__(self):
+        self._cache = _FakeCache()
+
+
+def test_the_program_waits_for_a_helper_that_is_compiling_a_first_kernel(tmp_path):
+    # (the helper ends without removing its marker: a helper that died; not reaped either)
+    marker = str(tmp_path / "busy")
+    helper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(0.6)"])
+    with open(marker, "w") as f:
+        f.write(str(helper.pid))
+    d = _FakeDispatcher()
+    _warm._wait_for_helper(d, marker, helper)
+    t = time.monotonic()
+    assert d._cache.load_overload(("sig",), None) == "loaded"      # looked again after waiting
+    assert 0.3 <= time.monotonic() - t < 30                        # until the helper ended
+
+
+def test_the_program_does_not_wait_for_a_helper_that_is_gone(tmp_path):
+    marker = str(tmp_path / "busy")
+    gone = subprocess.Popen([sys.executable, "-c", "pass"])
+    gone.wait()
+    with open(marker, "w") as f:
+        f.write(str(gone.pid))
+    d = _FakeDispatcher()
+    _warm._wait_for_helper(d, marker, gone)
+    t = time.monotonic()
+    assert d._cache.load_overload(("sig",), None) is None         # it compiles, at once
+    assert time.monotonic() - t < 0.3

@@ -1,6 +1,6 @@
 """Write softgl/_warm_kernels.pkl: the kernels the lecture scene compiles on a first run, called
 from Python, in the order it compiles them (the list softgl._warm's helper processes compile
-from its other end).  Renders the scene in a new process with an empty kernel cache (20-30 s).
+from its other end), and before them those of softgl._warm.FIRST, compiled inside others.  Renders the scene in a new process with an empty kernel cache (20-30 s).
 
     python tools/record_kernels.py [--check]
 
@@ -24,11 +24,17 @@ from numba.core import event
 depth = []
 seen = []
 
+import softgl._warm as warm
+first = {{}}
+
 class Listener(event.Listener):
     def on_start(self, ev):
         depth.append(ev.data["dispatcher"])
         if len(depth) == 1:
             seen.append((ev.data["dispatcher"], tuple(ev.data["args"])))
+        else:
+            first.setdefault(id(ev.data["dispatcher"]), (ev.data["dispatcher"],
+                                                          tuple(ev.data["args"])))
 
     def on_end(self, ev):
         depth.pop()
@@ -46,13 +52,17 @@ for name, mod in list(sys.modules.items()):
         for attr, value in list(vars(mod).items()):
             names.setdefault(id(value), (name, attr))
 entries = []
+for d, sig in list(first.values()):   # the FIRST kernels (compiled inside others), in order
+    where = (d.py_func.__module__, d.py_func.__name__)
+    if where in warm.FIRST and getattr(sys.modules[where[0]], where[1], None) is d:
+        entries.append((where[0], where[1], sig, True))
 for d, sig in seen:
     where = names.get(id(d))
     if where is None:
         print("not found at module level:", d, file=sys.stderr)
         continue
-    if (where[0], where[1], sig) not in entries:
-        entries.append((where[0], where[1], sig))
+    if (where[0], where[1], sig, False) not in entries:
+        entries.append((where[0], where[1], sig, False))
 with open({out!r}, "wb") as f:
     pickle.dump(entries, f)
 """
@@ -81,8 +91,8 @@ def main():
         sys.exit(0 if same else 1)
     with open(_warm.LIST_PATH, "wb") as f:
         pickle.dump(entries, f)
-    for m, attr, sig in entries:
-        print(f"{m}.{attr}  ({len(sig)} arguments)")
+    for m, attr, sig, first in entries:
+        print(f"{m}.{attr}  ({len(sig)} arguments){'  first' if first else ''}")
     print(f"{len(entries)} kernels -> {os.path.relpath(_warm.LIST_PATH, ROOT)}")
 
 

@@ -23,6 +23,7 @@ from . import _kernels
 # Rough serial costs (ns) that decide whether the kernel is worth splitting across threads
 # (softgl._parallel.parts_for): per triangle, per pixel of the draw's bounding box.
 TRIANGLE_NS, PIXEL_NS, PHONG_PIXEL_NS = 20, 60, 150
+TEXTURED_PIXEL_NS = 130      # (textured-720p's lit textured spheres, 1.3-2.9 ms each: worth two parts)
 _NO_IDS = np.zeros((1, 1), np.int32)
 _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
@@ -223,7 +224,9 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
             d.fsf, mode, ids, planes, back, *lighting,
             *(textures or _NO_TEXTURES), bool(d.separate_specular)),
            parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
-                     (PHONG_PIXEL_NS if mode == _kernels.PHONG else PIXEL_NS)))
+                     (PHONG_PIXEL_NS if mode == _kernels.PHONG else
+                      TEXTURED_PIXEL_NS if textures is not None and textures[0] > 0 else
+                      PIXEL_NS)))
     return planes, back
 
 

@@ -102,17 +102,11 @@ def _xvfb():
     exe = shutil.which("Xvfb")
     if exe is None:
         sys.exit("window_fps needs Xvfb (Debian package xvfb; make install-test installs it)")
-    r, w = os.pipe()
-    proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1280x1024x24",
-                             "-nolisten", "tcp"], pass_fds=(w,), stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    os.close(w)
-    with os.fdopen(r) as f:
-        number = f.readline().strip()
-    if not number:
-        proc.kill()
+    from softgl.toolkits.tk import start_xvfb
+    proc, display = start_xvfb(exe, "1280x1024x24")
+    if proc is None:
         sys.exit("Xvfb did not start")
-    return proc, f":{number}"
+    return proc, display
 
 
 def _run(cmd, env, out, seconds):

@@ -306,6 +306,14 @@ def _unit(k):
 
 
 @span_helper
+def _blend_inputs(cs, i, old):
+    """The source colour of pixel i, clamped, and the destination's, from its RGBA8 word."""
+    return (_clamp01(cs[R, i]), _clamp01(cs[G, i]), _clamp01(cs[B, i]), _clamp01(cs[A, i]),
+            _unit(old & np.uint32(0xFF)), _unit((old >> np.uint32(8)) & np.uint32(0xFF)),
+            _unit((old >> np.uint32(16)) & np.uint32(0xFF)), _unit(old >> np.uint32(24)))
+
+
+@span_helper
 def _blend_alpha_write(cs, color32, py, x0, n, mk, cm, fsf):
     """_blend_write when both factors depend on the source alpha alone (GL_ZERO, GL_ONE,
     GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, the constant ones) and the equation is GL_FUNC_ADD:
@@ -319,14 +327,7 @@ def _blend_alpha_write(cs, color32, py, x0, n, mk, cm, fsf):
     for i in range(n):
         j = _u(x0 + i)
         old = color32[py, j]
-        r = _clamp01(cs[R, i])
-        g = _clamp01(cs[G, i])
-        b = _clamp01(cs[B, i])
-        a = _clamp01(cs[A, i])
-        dr = _unit(old & np.uint32(0xFF))
-        dg = _unit((old >> np.uint32(8)) & np.uint32(0xFF))
-        db = _unit((old >> np.uint32(16)) & np.uint32(0xFF))
-        da = _unit(old >> np.uint32(24))
+        r, g, b, a, dr, dg, db, da = _blend_inputs(cs, i, old)
         ts = _term(s3, a)
         td = _term(d3, a)
         r = _clamp01(r * (s0r + ts) + dr * (d0r + td))
@@ -355,14 +356,7 @@ def _blend_write(cs, color32, py, x0, n, mk, cm, src, dst, eq, fsf):
     for i in range(n):
         j = _u(x0 + i)
         old = color32[py, j]
-        r = _clamp01(cs[R, i])
-        g = _clamp01(cs[G, i])
-        b = _clamp01(cs[B, i])
-        a = _clamp01(cs[A, i])
-        dr = _unit(old & np.uint32(0xFF))
-        dg = _unit((old >> np.uint32(8)) & np.uint32(0xFF))
-        db = _unit((old >> np.uint32(16)) & np.uint32(0xFF))
-        da = _unit(old >> np.uint32(24))
+        r, g, b, a, dr, dg, db, da = _blend_inputs(cs, i, old)
         sat = min(a, 1.0 - da)
         fr = _factor(s0r, s1, s2, s3, s4, r, dr, a, da)
         fg = _factor(s0g, s1, s2, s3, s4, g, dg, a, da)

@@ -123,6 +123,22 @@ class SoftglTkContext:
         self.label.configure(image=self.photo)
 
 
+def start_xvfb(exe, screen="1920x1080x24"):
+    """Start Xvfb (the executable ``exe``) on a free display: (process, ":N"), or (None, None)
+    when it did not start."""
+    r, w = os.pipe()
+    proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", screen, "-nolisten",
+                             "tcp"], pass_fds=(w,), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    os.close(w)
+    with os.fdopen(r) as f:
+        number = f.readline().strip()
+    if not number:
+        proc.kill()
+        return None, None
+    return proc, f":{number}"
+
+
 class TkServer:
     """Patches tkinter (display, main loop, timers, callback errors) and serves the GL
     widgets' contexts for one run's ``session``."""
@@ -187,18 +203,11 @@ class TkServer:
                 return
             raise RuntimeError("softgl run: Tk needs an X server even to render offscreen;"
                                " install Xvfb (Debian package xvfb) or set DISPLAY")
-        r, w = os.pipe()
-        proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1920x1080x24",
-                                 "-nolisten", "tcp"], pass_fds=(w,), stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL)
-        os.close(w)
-        with os.fdopen(r) as f:
-            number = f.readline().strip()
-        if not number:
-            proc.kill()
+        proc, display = start_xvfb(exe)
+        if proc is None:
             raise RuntimeError("softgl run: the private Xvfb for Tk did not start")
         self.xvfb = proc
-        os.environ["DISPLAY"] = f":{number}"
+        os.environ["DISPLAY"] = display
         atexit.register(self.stop_display)
 
     def stop_display(self):

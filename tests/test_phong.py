@@ -185,3 +185,45 @@ def test_visibility_pass_clamps_a_colour_sum_above_one():
     fast, slow = textured_highlight(True), textured_highlight(False)
     assert (slow[..., :3] == 255).all()                  # saturated everywhere
     np.testing.assert_array_equal(fast, slow)
+
+
+def overlapping_spheres(wait_each):
+    """Eight small lit spheres overlapping in depth, per-fragment lit; each draw's shading pass
+    is too small to split, so it runs on a band thread while the next draw resolves its
+    visibility (raster.triangles.Shading) - unless ``wait_each`` finishes every draw first."""
+    from softgl import glu
+    from softgl.raster import triangles
+    ctx = softgl.Context(96, 72)
+    glEnable(GL_DEPTH_TEST)
+    glMatrixMode(GL_PROJECTION)
+    glFrustum(-1, 1, -0.75, 0.75, 1, 20)
+    glMatrixMode(GL_MODELVIEW)
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glLightfv(GL_LIGHT0, GL_POSITION, (1, 2, 1, 0))
+    glMaterialfv(GL_FRONT, GL_SPECULAR, (1, 1, 1, 1))
+    glMaterialf(GL_FRONT, GL_SHININESS, 30)
+    glShadeModel(GL_PHONG_WIN)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    q = glu.gluNewQuadric()
+    handed_on = 0
+    for k in range(8):
+        glPushMatrix()
+        glTranslatef(-1.2 + 0.35 * k, 0.2 * ((-1) ** k), -4 - 0.3 * k)
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.2 + 0.1 * k, 0.5, 0.9 - 0.1 * k, 1))
+        glu.gluSphere(q, 0.6, 16, 12)
+        glPopMatrix()
+        glFlush() if wait_each else None
+        handed_on += isinstance(ctx.inflight, triangles.Shading)
+    return ctx.image(), glReadPixels(0, 0, 96, 72, GL_DEPTH_COMPONENT, GL_FLOAT), handed_on
+
+
+def test_shading_passes_overlapped_with_the_next_draw_give_the_image_drawn_in_turn():
+    from softgl import _parallel
+    img, depth, handed_on = overlapping_spheres(False)
+    ref, ref_depth, _ = overlapping_spheres(True)
+    if _parallel.thread_count() > 1:
+        assert handed_on >= 4                          # the passes did run on the band thread
+    assert len(np.unique(img[..., :3].reshape(-1, 3), axis=0)) > 50
+    np.testing.assert_array_equal(img, ref)
+    np.testing.assert_array_equal(depth, ref_depth)

@@ -198,6 +198,19 @@ class Bands:
             raise error
 
 
+class Shading(Bands):
+    """A per-fragment shading pass handed to band thread 0 (raster.triangles.draw): Bands, and
+    which triangle-id buffer it reads (``slot``), with the Future of the last pass to read
+    each buffer (``slots``)."""
+
+    __slots__ = ("slot", "slots")
+
+    def __init__(self, futures, slot, slots):
+        super().__init__(futures)
+        self.slot = slot
+        self.slots = slots
+
+
 def _part_after(before, kernel, args, part, parts):
     for f in set(before):
         if f is not None:
@@ -244,28 +257,49 @@ def draw(ctx, d, prims, lighting=None):
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
                    textures=_kernels.texture_args(d))
         return
-    fb = ctx.framebuffer
     textures = _kernels.texture_args(d)
     if not d.two_pass:
-        run_kernel(fb, d, verts, prims.index, prims.provoking, d.rect, d.fs, _kernels.PHONG,
-                   False, d.two_side, prims.polygon, lighting, textures=textures)
+        run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
+                   _kernels.PHONG, False, d.two_side, prims.polygon, lighting,
+                   textures=textures)
         return
     # A visibility pass first resolves depth, so that only the fragment that survives is
-    # shaded.  The shading pass only needs the pixels the draw can cover.
+    # shaded.  The shading pass only needs the pixels the draw can cover.  While the shading
+    # pass of the draw before runs on a band thread (it writes colour only, reading its own
+    # triangle ids), this one's visibility pass may go on: depth and the other id buffer.
+    shading = getattr(ctx, "inflight", None)          # (explain's replay targets have none)
+    if not isinstance(shading, Shading) or ctx.pending is not None or ctx.queued is not None:
+        shading = None
+    fb = ctx.buffers if shading is not None else ctx.framebuffer
+    slot = 1 - shading.slot if shading is not None else 0
+    if shading is not None and shading.slots[slot] is not None:
+        shading.slots[slot].result()        # (the pass before that one read these ids)
     box = pixel_box(verts.fixed, d.rect)
     if _area(box) == 0:
         return
-    ids = fb.triangle_ids()
+    ids = fb.triangle_ids(slot)
     ids[box[1]:box[3], box[0]:box[2]] = -1
     planes, back = run_kernel(fb, d, verts, prims.index, prims.provoking, box, d.fs,
                               _kernels.VISIBILITY, False, d.two_side, prims.polygon, lighting,
                               ids, len(prims.index))
     kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
         _kernels.shade_visible
-    launch(kernel,
-           (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
-            bool(d.separate_specular)),
-           parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS))
+    args = (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
+            bool(d.separate_specular))
+    parts = parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS)
+    bands = thread_count()
+    if parts > 1 or bands <= 1 or kernel is not _kernels.shade_visible or \
+            getattr(ctx, "recorder", True) is not None:      # (textures may change after)
+        if shading is not None:                     # (in order: after the pass before)
+            ctx.finish_drawing()
+        launch(kernel, args, parts)
+        return
+    # a pass too small to split: on band thread 0, after everything handed on before it
+    before = ctx.inflight.futures if ctx.inflight is not None else [None]
+    future = band_thread(0).submit(_part_after, before, kernel, args, 0, 1)
+    slots = list(shading.slots) if shading is not None else [None, None]
+    slots[slot] = future
+    ctx.inflight = Shading([future] * bands, slot, slots)
 
 
 def pixel_box(fixed, rect):

@@ -30,13 +30,13 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize("name,keys,frames", CASES,
-                         ids=[f"{n[:-3]}-{k or 'nokeys'}-{f}" for n, k, f in CASES])
-def test_program_matches_mesa_and_freeglut(name, keys, frames, xdisplay, tmp_path):
+def _matches_mesa(prog, label, keys, frames, xdisplay, tmp_path):
+    """The last frame of ``prog`` on softgl against Mesa + freeglut's, within the criterion
+    (the reference not blank); the images and their difference kept in tmp_path."""
     ours, theirs = str(tmp_path / "softgl.png"), str(tmp_path / "mesa.png")
-    r = run_softgl(program(name), ours, keys, frames)
+    r = run_softgl(prog, ours, keys, frames)
     assert r.returncode == 0, r.stderr
-    m = run_mesa(program(name), theirs, xdisplay, keys, frames)
+    m = run_mesa(prog, theirs, xdisplay, keys, frames)
     assert m.returncode == 0, m.stderr
     a, b = load(ours), load(theirs)
     assert a.shape == b.shape
@@ -44,8 +44,14 @@ def test_program_matches_mesa_and_freeglut(name, keys, frames, xdisplay, tmp_pat
     ok, frac, mean = reference.compare(b, a)
     if not ok:
         reference.save_diff(str(tmp_path / "diff"), b[::-1], a[::-1])
-    assert ok, f"{name} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean {mean:.3f}/255" \
-               f" (images in {tmp_path})"
+    assert ok, f"{label} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean " \
+               f"{mean:.3f}/255 (images in {tmp_path})"
+
+
+@pytest.mark.parametrize("name,keys,frames", CASES,
+                         ids=[f"{n[:-3]}-{k or 'nokeys'}-{f}" for n, k, f in CASES])
+def test_program_matches_mesa_and_freeglut(name, keys, frames, xdisplay, tmp_path):
+    _matches_mesa(program(name), name, keys, frames, xdisplay, tmp_path)
 
 
 # The textured NeHe lessons of the PyOpenGL-Demo package (a test dependency), unchanged, through
@@ -73,16 +79,4 @@ def test_textured_nehe_lesson_matches_mesa_and_freeglut(lesson, keys, frames, xd
     except ImportError:
         pytest.fail("the PyOpenGL-Demo package is not installed: pip install -e '.[test]'")
     monkeypatch.setenv("PYOPENGL_DEMO_PROGRAM", lesson)
-    ours, theirs = str(tmp_path / "softgl.png"), str(tmp_path / "mesa.png")
-    r = run_softgl(program("pyopengl_demo.py"), ours, keys, frames)
-    assert r.returncode == 0, r.stderr
-    m = run_mesa(program("pyopengl_demo.py"), theirs, xdisplay, keys, frames)
-    assert m.returncode == 0, m.stderr
-    a, b = load(ours), load(theirs)
-    assert a.shape == b.shape
-    assert (b.reshape(-1, 3).std(axis=0) > 0).any(), "the reference frame is blank"
-    ok, frac, mean = reference.compare(b, a)
-    if not ok:
-        reference.save_diff(str(tmp_path / "diff"), b[::-1], a[::-1])
-    assert ok, f"{lesson} keys={keys!r}: {frac:.3%} of pixels off by > 2/255, mean " \
-               f"{mean:.3f}/255 (images in {tmp_path})"
+    _matches_mesa(program("pyopengl_demo.py"), lesson, keys, frames, xdisplay, tmp_path)

@@ -107,8 +107,8 @@ def _materials(inp, mat, acc, n, material, model):
         ez = inp[INP_EZ, i]
         vl = math.sqrt(ex * ex + ey * ey + ez * ez)
         ok = local and vl > 0.0
-        mat[MAT_VX, i] = (-ex / vl if ok else 0.0) if local else 0.0
-        mat[MAT_VY, i] = (-ey / vl if ok else 0.0) if local else 0.0
+        mat[MAT_VX, i] = -ex / vl if ok else 0.0           # (not local: (0, 0, 1))
+        mat[MAT_VY, i] = -ey / vl if ok else 0.0
         mat[MAT_VZ, i] = (-ez / vl if ok else 0.0) if local else 1.0
         acc[ACC_R, i] = er + ar * amr
         acc[ACC_G, i] = eg + ag * amg

@@ -315,7 +315,10 @@ def _sub_region(obj, level, xoffset, yoffset, width, height, dims):
     return lvl
 
 
-def _write_sub(obj, lvl, level, x, y, texels):
+def _write_sub(ctx, obj, lvl, level, x, y, texels):
+    """Texels written in place (glTexSubImage, glCopyTexSubImage): after the draws handed to
+    other threads that may still sample them (softgl.raster.triangles)."""
+    ctx.finish_drawing()
     h, w = texels.shape[:2]
     lvl.texels[y:y + h, x:x + w] = texels
     if level == obj.params.base_level and obj.params.generate_mipmap:
@@ -336,7 +339,7 @@ def _tex_sub_image(ctx, target, level, xoffset, yoffset, width, height, fmt, glt
     if pixels is None:
         raise ValueError(f"{what}: pixels is None")
     rgba = _client_rgba8(ctx, pixels, w, h, fmt, gltype, f"{what} pixels")
-    _write_sub(obj, lvl, level, x, y, to_texels(rgba, lvl.internal_format))
+    _write_sub(ctx, obj, lvl, level, x, y, to_texels(rgba, lvl.internal_format))
 
 
 @entry
@@ -416,7 +419,7 @@ def glCopyTexSubImage1D(ctx, target, level, xoffset, x, y, width):
     obj = _bound(ctx, C.GL_TEXTURE_1D)
     lvl = _sub_region(obj, level, xo, 0, w, 1, 1)
     rgba = _framebuffer_rgba8(ctx, as_int(x, "x"), as_int(y, "y"), w, 1)
-    _write_sub(obj, lvl, level, xo, 0, to_texels(rgba, lvl.internal_format))
+    _write_sub(ctx, obj, lvl, level, xo, 0, to_texels(rgba, lvl.internal_format))
 
 
 @entry
@@ -428,7 +431,7 @@ def glCopyTexSubImage2D(ctx, target, level, xoffset, yoffset, x, y, width, heigh
     obj = _bound(ctx, C.GL_TEXTURE_2D)
     lvl = _sub_region(obj, level, xo, yo, w, h, 2)
     rgba = _framebuffer_rgba8(ctx, as_int(x, "x"), as_int(y, "y"), w, h)
-    _write_sub(obj, lvl, level, xo, yo, to_texels(rgba, lvl.internal_format))
+    _write_sub(ctx, obj, lvl, level, xo, yo, to_texels(rgba, lvl.internal_format))
 
 
 # glGetTexImage returns the base format's components (Mesa: L, I -> (L, 0, 0, 1); LA ->

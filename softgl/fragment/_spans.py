@@ -279,6 +279,18 @@ def _write(cs, color32, py, x0, n, mk, cm):
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
 
 
+@span_helper
+def write_points(cs, color32, py, xs, n):
+    """The colours cs[:, 0:n] clamped, converted as unorm8 and written at the pixels xs[0:n] of
+    row py, all channels (no blending or mask: a shading pass of fragments that are only
+    written, raster._kernels.shade_visible_texels)."""
+    for i in range(n):
+        color32[py, _u(xs[i])] = np.uint32(_to8(cs[R, i])) | \
+            (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
+            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
+            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+
+
 @helper
 def _term(k, x):
     """k x for a coefficient k of 0, 1 or -1, and exactly 0 for k = 0 (whatever x is)."""

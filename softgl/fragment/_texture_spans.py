@@ -20,7 +20,7 @@ and 1/(1/w) of the span (cs):
    gathers of the texels and the 8-bit lerps (two channels per 32-bit word), for one level or
    two, as one RGBA8 word per pixel (pk): one loop for each of nearest / linear and one / two
    levels, one wrap expression for GL_REPEAT and GL_CLAMP_TO_EDGE;
-3. ``_environment``, per channel: the texture environment of the unit (its mode and base
+3. ``environment``, per channel: the texture environment of the unit (its mode and base
    format fixed for the span) applied to cs in place.
 
 The integer arithmetic is 32-bit, so that the loops run 8 pixels per instruction (AVX2 width;
@@ -53,6 +53,8 @@ from ._texture import (_BIG, _CHANNEL_SHIFT, _HALF, _INV255, _LANES, _ONE, BASE_
 if not hasattr(CPUTargetOptions, "noalias"):
     CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
 span_call = _cached(_nrt=False, noalias=True)
+noalias_kernel = _cached(noalias=True)
+"""The same for a kernel called from Python whose array arguments never overlap."""
 
 _I = np.int32                # integer arithmetic in 32 bits (8 lanes where 64 bits give 4)
 LV_ROWS = 7                  # the level scratch lv (_levels), int32
@@ -324,7 +326,7 @@ def _env_channel(mode, base, c, cc, f, tc, ta):
 
 
 @span_helper
-def _environment(cs, pk, j0, n, mode, base, tf):
+def environment(cs, pk, j0, n, mode, base, tf):
     """cs[c, 0:n] = the texture environment of the texels pk[j0:j0 + n] applied to the colour,
     channel by channel (each loop reads and writes one row of cs)."""
     sa = _CHANNEL_SHIFT[3]
@@ -394,7 +396,7 @@ def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, lt, pk):
             tu.shape[0] < 1 or tf.shape[0] < 1:
         return
     texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex)
-    _environment(cs, pk, x0 & 1, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
+    environment(cs, pk, x0 & 1, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
 
 
 @span_helper
@@ -408,6 +410,38 @@ def texel_environment(tu, tf, p, rgba):
     for c in range(4):
         tc = f32((x >> _CHANNEL_SHIFT[c]) & 255) * _INV255
         rgba[c] = _env_channel(mode, base, c, tf[0, TF_ENV_COLOR + c], f32(rgba[c]), tc, ta)
+
+
+@helper
+def point_coords(planes, t, row, wx, wy, inv):
+    """texel_at's projected float32 (s, t) at the pixel (wx, wy), 1/(1/w) = inv there, from the
+    (s, t, r, q)/w plane rows row .. row + 3 of triangle t of ``planes`` (T, K, 3)."""
+    return _coords(planes[t, row, 0], planes[t, row, 1], planes[t, row, 2],
+                   planes[t, row + 1, 0], planes[t, row + 1, 1], planes[t, row + 1, 2],
+                   planes[t, row + 3, 0], planes[t, row + 3, 1], planes[t, row + 3, 2],
+                   wx, wy, inv)
+
+
+@span_helper
+def level0_texels(ss, tt, n, tu, tex, pk):
+    """pk[0:n] = the RGBA8 texels of packed unit 0 (its texels ``tex``) at the projected
+    coordinates (ss[i], tt[i]) on level 0 with the mag filter: texel_at's, for a unit that
+    computes no level of detail, over points of any triangles (raster._kernels'
+    shade_visible_texels).  The filter is a constant in each loop."""
+    rs = _I(0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1)
+    rt = _I(0 if tu[0, TU_WRAP_T] == WRAP_REPEAT else -1)
+    off = _I(tu[0, TU_LEVELS])
+    w = _I(tu[0, TU_LEVELS + 1])
+    h = _I(tu[0, TU_LEVELS + 2])
+    e = np.uint32(8)
+    if tu[0, TU_MAG] == 1:
+        for i in range(n):
+            lo, hi = _fetch(tex, off, w, h, rs, rt, True, ss[i], tt[i])
+            pk[i] = lo | np.uint32(hi << e)
+    else:
+        for i in range(n):
+            lo, hi = _fetch(tex, off, w, h, rs, rt, False, ss[i], tt[i])
+            pk[i] = lo | np.uint32(hi << e)
 
 
 @span_helper

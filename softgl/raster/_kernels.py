@@ -17,9 +17,10 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _at3, compare,
                                  write_plain)
 from ..lighting._equation import unit_normal
 from ..lighting import _spans as _lit_spans
-from ..fragment._texture import (TF_SIZE, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
+from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
-from ..fragment._texture_spans import (LT_SIZE, LV_ROWS, covered, span_unit_ok, texel_at,
+from ..fragment._texture_spans import (LT_SIZE, LV_ROWS, covered, environment, level0_texels,
+                                       noalias_kernel, point_coords, span_unit_ok, texel_at,
                                        texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
@@ -202,7 +203,8 @@ def _make_draw_triangles(TEXTURED, STAGED):
         flat_idx (T,): the provoking vertex of each triangle; rect: clip rectangle x0, y0, x1, y1;
         cull: 0 none, 1 front, 2 back, 3 both; offset_*: polygon offset (factor, units in depth
         units).  When out_planes has a row per triangle the planes and facing are stored there
-        (for shade_visible after a VISIBILITY pass), by band 0.
+        (for shade_visible after a VISIBILITY pass), by each band for the triangles that cover
+        a pixel of its rows (the values the same whichever band stores them).
 
         What happens to a covered pixel, by ``mode``: COLOR, its colour (interpolated or flat) goes
         through the fragment stage; PHONG, the same with the lighting equation per fragment
@@ -237,7 +239,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
         lit = mode == PHONG
         rgba = np.empty(7 if lit and separate else 4)
         flat = np.empty(4)
-        store = out_planes.shape[0] == tris.shape[0] and band == 0
+        store = out_planes.shape[0] == tris.shape[0]
         # the span's scratch (softgl.fragment._spans) and the RGBA8 pixels as 32-bit words
         mk = np.empty(width, np.bool_)
         zs = np.empty(width, np.int32)
@@ -296,9 +298,8 @@ def _make_draw_triangles(TEXTURED, STAGED):
             y1 = min((max(ay, max(by, cy)) >> SUBPIXEL_BITS) + 1, rect[3])
             if x0 >= x1 or y0 >= y1:
                 continue
-            # leave the triangles that miss this band's rows to the other threads (band 0 sees
-            # them all when it has to store the planes)
-            if not store and nbands > 1:
+            # leave the triangles that miss this band's rows to the other threads
+            if nbands > 1:
                 c0 = min(max(y0, 0) >> BAND_BITS, nchunks - 1)
                 c1 = (y1 - 1) >> BAND_BITS
                 if c1 - c0 + 1 < nbands:
@@ -355,8 +356,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
             for py in range(y0, y1):
                 if py != y0 and py & (BAND_ROWS - 1) == 0:
                     owner = owner + 1 if owner + 1 < nbands else 0
-                mine = owner == band
-                if not mine and (ready or not store):
+                if owner != band:
                     continue
                 fy = np.int64(py) * SUBPIXEL
                 E0 = e0dx * (fy - ay) - e0dy * (fx - ax)
@@ -397,8 +397,6 @@ def _make_draw_triangles(TEXTURED, STAGED):
                                 out_planes[t, c, j] = pl[c, j]
                         out_back[t] = back
                     ready = True
-                if not mine:
-                    continue              # (band 0 storing the planes of another band's triangle)
                 # --- the fragments of the span: a few pixels one by one ...
                 wy = py + 0.5
                 n = xe - xs
@@ -631,6 +629,62 @@ def _make_shade_visible(TEXTURED):
 
 shade_visible = _make_shade_visible(False)
 shade_visible_textured = _make_shade_visible(True)
+
+
+@noalias_kernel
+def shade_visible_texels(color, ids, rect, planes, vl, ntex, tu, tf, texels, band, nbands):
+    """The shading pass after VISIBILITY for a textured COLOR-mode draw that
+    draw_triangles_staged would draw, its unit computing no level of detail, and whose every
+    fragment that passes the depth test is only written (fs[FS.PLAIN], no fog, no stipple, a
+    depth test that keeps the first or last nearest fragment): each pixel of ``rect`` that a
+    triangle won gets that triangle's interpolated colour textured, as stages over the row's
+    pixels (of any triangles) - the bytes draw_triangles_staged leaves, with one fragment per
+    pixel textured instead of every one that passed the depth test when it was drawn.  The
+    ids of ``rect`` that it reads (the rows of ``band``) are left -1, as it needs them."""
+    h, w = ids.shape
+    ncol = planes.shape[1] - 2
+    if not _layout_fits(vl, ncol, COLOR, 0) or not _textures_fit(vl, ncol, ntex, tu, tf, texels):
+        return
+    if color.shape[0] != h or color.shape[1] != w or color.shape[2] != 4 or \
+            not span_unit_ok(ntex, tu, texels[0]) or _need_lod(ntex, tu):
+        return
+    colour = 2 + vl[VARY.COLOR]
+    tex_row = 2 + vl[VARY.TEX]
+    mode = tu[0, TU_ENV]
+    base = tu[0, TU_BASE]
+    cs = np.empty((4, w))
+    ss = np.empty(w, np.float32)
+    tt = np.empty(w, np.float32)
+    pk = np.empty(w, np.uint32)
+    xs = np.empty(w, np.int64)
+    ts = np.empty(w, np.int64)
+    color32 = color.view(np.uint32).reshape(h, w)
+    for py in range(max(rect[1], 0), min(rect[3], h)):
+        if (py >> BAND_BITS) % nbands != band:
+            continue
+        wy = py + 0.5
+        n = 0
+        for px in range(max(rect[0], 0), min(rect[2], w)):     # the row's fragments, densely
+            t = ids[py, px]
+            ids[py, px] = -1                  # (the buffer left as the visibility pass found it)
+            if t < 0 or t >= planes.shape[0]:
+                continue
+            ts[n] = t
+            xs[n] = px
+            n += 1
+        if n == 0:
+            continue
+        for i in range(n):               # (a loop of gathers from the planes, without branches)
+            t = ts[i]
+            wx = xs[i] + 0.5
+            oow = planes[t, 0, 0] + planes[t, 0, 1] * wx + planes[t, 0, 2] * wy
+            inv = 1.0 / oow if oow != 0.0 else 0.0
+            for c in range(4):
+                cs[c, i] = _at3(planes, t, colour + c, wx, wy) * inv
+            ss[i], tt[i] = point_coords(planes, t, tex_row, wx, wy, inv)
+        level0_texels(ss, tt, n, tu, texels[0], pk)
+        environment(cs, pk, 0, n, mode, base, tf)
+        _spans.write_points(cs, color32, py, xs, n)
 
 
 def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf):

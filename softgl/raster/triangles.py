@@ -16,7 +16,8 @@ threads own their tiles, no thread waits for another, and each keeps primitive o
 import numpy as np
 
 from .._parallel import band_thread, launch, parts_for, run_part, thread_count
-from ..state.layout import CULL_NONE
+from ..fragment._texture import TU_NEED_LOD
+from ..state.layout import CULL_NONE, FS, VARY
 from ..vertex.viewport import SUBPIXEL_BITS
 from . import _kernels
 
@@ -142,27 +143,35 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 
 def _hand_off(ctx, q):
-    """Run the queue ``q`` of ``ctx`` on the band threads (softgl._parallel.band_thread) while
-    this thread goes on, after what they were given already (the next access to the buffers
-    waits for it: Context.finish_drawing): band b of its rows on thread b when splitting pays
-    (worth_splitting), else whole on thread 0 once every band is done with what came
-    before; now, on this thread, when softgl runs on one thread."""
+    """Run the queue ``q`` of ``ctx`` on the band threads while this thread goes on (_behind):
+    split into bands of rows when that pays (worth_splitting)."""
     ctx.queued = None
     kernel, args, ntris, area = q.launch_args()
+    _behind(ctx, kernel, args, worth_splitting(ntris, area))
+
+
+def _behind(ctx, kernel, args, split, run=None):
+    """Run the launch ``kernel(*args, part, parts)`` on the band threads
+    (softgl._parallel.band_thread) after what they were given already, while this thread goes
+    on (the next access to the buffers waits for it: Context.finish_drawing): band b of its
+    rows on thread b when ``split``, else whole on thread 0 once every band is done with what
+    came before; now, on this thread, when softgl runs on one thread.  ``run`` replaces
+    softgl._parallel.run_part as what runs a part."""
+    run = run or run_part
     previous, bands = ctx.inflight, thread_count()
     if previous is not None and (bands <= 1 or len(previous.futures) != bands):
         ctx.inflight = None
         previous.result()                  # (first what the threads were given)
         previous = None
     if bands <= 1:
-        launch(kernel, args, 1)
+        run(kernel, args, 0, 1)
         return
     before = previous.futures if previous is not None else [None] * bands
-    if worth_splitting(ntris, area):
-        futures = [band_thread(b).submit(_part_after, (before[b],), kernel, args, b, bands)
+    if split:
+        futures = [band_thread(b).submit(_part_after, (before[b],), kernel, args, b, bands, run)
                    for b in range(bands)]
     else:
-        futures = [band_thread(0).submit(_part_after, before, kernel, args, 0, 1)] * bands
+        futures = [band_thread(0).submit(_part_after, before, kernel, args, 0, 1, run)] * bands
     ctx.inflight = Bands(futures)
 
 
@@ -211,11 +220,11 @@ class Shading(Bands):
         self.slots = slots
 
 
-def _part_after(before, kernel, args, part, parts):
+def _part_after(before, kernel, args, part, parts, run=run_part):
     for f in set(before):
         if f is not None:
             f.result()             # (the rows' earlier launches; their failure, if any)
-    run_part(kernel, args, part, parts)
+    run(kernel, args, part, parts)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
@@ -224,6 +233,17 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
     ``polygon``: culling and polygon offset apply (not to the triangles lines are drawn as);
     ``textures``: the draw's (ntex, tu, tf, texels) (raster._kernels.texture_args), or None
     for none."""
+    kernel, args, parts, planes, back = triangle_launch(
+        fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon, lighting,
+        ids, store, textures)
+    launch(kernel, args, parts)
+    return planes, back
+
+
+def triangle_launch(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
+                    lighting, ids=_NO_IDS, store=0, textures=None):
+    """run_kernel's launch, not run: (kernel, arguments, parts worth splitting it into, planes,
+    back)."""
     factor, units = d.offset if polygon else (0.0, 0.0)
     cull = d.cull if polygon else CULL_NONE
     vary = np.ascontiguousarray(verts.vary)
@@ -231,16 +251,27 @@ def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side
     planes = np.empty((store, 2 + vary.shape[1], 3))
     back = np.zeros(store, np.bool_)
     kernel = _kernels.triangle_kernel(d, textures, mode, verts.vl, fs)
-    launch(kernel,
-           (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
+    args = (fb.color, fb.depth, fb.stencil, verts.win, verts.fixed, vary, vary_back, verts.vl,
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,
-            d.fsf, mode, ids, planes, back, *lighting,
-            *(textures or _NO_TEXTURES), bool(d.separate_specular)),
-           parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
-                     (PHONG_PIXEL_NS if mode == _kernels.PHONG else
-                      TEXTURED_PIXEL_NS if textures is not None and textures[0] > 0 else
-                      PIXEL_NS)))
-    return planes, back
+            d.fsf, mode, ids, planes, back, *lighting, *(textures or _NO_TEXTURES),
+            bool(d.separate_specular))
+    parts = parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
+                      (PHONG_PIXEL_NS if mode == _kernels.PHONG else
+                       TEXTURED_PIXEL_NS if textures is not None and textures[0] > 0 else
+                       PIXEL_NS))
+    return kernel, args, parts, planes, back
+
+
+def _hands_off(ctx):
+    """May the textured draws of ``ctx`` be handed to the band threads (_behind) rather than
+    run now?  A softgl.Context's, with no batch pending (explain's targets and recording
+    contexts draw at once).  (A texture's texels are only ever replaced, never written in
+    place, but by glTexSubImage, which first waits: Context.finish_drawing.)"""
+    if getattr(ctx, "recorder", True) is not None or ctx.pending is not None:
+        return False
+    if ctx.queued is not None:                 # (in order: the queue first)
+        _hand_off(ctx, ctx.queued)
+    return True
 
 
 def draw(ctx, d, prims, lighting=None):
@@ -253,9 +284,24 @@ def draw(ctx, d, prims, lighting=None):
                 ctx, d, verts, prims.index, prims.provoking, d.fs, d.flat, two_side,
                 prims.polygon):
             return
+        textures = _kernels.texture_args(d)
+        if _texels_after(d, verts, prims):
+            if _hands_off(ctx):
+                _texels_behind(ctx, d, prims, textures)
+            else:
+                _two_pass(ctx, d, prims, d.lighting_state(False),
+                          _kernels.shade_visible_texels, (verts.vl, *textures), PIXEL_NS)
+            return
+        if _hands_off(ctx):
+            kernel, args, parts, _, _ = triangle_launch(
+                ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
+                _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
+                textures=textures)
+            _behind(ctx, kernel, args, parts > 1)
+            return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
-                   textures=_kernels.texture_args(d))
+                   textures=textures)
         return
     textures = _kernels.texture_args(d)
     if not d.two_pass:
@@ -263,10 +309,81 @@ def draw(ctx, d, prims, lighting=None):
                    _kernels.PHONG, False, d.two_side, prims.polygon, lighting,
                    textures=textures)
         return
-    # A visibility pass first resolves depth, so that only the fragment that survives is
-    # shaded.  The shading pass only needs the pixels the draw can cover.  While the shading
-    # pass of the draw before runs on a band thread (it writes colour only, reading its own
-    # triangle ids), this one's visibility pass may go on: depth and the other id buffer.
+    kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
+        _kernels.shade_visible
+    _two_pass(ctx, d, prims, lighting, kernel,
+              (verts.vl, *lighting, d.fs, *textures, bool(d.separate_specular)),
+              PHONG_PIXEL_NS)
+
+
+# A textured draw whose triangles' boxes hold at most this many pixels each on average is
+# drawn in two passes (_texels_after): a span of a small triangle costs its texels' stages
+# more than their pixels (about 35 ns a pixel, against 8 for the pixels of a row).
+TEXELS_AFTER_BOX = 256
+_LESS, _LEQUAL = 1, 3            # (fs[FS.DEPTH_FUNC]: GL_NEVER + i)
+
+
+def _texels_after(d, verts, prims):
+    """Is the textured COLOR-mode draw ``d`` better drawn as a visibility pass, then its
+    winning fragments textured (shade_visible_texels): small triangles, one unit of
+    fragment._texture_spans' case that needs no level of detail, and fragments that are only
+    written once they pass a depth test keeping the nearest (the pixels are then the same)?"""
+    t = d.textures
+    fs = d.fs
+    if t is None or d.separate_specular or d.flat or verts.vary_back is not None or \
+            not fs[FS.PLAIN] or fs[FS.DEPTH_FUNC] not in (_LESS, _LEQUAL) or fs[FS.FOG] or \
+            fs[FS.STIPPLE] or verts.vl[VARY.SPEC] >= 0:
+        return False
+    ntris = len(prims.index)
+    if ntris == 0 or t.n != 1 or t.tu[0, TU_NEED_LOD] != 0 or not t.staged():
+        return False
+    return _area(pixel_box(verts.fixed, d.rect)) <= TEXELS_AFTER_BOX * ntris
+
+
+def _texels_behind(ctx, d, prims, textures):
+    """_two_pass of a draw _texels_after chose, handed to the band threads (_behind): its
+    visibility pass, then shade_visible_texels, one after the other on each band's thread
+    (band b's pass reads the ids of band b's rows alone, and the planes of the triangles that
+    won them, which band b's visibility pass stored).  Triangle-id buffer 0 is -1 wherever no
+    pass is using it (shade_visible_texels leaves it so)."""
+    verts = prims.verts
+    box = pixel_box(verts.fixed, d.rect)
+    area = _area(box)
+    if area == 0:
+        return
+    fb = ctx.buffers
+    ids = fb.triangle_ids(0)
+    kernel, args, _, planes, _ = triangle_launch(
+        fb, d, verts, prims.index, prims.provoking, box, d.fs, _kernels.VISIBILITY, False,
+        False, prims.polygon, d.lighting_state(False), ids, len(prims.index))
+    _behind(ctx, kernel, args, worth_splitting(len(prims.index), area),
+            _Passes((fb.color, ids, box, planes, verts.vl, *textures)))
+
+
+class _Passes:
+    """What runs a part of a handed-off _texels_behind (as softgl._parallel.run_part runs a
+    part): the visibility pass, then shade_visible_texels (``shade``: its arguments but the
+    band), for the same rows."""
+
+    __slots__ = ("shade",)
+
+    def __init__(self, shade):
+        self.shade = shade
+
+    def __call__(self, kernel, args, part, parts):
+        run_part(kernel, args, part, parts)
+        run_part(_kernels.shade_visible_texels, self.shade, part, parts)
+
+
+def _two_pass(ctx, d, prims, lighting, kernel, args, pixel_ns):
+    """A visibility pass first resolves depth, so that only the fragment that survives is
+    shaded: then ``kernel`` (shade_visible, its textured variant, or shade_visible_texels)
+    shades the pixels the draw can cover, given (color, ids, box, planes, back) + ``args``
+    (shade_visible_texels takes no ``back``), its serial cost about ``pixel_ns`` a pixel of
+    the box.  While the untextured shading pass of the draw before runs on a band thread (it
+    writes colour only, reading its own triangle ids), this one's visibility pass may go on:
+    depth and the other id buffer."""
+    verts = prims.verts
     shading = getattr(ctx, "inflight", None)          # (explain's replay targets have none)
     if not isinstance(shading, Shading) or ctx.pending is not None or ctx.queued is not None:
         shading = None
@@ -282,11 +399,9 @@ def draw(ctx, d, prims, lighting=None):
     planes, back = run_kernel(fb, d, verts, prims.index, prims.provoking, box, d.fs,
                               _kernels.VISIBILITY, False, d.two_side, prims.polygon, lighting,
                               ids, len(prims.index))
-    kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
-        _kernels.shade_visible
-    args = (fb.color, ids, box, planes, back, verts.vl, *lighting, d.fs, *textures,
-            bool(d.separate_specular))
-    parts = parts_for((box[2] - box[0]) * (box[3] - box[1]) * PHONG_PIXEL_NS)
+    args = (fb.color, ids, box, planes) + \
+        (args if kernel is _kernels.shade_visible_texels else (back,) + args)
+    parts = parts_for((box[2] - box[0]) * (box[3] - box[1]) * pixel_ns)
     bands = thread_count()
     if parts > 1 or bands <= 1 or kernel is not _kernels.shade_visible or \
             getattr(ctx, "recorder", True) is not None:      # (textures may change after)

@@ -1,0 +1,131 @@
+"""Textured draws of small triangles drawn as a visibility pass, then their winning fragments
+textured (softgl.raster.triangles._texels_after, raster._kernels.shade_visible_texels), and
+textured draws handed to the band threads: the bytes of the one-pass kernel, on one thread and
+on two, and a glTexSubImage after a draw never reaching that draw."""
+import numpy as np
+import pytest
+
+import softgl
+from softgl import gl, glu
+from softgl.raster import _kernels
+from softgl.raster import triangles
+
+W, H = 160, 120
+
+
+def _texture(seed):
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, 256, (16, 32, 3), dtype=np.uint8)
+
+
+def _scene(tex, floor=False, after=None, env=gl.GL_MODULATE, filt=gl.GL_LINEAR):
+    """Lit textured spheres (small triangles) in front of one another, optionally behind a big
+    textured floor; ``after`` is called right after the spheres are drawn."""
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0.1, 0.2, 0.3, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(50, W / H, 0.5, 50)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0, 0.5, 4, 0, 0, 0, 0, 1, 0)
+    name = int(np.ravel(gl.glGenTextures(1))[0])
+    gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 32, 16, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                    tex.tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, filt)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, env)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    if floor:
+        gl.glBegin(gl.GL_QUADS)
+        for x, z, s, t in ((-20, 3, 0, 0), (20, 3, 9, 0), (20, -40, 9, 9), (-20, -40, 0, 9)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex3f(x, -1, z)
+        gl.glEnd()
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 2, 3, 0))
+    q = glu.gluNewQuadric()
+    glu.gluQuadricTexture(q, gl.GL_TRUE)
+    for x, z in ((-0.6, 0), (0.4, -0.6), (0.1, 0.5)):
+        gl.glPushMatrix()
+        gl.glTranslatef(x, 0, z)
+        gl.glRotatef(-70, 1, 0.3, 0)
+        glu.gluSphere(q, 0.6, 24, 16)
+        gl.glPopMatrix()
+    if after is not None:
+        after(name)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    out = np.frombuffer(gl.glReadPixels(0, 0, W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                        np.uint8).reshape(H, W, 4).copy()
+    gl.glDeleteTextures([name])
+    return out
+
+
+def _render(monkeypatch, threads, two_pass, **kw):
+    monkeypatch.setenv("SOFTGL_THREADS", str(threads))
+    taken = []
+    real = triangles._texels_after
+
+    def spy(d, verts, prims):
+        ok = two_pass and real(d, verts, prims)
+        taken.append(ok)
+        return ok
+    monkeypatch.setattr(triangles, "_texels_after", spy)
+    ctx = softgl.Context(W, H)
+    try:
+        return _scene(**kw), taken
+    finally:
+        monkeypatch.setattr(triangles, "_texels_after", real)
+        del ctx
+
+
+@pytest.mark.parametrize("env,filt", [(gl.GL_MODULATE, gl.GL_LINEAR),
+                                      (gl.GL_REPLACE, gl.GL_NEAREST),
+                                      (gl.GL_DECAL, gl.GL_LINEAR)])
+@pytest.mark.parametrize("threads", [1, 2])
+def test_two_passes_give_the_one_pass_bytes(monkeypatch, threads, env, filt):
+    tex = _texture(1)
+    want, taken = _render(monkeypatch, 1, False, tex=tex, floor=True, env=env, filt=filt)
+    assert taken and not any(taken)
+    got, taken = _render(monkeypatch, threads, True, tex=tex, floor=True, env=env, filt=filt)
+    assert sum(taken) == 3, "the spheres were not drawn in two passes: nothing was tested"
+    textured = (want[..., :3] != want[0, 0, :3]).any(axis=2)
+    assert textured.sum() > 0.3 * W * H                  # (not a blank frame)
+    np.testing.assert_array_equal(got, want)
+
+
+def test_a_big_textured_draw_keeps_the_one_pass_path(monkeypatch):
+    got, taken = _render(monkeypatch, 2, True, tex=_texture(2), floor=True)
+    assert taken[0] is False                     # the floor: two triangles, a big box
+    assert _kernels.shade_visible_texels is not None
+
+
+def test_tex_sub_image_after_a_draw_does_not_reach_it(monkeypatch):
+    """The spheres are drawn on the band threads, held there until the texture has been
+    overwritten (or for 0.2 s: glTexSubImage must wait for them), then the texture is
+    overwritten: the spheres keep the texels they were drawn with."""
+    import threading
+    tex = _texture(3)
+    written = threading.Event()
+    real_run = triangles.run_part
+
+    def held(kernel, args, part, parts):
+        written.wait(0.2)
+        real_run(kernel, args, part, parts)
+
+    def overwrite(name):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 32, 16, gl.GL_RGB, gl.GL_UNSIGNED_BYTE,
+                           np.zeros((16, 32, 3), np.uint8).tobytes())
+        written.set()
+    want, _ = _render(monkeypatch, 1, True, tex=tex, floor=True)
+    monkeypatch.setattr(triangles, "run_part", held)
+    got, taken = _render(monkeypatch, 2, True, tex=tex, floor=True, after=overwrite)
+    assert sum(taken) == 3
+    np.testing.assert_array_equal(got, want)

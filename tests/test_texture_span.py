@@ -232,10 +232,10 @@ def _by_stages(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
         cs[_spans.INV, i] = 1.0 / oow if oow != 0.0 else 0.0
         for c in range(4):
             cs[c, i] = color[c]
-    lv = np.empty((T.LV_ROWS, n + 2), np.int32)
+    lv = np.empty((T.LV_ROWS, ((xs + n + 1) >> 1) + 1), np.int32)
     pk = np.empty(n + 2, np.uint32)
     T.texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs, lv,
-                     np.empty(T.LT_SIZE, np.int32), pk)
+                     np.empty(T.LT_SIZE, np.int32), np.zeros(T.LK_SIZE), pk)
     for i in range(n):
         for c in range(4):
             out[i, c] = np.float32(cs[c, i])
@@ -246,10 +246,10 @@ def _by_texels(pl, tex_row, ntex, tu, tf, texels, xs, xe, py, height, color, out
     """texture_texels over the span (texel_at per fragment for a unit without a level of
     detail), then texel_environment per fragment (draw_triangles_staged's short spans)."""
     n = xe - xs
-    lv = np.empty((T.LV_ROWS, n + 2), np.int32)
+    lv = np.empty((T.LV_ROWS, ((xs + n + 1) >> 1) + 1), np.int32)
     pk = np.empty(n + 2, np.uint32)
-    T.texture_texels(pl, tex_row, xs, n, py, height, tu, lv, np.empty(T.LT_SIZE, np.int32), pk,
-                     texels[0])
+    T.texture_texels(pl, tex_row, xs, n, py, height, tu, lv, np.empty(T.LT_SIZE, np.int32),
+                     np.zeros(T.LK_SIZE), pk, texels[0])
     rgba = np.empty(4)
     for i in range(n):
         for c in range(4):
@@ -394,3 +394,43 @@ def test_stages_take_only_their_case(ctx):
     _texture(rng, gl.GL_TEXTURE_1D, 8, 1, gl.GL_RGB, gl.GL_LINEAR, gl.GL_LINEAR,
              (gl.GL_REPEAT, gl.GL_REPEAT))
     assert not ok()
+
+
+@kernel
+def _texels_of_rows(pl, tex_row, tu, texels, spans, height, keep, out):
+    """out[k, :n] = texture_texels of span k (py, x0, n, plane set) of ``spans``, one lv and
+    lk kept from span to span when ``keep`` (the levels of a quad row reused), else fresh."""
+    lv = np.zeros((T.LV_ROWS, 64), np.int32)
+    lt = np.empty(T.LT_SIZE, np.int32)
+    lk = np.zeros(T.LK_SIZE)
+    pk = np.empty(64, np.uint32)
+    for k in range(spans.shape[0]):
+        py, x0, n, which = spans[k, 0], spans[k, 1], spans[k, 2], spans[k, 3]
+        if not keep:
+            lk[:] = 0.0
+            lv[:] = 0
+        T.texture_texels(pl[which], tex_row, x0, n, py, height, tu, lv, lt, lk, pk, texels[0])
+        for j in range(n + (x0 & 1)):
+            out[k, j] = pk[j]
+
+
+@pytest.mark.parametrize("height", [40, 41])
+def test_levels_kept_for_the_other_row_of_a_quad(ctx, height):
+    """texture_texels keeps the levels of a quad row for the next span of the same planes
+    (its other row, wider, narrower, to the left or right, disjoint) and recomputes them for
+    other planes or another quad row: the texels of calls that keep nothing."""
+    rng = np.random.default_rng(17)
+    _texture(rng, gl.GL_TEXTURE_2D, 64, 64, gl.GL_RGB, gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR,
+             (gl.GL_REPEAT, gl.GL_REPEAT))
+    packed = pack_units(ctx.state)
+    assert _unit_ok(packed.n, packed.tu, packed.texels)
+    pl = np.stack([_random_planes(rng, 1, scale=3.0) for _ in range(2)])
+    spans = np.array([(20, 10, 20, 0), (21, 10, 20, 0), (20, 4, 8, 0), (21, 27, 10, 0),
+                      (20, 40, 5, 0), (21, 1, 50, 0), (20, 11, 7, 1), (21, 11, 7, 0),
+                      (22, 11, 7, 0), (23, 3, 30, 0), (19, 5, 9, 0), (18, 6, 9, 0)], np.int64)
+    want = np.zeros((len(spans), 64), np.uint32)
+    got = np.zeros((len(spans), 64), np.uint32)
+    _texels_of_rows(pl, 2, packed.tu, packed.texels, spans, height, False, want)
+    _texels_of_rows(pl, 2, packed.tu, packed.texels, spans, height, True, got)
+    assert (want != 0).sum() > 100
+    np.testing.assert_array_equal(got, want)

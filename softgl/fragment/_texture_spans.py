@@ -59,6 +59,7 @@ noalias_kernel = _cached(noalias=True)
 _I = np.int32                # integer arithmetic in 32 bits (8 lanes where 64 bits give 4)
 LV_ROWS = 7                  # the level scratch lv (_levels), int32
 LT_SIZE = 48                 # the level table scratch lt (3 per level), int32
+LK_SIZE = 16                 # the key of the levels in lv (texture_texels), float64
 _MAX_SIZE = 1 << 16
 
 
@@ -123,9 +124,9 @@ def _inv(o0, o1, o2, wx, wy):
 
 @span_helper
 def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv):
-    """lv[:, q] = the level of the quad q of the span (its left pixel at x = qa + 2 q) as texel
-    offset, width, height (rows 0-2), the same of the next level (3-5: the
-    level itself when it has weight 0) and the 8-bit weight of the next level (6), as
+    """lv[:, J] = the level of the quad J = qa / 2 + q of the row (q < nq; its left pixel at x
+    = qa + 2 q, qa even) as texel offset, width, height (rows 0-2), the same of the next level
+    (3-5: the level itself when it has weight 0) and the 8-bit weight of the next level (6), as
     texture_span's _rho and select_level give them (no LOD bias or clamps; the min/mag switch
     at rho^2 = 1)."""
     o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
@@ -176,7 +177,7 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv):
         l1 = _I(level + _I(1)) if frac > f32(0.0) else level
         c0 = _u(3 * level)
         c1 = _u(3 * l1)
-        j = _u(q)                # (per quad: storing each value twice, interleaved, cost 4x)
+        j = _u((qa >> 1) + q)    # (per quad: storing each value twice, interleaved, cost 4x)
         for r in range(3):
             lv[r, j] = lt[c0 + _u(r)]
             lv[3 + r, j] = lt[c1 + _u(r)]
@@ -267,7 +268,7 @@ def _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, wx, wy, tex, lv, j, r
 @span_helper
 def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, pk):
     """pk[2 q], pk[2 q + 1] = the RGBA8 texels of the two pixels of quad q in this row (x = qa
-    + 2 q and qa + 2 q + 1) on the quad's level(s) lv[:, q], as sample_selected gives them
+    + 2 q and qa + 2 q + 1) on the quad's level(s) lv[:, qa / 2 + q], as sample_selected gives them
     (``two``: blended with the next level by the weight lv[6]).  A quad per iteration: its
     level is read once (read per pixel, lv[:, i // 2] was a gather of each row)."""
     o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
@@ -275,7 +276,7 @@ def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, pk):
     t0, t1, t2 = pl[row + 1, 0], pl[row + 1, 1], pl[row + 1, 2]
     q0, q1, q2 = pl[row + 3, 0], pl[row + 3, 1], pl[row + 3, 2]
     for q in range(nq):
-        j = _u(q)
+        j = _u((qa >> 1) + q)
         x = qa + 2 * q
         pk[_u(2 * q)] = _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, x + 0.5, wy, tex,
                                lv, j, rs, rt, linear, two)
@@ -340,16 +341,31 @@ def environment(cs, pk, j0, n, mode, base, tf):
             cs[c, i] = _env_channel(mode, base, c, cc, f32(cs[c, i]), tc, ta)
 
 
+@helper
+def _same_planes(pl, row, lk):
+    """Are the planes the levels read (1/w, s, t, q) those of the key lk[0:12]?"""
+    same = True
+    for i, r in enumerate((0, row, row + 1, row + 3)):
+        for j in range(3):
+            same = same and lk[3 * i + j] == pl[r, j]
+    return same
+
+
 @span_call
-def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex):
+def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex):
     """pk[j] = the RGBA8 texel of packed unit 0 (tu, its texels ``tex``) at pixel x0 - (x0 & 1)
     + j of row py (a framebuffer ``height`` high), for the whole quads of the pixels [x0, x0 +
     n) (pk: >= n + 2); its (s, t, r, q)/w planes are the rows row .. row + 3 of ``pl``; lv
-    (LV_ROWS, >= n + 2) and lt (>= 3 * (last level + 1)) int32 are scratch.  For a draw
-    span_unit_ok accepts; the texels texture_span gives."""
-    if x0 < 0 or n < 1 or n + 2 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
+    (LV_ROWS, > (x0 + n + 1) / 2) and lt (>= 3 * (last level + 1)) int32 are scratch.  For a
+    draw span_unit_ok accepts; the texels texture_span gives.
+
+    The levels of a quad are the same for both its rows: lv keeps those of the quads
+    lk[13] .. lk[14] of quad row lk[12] for the planes lk[0:12] (when lk[15] is 1; float64
+    scratch, lk[15] = 0 before the first call of a draw), and only the other quads of the
+    span get theirs computed."""
+    if x0 < 0 or n < 1 or ((x0 + n + 1) >> 1) + 1 > lv.shape[1] or lv.shape[0] < LV_ROWS or \
             n + 2 > pk.shape[0] or row < 1 or row + 4 > pl.shape[0] or \
-            3 * tu[0, TU_LAST] + 3 > lt.shape[0]:
+            3 * tu[0, TU_LAST] + 3 > lt.shape[0] or lk.shape[0] < LK_SIZE:
         return
     wy = py + 0.5
     rs = _I(0 if tu[0, TU_WRAP_S] == WRAP_REPEAT else -1)       # (_wrap)
@@ -361,18 +377,41 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex):
     two = mip_linear and last > 0 and tu[0, TU_NEED_LOD] == 1
     qa = x0 - (x0 & 1)
     nq = (x0 + n - qa + 1) >> 1
+    j0 = qa >> 1                                     # the quads j0 .. j1 - 1 of the row
+    j1 = j0 + nq
     if tu[0, TU_NEED_LOD] == 1:
         yd = height - 1 - py                         # the row, counted from the top
         wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
         for i in range(3 * last + 3):      # the levels' offsets and sizes in 32 bits
             lt[_u(i)] = tu[0, _u(TU_LEVELS + i)]
-        _levels(pl, row, qa, nq, wtl, f32(tu[0, TU_LEVELS + 1]), f32(tu[0, TU_LEVELS + 2]),
-                _I(last), mip_linear, lt, lv)
+        w0 = f32(tu[0, TU_LEVELS + 1])
+        h0 = f32(tu[0, TU_LEVELS + 2])
+        qrow = yd >> 1
+        if lk[15] == 1.0 and lk[12] == qrow and _same_planes(pl, row, lk):
+            lo = np.int64(lk[13])
+            hi = np.int64(lk[14])
+            if j0 < lo:                        # (the quads before those in lv, to them)
+                _levels(pl, row, 2 * j0, lo - j0, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+                lo = j0
+            if j1 > hi:                        # (those after, from them)
+                _levels(pl, row, 2 * hi, j1 - hi, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+                hi = j1
+        else:
+            _levels(pl, row, qa, nq, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+            lo = j0
+            hi = j1
+            for i, r in enumerate((0, row, row + 1, row + 3)):
+                for j in range(3):
+                    lk[3 * i + j] = pl[r, j]
+            lk[12] = qrow
+            lk[15] = 1.0
+        lk[13] = lo
+        lk[14] = hi
     else:
         off = tu[0, TU_LEVELS]
         w = tu[0, TU_LEVELS + 1]
         h = tu[0, TU_LEVELS + 2]
-        for j in range(nq):
+        for j in range(j0, j1):
             lv[0, _u(j)] = off
             lv[1, _u(j)] = w
             lv[2, _u(j)] = h
@@ -388,14 +427,14 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex):
 
 
 @span_call
-def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, lt, pk):
+def texture_colors(pl, row, x0, n, py, height, tu, tf, tex, cs, lv, lt, lk, pk):
     """Texture the span [x0, x0 + n) of row py in cs (the colour rows and 1/(1/w) of
     _spans.prepare): texture_texels, then the unit's environment (tf: its GL_TEXTURE_ENV_COLOR),
     channel by channel.  The bytes texture_span + texture_pixel give."""
     if x0 < 0 or n < 1 or n + 2 > pk.shape[0] or n > cs.shape[1] or cs.shape[0] <= INV or \
             tu.shape[0] < 1 or tf.shape[0] < 1:
         return
-    texture_texels(pl, row, x0, n, py, height, tu, lv, lt, pk, tex)
+    texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex)
     environment(cs, pk, x0 & 1, n, tu[0, TU_ENV], tu[0, TU_BASE], tf)
 
 

@@ -19,7 +19,7 @@ from ..lighting._equation import unit_normal
 from ..lighting import _spans as _lit_spans
 from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
                                  texture_span)
-from ..fragment._texture_spans import (LT_SIZE, LV_ROWS, covered, environment, level0_texels,
+from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, covered, environment, level0_texels,
                                        noalias_kernel, point_coords, span_unit_ok, texel_at,
                                        texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
@@ -259,6 +259,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
         # (STAGED: the scratch of fragment._texture_spans)
         lv = np.empty((LV_ROWS, width + 4 if STAGED else 1), np.int32)
         lt = np.empty(LT_SIZE if STAGED else 1, np.int32)
+        lk = np.zeros(LK_SIZE if STAGED else 1)       # (no levels in lv yet)
         pk = np.empty(width + 4 if STAGED else 1, np.uint32)
         if STAGED:
             if not (textured and mode == COLOR and spec == SPEC_NONE and fs[FS.FOG] == 0 and
@@ -440,7 +441,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
                                 else:             # the texels from here to the span's end
                                     if sampled < 0:   # (pk from the quad of px on)
                                         texture_texels(pl, tex_row, px, xe - px, py, height, tu,
-                                                       lv, lt, pk, texels[0])
+                                                       lv, lt, lk, pk, texels[0])
                                         sampled = px - (px & 1)
                                     texel_environment(tu, tf, pk[px - sampled], rgba)
                             else:
@@ -470,7 +471,7 @@ def _make_draw_triangles(TEXTURED, STAGED):
                 if STAGED:
                     if covered(mk, n):           # (not a span the depth test hid entirely)
                         texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs,
-                                       lv, lt, pk)
+                                       lv, lt, lk, pk)
                 elif lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
                         if not mk[i]:

@@ -327,10 +327,31 @@ def _env_channel(mode, base, c, cc, f, tc, ta):
 
 
 @span_helper
+def _channel_times(cs, pk, j0, n, c, sc, modulate):
+    """cs[c, 0:n] = _env_channel's f * tc (``modulate``) or tc for the byte at shift sc of the
+    texels pk[j0:j0 + n]."""
+    for i in range(n):
+        tc = f32((np.int64(pk[_u(i + j0)]) >> sc) & 255) * _INV255
+        cs[c, i] = f32(f32(cs[c, i]) * tc) if modulate else tc
+
+
+@span_helper
 def environment(cs, pk, j0, n, mode, base, tf):
     """cs[c, 0:n] = the texture environment of the texels pk[j0:j0 + n] applied to the colour,
-    channel by channel (each loop reads and writes one row of cs)."""
+    channel by channel (each loop reads and writes one row of cs).  GL_MODULATE and GL_REPLACE
+    of an RGB or RGBA texture, the common cases, take loops without _env_channel's branches
+    (the same operations)."""
     sa = _CHANNEL_SHIFT[3]
+    if (mode == ENV_MODULATE or mode == ENV_REPLACE) and (base == BASE_RGB or base == BASE_RGBA):
+        modulate = mode == ENV_MODULATE
+        for c in range(3):
+            _channel_times(cs, pk, j0, n, c, _CHANNEL_SHIFT[c], modulate)
+        if base == BASE_RGBA:
+            _channel_times(cs, pk, j0, n, 3, sa, modulate)
+        else:
+            for i in range(n):                   # (the fragment's alpha, as a float32)
+                cs[3, i] = f32(cs[3, i])
+        return
     for c in range(4):
         cc = tf[0, TF_ENV_COLOR + c]
         sc = _CHANNEL_SHIFT[c]

@@ -16,6 +16,7 @@ threads own their tiles, no thread waits for another, and each keeps primitive o
 import numpy as np
 
 from .._parallel import band_thread, launch, parts_for, run_part, thread_count
+from .bands import Shading, after, behind
 from ..fragment._texture import TU_NEED_LOD
 from ..state.layout import CULL_NONE, FS, VARY
 from ..vertex.viewport import SUBPIXEL_BITS
@@ -143,36 +144,11 @@ def _queue(ctx, d, verts, tris, provoking, fs, use_flat, two_side, polygon):
 
 
 def _hand_off(ctx, q):
-    """Run the queue ``q`` of ``ctx`` on the band threads while this thread goes on (_behind):
+    """Run the queue ``q`` of ``ctx`` on the band threads while this thread goes on (behind):
     split into bands of rows when that pays (worth_splitting)."""
     ctx.queued = None
     kernel, args, ntris, area = q.launch_args()
-    _behind(ctx, kernel, args, worth_splitting(ntris, area))
-
-
-def _behind(ctx, kernel, args, split, run=None):
-    """Run the launch ``kernel(*args, part, parts)`` on the band threads
-    (softgl._parallel.band_thread) after what they were given already, while this thread goes
-    on (the next access to the buffers waits for it: Context.finish_drawing): band b of its
-    rows on thread b when ``split``, else whole on thread 0 once every band is done with what
-    came before; now, on this thread, when softgl runs on one thread.  ``run`` replaces
-    softgl._parallel.run_part as what runs a part."""
-    run = run or run_part
-    previous, bands = ctx.inflight, thread_count()
-    if previous is not None and (bands <= 1 or len(previous.futures) != bands):
-        ctx.inflight = None
-        previous.result()                  # (first what the threads were given)
-        previous = None
-    if bands <= 1:
-        run(kernel, args, 0, 1)
-        return
-    before = previous.futures if previous is not None else [None] * bands
-    if split:
-        futures = [band_thread(b).submit(_part_after, (before[b],), kernel, args, b, bands, run)
-                   for b in range(bands)]
-    else:
-        futures = [band_thread(0).submit(_part_after, before, kernel, args, 0, 1, run)] * bands
-    ctx.inflight = Bands(futures)
+    behind(ctx, kernel, args, worth_splitting(ntris, area))
 
 
 def worth_splitting(ntris, area):
@@ -184,47 +160,6 @@ def worth_splitting(ntris, area):
 
 
 BAND_TRIANGLE_NS, SPLIT_MIN_NS = 10, 500_000
-
-
-class Bands:
-    """The queued launches handed to the band threads: for each band, the Future of the last
-    launch that writes its rows."""
-
-    __slots__ = ("futures",)
-
-    def __init__(self, futures):
-        self.futures = futures
-
-    def result(self):
-        """Wait for every band; then re-raise the first failure, if any."""
-        error = None
-        for f in self.futures:
-            try:
-                f.result()
-            except BaseException as e:     # noqa: B036 (re-raised below, once all are done)
-                error = error or e
-        if error is not None:
-            raise error
-
-
-class Shading(Bands):
-    """A per-fragment shading pass handed to band thread 0 (raster.triangles.draw): Bands, and
-    which triangle-id buffer it reads (``slot``), with the Future of the last pass to read
-    each buffer (``slots``)."""
-
-    __slots__ = ("slot", "slots")
-
-    def __init__(self, futures, slot, slots):
-        super().__init__(futures)
-        self.slot = slot
-        self.slots = slots
-
-
-def _part_after(before, kernel, args, part, parts, run=run_part):
-    for f in set(before):
-        if f is not None:
-            f.result()             # (the rows' earlier launches; their failure, if any)
-    run(kernel, args, part, parts)
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
@@ -263,7 +198,7 @@ def triangle_launch(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two
 
 
 def _hands_off(ctx):
-    """May the textured draws of ``ctx`` be handed to the band threads (_behind) rather than
+    """May the textured draws of ``ctx`` be handed to the band threads (behind) rather than
     run now?  A softgl.Context's, with no batch pending (explain's targets and recording
     contexts draw at once).  (A texture's texels are only ever replaced, never written in
     place, but by glTexSubImage, which first waits: Context.finish_drawing.)"""
@@ -297,7 +232,7 @@ def draw(ctx, d, prims, lighting=None):
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
                 textures=textures)
-            _behind(ctx, kernel, args, parts > 1)
+            behind(ctx, kernel, args, parts > 1)
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
@@ -341,7 +276,7 @@ def _texels_after(d, verts, prims):
 
 
 def _texels_behind(ctx, d, prims, textures):
-    """_two_pass of a draw _texels_after chose, handed to the band threads (_behind): its
+    """_two_pass of a draw _texels_after chose, handed to the band threads (behind): its
     visibility pass, then shade_visible_texels, one after the other on each band's thread
     (band b's pass reads the ids of band b's rows alone, and the planes of the triangles that
     won them, which band b's visibility pass stored).  Triangle-id buffer 0 is -1 wherever no
@@ -356,7 +291,7 @@ def _texels_behind(ctx, d, prims, textures):
     kernel, args, _, planes, _ = triangle_launch(
         fb, d, verts, prims.index, prims.provoking, box, d.fs, _kernels.VISIBILITY, False,
         False, prims.polygon, d.lighting_state(False), ids, len(prims.index))
-    _behind(ctx, kernel, args, worth_splitting(len(prims.index), area),
+    behind(ctx, kernel, args, worth_splitting(len(prims.index), area),
             _Passes((fb.color, ids, box, planes, verts.vl, *textures)))
 
 
@@ -411,7 +346,7 @@ def _two_pass(ctx, d, prims, lighting, kernel, args, pixel_ns):
         return
     # a pass too small to split: on band thread 0, after everything handed on before it
     before = ctx.inflight.futures if ctx.inflight is not None else [None]
-    future = band_thread(0).submit(_part_after, before, kernel, args, 0, 1)
+    future = band_thread(0).submit(after, before, kernel, args, 0, 1)
     slots = list(shading.slots) if shading is not None else [None, None]
     slots[slot] = future
     ctx.inflight = Shading([future] * bands, slot, slots)

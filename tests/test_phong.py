@@ -188,11 +188,11 @@ def test_visibility_pass_clamps_a_colour_sum_above_one():
 
 
 def overlapping_spheres(wait_each):
-    """Eight small lit spheres overlapping in depth, per-fragment lit; each draw's shading pass
-    is too small to split, so it runs on a band thread while the next draw resolves its
-    visibility (raster.triangles.Shading) - unless ``wait_each`` finishes every draw first."""
+    """Eight small lit spheres overlapping in depth, per-fragment lit; each draw's two passes
+    run on the band threads while the program goes on (raster.triangles._passes_behind) -
+    unless ``wait_each`` finishes every draw first."""
     from softgl import glu
-    from softgl.raster import triangles
+    from softgl.raster import bands
     ctx = softgl.Context(96, 72)
     glEnable(GL_DEPTH_TEST)
     glMatrixMode(GL_PROJECTION)
@@ -214,7 +214,7 @@ def overlapping_spheres(wait_each):
         glu.gluSphere(q, 0.6, 16, 12)
         glPopMatrix()
         glFlush() if wait_each else None
-        handed_on += isinstance(ctx.inflight, triangles.Shading)
+        handed_on += isinstance(ctx.inflight, bands.Bands)
     return ctx.image(), glReadPixels(0, 0, 96, 72, GL_DEPTH_COMPONENT, GL_FLOAT), handed_on
 
 

@@ -11,6 +11,7 @@ from softgl.raster import _kernels
 from softgl.raster import triangles
 
 W, H = 160, 120
+_TEXELS_AFTER = triangles._texels_after
 
 
 def _texture(seed):
@@ -128,4 +129,54 @@ def test_tex_sub_image_after_a_draw_does_not_reach_it(monkeypatch):
     monkeypatch.setattr(triangles, "run_part", held)
     got, taken = _render(monkeypatch, 2, True, tex=tex, floor=True, after=overwrite)
     assert sum(taken) == 3
+    np.testing.assert_array_equal(got, want)
+
+
+def _phong_then_textured(monkeypatch, threads, two_pass):
+    """A sphere lit per fragment, then textured spheres (small triangles) over it and beside
+    it: the textured draws' shading passes must not see the triangle ids of the draw before."""
+    monkeypatch.setenv("SOFTGL_THREADS", str(threads))
+    monkeypatch.setattr(triangles, "_texels_after",
+                        lambda d, v, p: two_pass and _TEXELS_AFTER(d, v, p))
+    ctx = softgl.Context(W, H)
+    try:
+        gl.glViewport(0, 0, W, H)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(50, W / H, 0.5, 50)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(0, 0.5, 4, 0, 0, 0, 0, 1, 0)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        q = glu.gluNewQuadric()
+        gl.glShadeModel(gl.GL_PHONG_WIN)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.3, 0, -1.5)                  # (behind the textured ones)
+        glu.gluSphere(q, 1.2, 24, 16)
+        gl.glPopMatrix()
+        gl.glShadeModel(gl.GL_SMOOTH)
+        name = int(np.ravel(gl.glGenTextures(1))[0])
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 32, 16, 0, gl.GL_RGB,
+                        gl.GL_UNSIGNED_BYTE, _texture(4).tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        glu.gluQuadricTexture(q, gl.GL_TRUE)
+        for x in (-0.9, 0.5):
+            gl.glPushMatrix()
+            gl.glTranslatef(x, 0.2, 0)
+            glu.gluSphere(q, 0.5, 24, 16)
+            gl.glPopMatrix()
+        return np.frombuffer(gl.glReadPixels(0, 0, W, H, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                             np.uint8).reshape(H, W, 4).copy()
+    finally:
+        del ctx
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_a_per_fragment_draw_before_leaves_no_triangle_ids(monkeypatch, threads):
+    want = _phong_then_textured(monkeypatch, 1, False)
+    got = _phong_then_textured(monkeypatch, threads, True)
+    assert len(np.unique(want.reshape(-1, 4), axis=0)) > 100
     np.testing.assert_array_equal(got, want)

@@ -51,15 +51,14 @@ class Framebuffer:
         self.depth = np.full((height, width), DEPTH_MAX, dtype=np.uint32)
         self.stencil = np.zeros((height, width), dtype=np.uint8)
         self.accum = np.zeros((height, width, 4), dtype=np.int16) if accum_bits else None
-        self._ids = [None, None]
+        self._ids = None
 
-    def triangle_ids(self, slot=0):
-        """Scratch (H, W) int32 buffer ``slot`` (0 or 1): which triangle of a draw won each
-        pixel's depth test (two, so that one draw's shading pass can run while the next
-        resolves its visibility)."""
-        if self._ids[slot] is None:
-            self._ids[slot] = np.full((self.height, self.width), -1, np.int32)
-        return self._ids[slot]
+    def triangle_ids(self):
+        """Scratch (H, W) int32 buffer: which triangle of a draw won each pixel's depth test
+        (-1 where none: the shading passes leave it so, softgl.raster.triangles)."""
+        if self._ids is None:
+            self._ids = np.full((self.height, self.width), -1, np.int32)
+        return self._ids
 
     def clear(self, box, color=None, color_mask=(True,) * 4, depth=None, stencil=None,
               stencil_writemask=0xFF, accum=None):

@@ -572,7 +572,8 @@ def _make_shade_visible(TEXTURED):
                       ntex, tu, tf, texels, separate, band, nbands):
         """The shading pass after VISIBILITY: light each pixel of ``rect`` once, with the triangle
         that won its depth test, texture it as draw_triangles does, and write it (no blending,
-        stencil, alpha test or fog on this path)."""
+        stencil, alpha test or fog on this path).  The ids of ``rect`` that it reads (the rows
+        of ``band``) are left -1, as the visibility pass needs them."""
         h, w = ids.shape
         if not _layout_fits(vl, planes.shape[1] - 2, PHONG, 0):
             return
@@ -604,6 +605,8 @@ def _make_shade_visible(TEXTURED):
             if by_span:
                 n = _visible_row(ids, planes, back, vl, py, max(rect[0], 0), min(rect[2], w),
                                  inp, xs)
+                for px in range(max(rect[0], 0), min(rect[2], w)):
+                    ids[py, px] = -1
                 if n == 0:
                     continue
                 which = _lit_spans.shade_span(inp, mat, geo, hil, acc0, acc1, n, lights,
@@ -612,6 +615,7 @@ def _make_shade_visible(TEXTURED):
                 continue
             for px in range(max(rect[0], 0), min(rect[2], w)):
                 t = ids[py, px]
+                ids[py, px] = -1
                 if t < 0 or t >= planes.shape[0]:
                     continue
                 wx = px + 0.5

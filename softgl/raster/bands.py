@@ -51,19 +51,6 @@ class Bands:
             raise error
 
 
-class Shading(Bands):
-    """A per-fragment shading pass handed to band thread 0 (raster.triangles.draw): Bands, and
-    which triangle-id buffer it reads (``slot``), with the Future of the last pass to read
-    each buffer (``slots``)."""
-
-    __slots__ = ("slot", "slots")
-
-    def __init__(self, futures, slot, slots):
-        super().__init__(futures)
-        self.slot = slot
-        self.slots = slots
-
-
 def after(before, kernel, args, part, parts, run=run_part):
     for f in set(before):
         if f is not None:

@@ -15,8 +15,8 @@ threads own their tiles, no thread waits for another, and each keeps primitive o
 """
 import numpy as np
 
-from .._parallel import band_thread, launch, parts_for, run_part, thread_count
-from .bands import Shading, after, behind
+from .._parallel import launch, parts_for, run_part, thread_count
+from .bands import behind
 from ..fragment._texture import TU_NEED_LOD
 from ..state.layout import CULL_NONE, FS, VARY
 from ..vertex.viewport import SUBPIXEL_BITS
@@ -198,8 +198,8 @@ def triangle_launch(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two
 
 
 def _hands_off(ctx):
-    """May the textured draws of ``ctx`` be handed to the band threads (behind) rather than
-    run now?  A softgl.Context's, with no batch pending (explain's targets and recording
+    """May the textured or per-fragment lit draws of ``ctx`` be handed to the band threads
+    (behind) rather than run now?  A softgl.Context's, with no batch pending (explain's targets and recording
     contexts draw at once).  (A texture's texels are only ever replaced, never written in
     place, but by glTexSubImage, which first waits: Context.finish_drawing.)"""
     if getattr(ctx, "recorder", True) is not None or ctx.pending is not None:
@@ -222,7 +222,8 @@ def draw(ctx, d, prims, lighting=None):
         textures = _kernels.texture_args(d)
         if _texels_after(d, verts, prims):
             if _hands_off(ctx):
-                _texels_behind(ctx, d, prims, textures)
+                _passes_behind(ctx, d, prims, None, _kernels.shade_visible_texels,
+                               (verts.vl, *textures))
             else:
                 _two_pass(ctx, d, prims, d.lighting_state(False),
                           _kernels.shade_visible_texels, (verts.vl, *textures), PIXEL_NS)
@@ -240,15 +241,23 @@ def draw(ctx, d, prims, lighting=None):
         return
     textures = _kernels.texture_args(d)
     if not d.two_pass:
+        if _hands_off(ctx):
+            kernel, args, parts, _, _ = triangle_launch(
+                ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
+                _kernels.PHONG, False, d.two_side, prims.polygon, lighting, textures=textures)
+            behind(ctx, kernel, args, parts > 1)
+            return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.PHONG, False, d.two_side, prims.polygon, lighting,
                    textures=textures)
         return
     kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
         _kernels.shade_visible
-    _two_pass(ctx, d, prims, lighting, kernel,
-              (verts.vl, *lighting, d.fs, *textures, bool(d.separate_specular)),
-              PHONG_PIXEL_NS)
+    args = (verts.vl, *lighting, d.fs, *textures, bool(d.separate_specular))
+    if _hands_off(ctx):
+        _passes_behind(ctx, d, prims, lighting, kernel, args)
+    else:
+        _two_pass(ctx, d, prims, lighting, kernel, args, PHONG_PIXEL_NS)
 
 
 # A textured draw whose triangles' boxes hold at most this many pixels each on average is
@@ -275,81 +284,62 @@ def _texels_after(d, verts, prims):
     return _area(pixel_box(verts.fixed, d.rect)) <= TEXELS_AFTER_BOX * ntris
 
 
-def _texels_behind(ctx, d, prims, textures):
-    """_two_pass of a draw _texels_after chose, handed to the band threads (behind): its
-    visibility pass, then shade_visible_texels, one after the other on each band's thread
-    (band b's pass reads the ids of band b's rows alone, and the planes of the triangles that
-    won them, which band b's visibility pass stored).  Triangle-id buffer 0 is -1 wherever no
-    pass is using it (shade_visible_texels leaves it so)."""
+def _passes_behind(ctx, d, prims, lighting, kernel, args):
+    """_two_pass handed to the band threads (behind): the visibility pass, then ``kernel``
+    (shade_visible, its textured variant, or shade_visible_texels, given (color, ids, box,
+    planes[, back]) + ``args``), one after the other on each band's thread (band b's shading
+    reads the ids of band b's rows alone, and the planes of the triangles that won them, which
+    band b's visibility pass stored).  The triangle-id buffer is -1 wherever no pass is using it
+    (the shading kernels leave it so)."""
     verts = prims.verts
     box = pixel_box(verts.fixed, d.rect)
     area = _area(box)
     if area == 0:
         return
     fb = ctx.buffers
-    ids = fb.triangle_ids(0)
-    kernel, args, _, planes, _ = triangle_launch(
+    ids = fb.triangle_ids()
+    vis, vis_args, _, planes, back = triangle_launch(
         fb, d, verts, prims.index, prims.provoking, box, d.fs, _kernels.VISIBILITY, False,
-        False, prims.polygon, d.lighting_state(False), ids, len(prims.index))
-    behind(ctx, kernel, args, worth_splitting(len(prims.index), area),
-            _Passes((fb.color, ids, box, planes, verts.vl, *textures)))
+        d.two_side if lighting is not None else False, prims.polygon,
+        lighting if lighting is not None else d.lighting_state(False), ids, len(prims.index))
+    shade = (fb.color, ids, box, planes) + \
+        (args if kernel is _kernels.shade_visible_texels else (back,) + args)
+    behind(ctx, vis, vis_args, worth_splitting(len(prims.index), area), _Passes(kernel, shade))
 
 
 class _Passes:
-    """What runs a part of a handed-off _texels_behind (as softgl._parallel.run_part runs a
-    part): the visibility pass, then shade_visible_texels (``shade``: its arguments but the
-    band), for the same rows."""
+    """What runs a part of a handed-off _passes_behind (as softgl._parallel.run_part runs a
+    part): the visibility pass, then the shading pass ``kernel`` (``shade``: its arguments but
+    the band), for the same rows."""
 
-    __slots__ = ("shade",)
+    __slots__ = ("kernel", "shade")
 
-    def __init__(self, shade):
-        self.shade = shade
+    def __init__(self, kernel, shade):
+        self.kernel, self.shade = kernel, shade
 
     def __call__(self, kernel, args, part, parts):
         run_part(kernel, args, part, parts)
-        run_part(_kernels.shade_visible_texels, self.shade, part, parts)
+        run_part(self.kernel, self.shade, part, parts)
 
 
 def _two_pass(ctx, d, prims, lighting, kernel, args, pixel_ns):
-    """A visibility pass first resolves depth, so that only the fragment that survives is
-    shaded: then ``kernel`` (shade_visible, its textured variant, or shade_visible_texels)
-    shades the pixels the draw can cover, given (color, ids, box, planes, back) + ``args``
-    (shade_visible_texels takes no ``back``), its serial cost about ``pixel_ns`` a pixel of
-    the box.  While the untextured shading pass of the draw before runs on a band thread (it
-    writes colour only, reading its own triangle ids), this one's visibility pass may go on:
-    depth and the other id buffer."""
+    """_passes_behind run now, on this thread (and split across threads where it pays), for
+    the contexts that may not hand work on (_hands_off); the shading pass's serial cost is
+    about ``pixel_ns`` a pixel of the box."""
     verts = prims.verts
-    shading = getattr(ctx, "inflight", None)          # (explain's replay targets have none)
-    if not isinstance(shading, Shading) or ctx.pending is not None or ctx.queued is not None:
-        shading = None
-    fb = ctx.buffers if shading is not None else ctx.framebuffer
-    slot = 1 - shading.slot if shading is not None else 0
-    if shading is not None and shading.slots[slot] is not None:
-        shading.slots[slot].result()        # (the pass before that one read these ids)
     box = pixel_box(verts.fixed, d.rect)
     if _area(box) == 0:
         return
-    ids = fb.triangle_ids(slot)
-    ids[box[1]:box[3], box[0]:box[2]] = -1
+    fb = ctx.framebuffer
+    ids = fb.triangle_ids()
+    ids[box[1]:box[3], box[0]:box[2]] = -1         # (as the shading passes leave it)
     planes, back = run_kernel(fb, d, verts, prims.index, prims.provoking, box, d.fs,
-                              _kernels.VISIBILITY, False, d.two_side, prims.polygon, lighting,
-                              ids, len(prims.index))
+                              _kernels.VISIBILITY, False,
+                              d.two_side if kernel is not _kernels.shade_visible_texels else
+                              False, prims.polygon, lighting, ids, len(prims.index))
     args = (fb.color, ids, box, planes) + \
         (args if kernel is _kernels.shade_visible_texels else (back,) + args)
-    parts = parts_for((box[2] - box[0]) * (box[3] - box[1]) * pixel_ns)
-    bands = thread_count()
-    if parts > 1 or bands <= 1 or kernel is not _kernels.shade_visible or \
-            getattr(ctx, "recorder", True) is not None:      # (textures may change after)
-        if shading is not None:                     # (in order: after the pass before)
-            ctx.finish_drawing()
-        launch(kernel, args, parts)
-        return
-    # a pass too small to split: on band thread 0, after everything handed on before it
-    before = ctx.inflight.futures if ctx.inflight is not None else [None]
-    future = band_thread(0).submit(after, before, kernel, args, 0, 1)
-    slots = list(shading.slots) if shading is not None else [None, None]
-    slots[slot] = future
-    ctx.inflight = Shading([future] * bands, slot, slots)
+    launch(kernel, args, parts_for((box[2] - box[0]) * (box[3] - box[1]) * pixel_ns))
 
 
 def pixel_box(fixed, rect):

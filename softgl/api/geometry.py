@@ -240,8 +240,9 @@ def glBegin(ctx, mode):
     st.imm_color_start = st.color
     st.imm_color_called = False               # a glColor inside: the colour is per vertex
     st.material_pending = set()               # Mesa commits pending glMaterial calls here
-    lm = st.lighting
-    st.imm_material_start = (lm.front.copy(), lm.back.copy())
+    # the (front, back) materials at glBegin, copied by the first glMaterial inside
+    # (softgl.api.lighting) before it changes them
+    st.imm_material_start = None
 
 
 @entry(in_begin=True)

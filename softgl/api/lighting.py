@@ -213,6 +213,12 @@ def _material_update(ctx, face, pname, values, integer):
     pname = as_enum(pname, "pname")
     if face not in _FACES or pname not in _MATERIAL_SIZES:
         reject(C.GL_INVALID_ENUM)
+    if not integer and pname in MATERIAL_PROPERTIES and pname != C.GL_SHININESS and \
+            type(values) in (tuple, list) and len(values) == 4 and \
+            all(type(x) is float or type(x) is int for x in values):
+        # the common call, (r, g, b, a) of Python numbers: the values the NumPy path gives
+        a, b, c, d = values
+        return face, {MATERIAL_PROPERTIES[pname]: (float(a), float(b), float(c), float(d))}
     v = _color_or_vector(values, _MATERIAL_SIZES[pname],
                          pname in _COLOR_PARAMS + (C.GL_EMISSION, C.GL_AMBIENT_AND_DIFFUSE))
     if pname == C.GL_COLOR_INDEXES:
@@ -238,6 +244,8 @@ def _material(ctx, face, pname, values, integer):
         tracked = [(id(m), p) for m in lm.materials(lm.color_material_face)
                    for p in lm.color_material_properties()]
     pending = st.__dict__.setdefault("material_pending", set())  # until the next draw
+    if st.begin_mode is not None and st.imm_material_start is None:
+        st.imm_material_start = (lm.front.copy(), lm.back.copy())      # (as at glBegin)
     for m in lm.materials(face):
         for k, val in update.items():
             if (id(m), k) not in tracked:

@@ -7,9 +7,10 @@ from ._entry import as_enum, as_float, as_vector, entry, reject
 
 
 def _mult(ctx, m):
-    stack = ctx.state.current_stack
+    st = ctx.state
+    stack = st.stacks[st.matrix_mode].stack      # (the current stack's list: top is [-1])
     with np.errstate(all="ignore"):              # NaN / inf matrices are the user's to make
-        stack.top = stack.top @ m
+        stack[-1] = stack[-1] @ m
 
 
 @entry
@@ -27,7 +28,8 @@ def glLoadIdentity(ctx):
 
 @entry
 def glLoadMatrixf(ctx, m):
-    ctx.state.current_stack.top = M.from_gl(as_vector(m, 16, "matrix"))
+    # (a copy, in the view's memory order: the matrix must not follow the caller's array)
+    ctx.state.current_stack.top = np.array(M.from_gl(as_vector(m, 16, "matrix")), order="K")
 
 
 @entry
@@ -55,23 +57,30 @@ glMultTransposeMatrixd = glMultTransposeMatrixf
 
 @entry
 def glPushMatrix(ctx):
-    stack = ctx.state.current_stack
-    if len(stack) >= stack.max_depth:
+    st = ctx.state
+    stack = st.stacks[st.matrix_mode]
+    matrices = stack.stack
+    if len(matrices) >= stack.max_depth:
         reject(C.GL_STACK_OVERFLOW)
-    stack.stack.append(stack.top.copy())
+    # (the matrices are never written in place - each call stores a new array - so the
+    # pushed copy can be the same array)
+    matrices.append(matrices[-1])
 
 
 @entry
 def glPopMatrix(ctx):
-    stack = ctx.state.current_stack
-    if len(stack) <= 1:
+    st = ctx.state
+    matrices = st.stacks[st.matrix_mode].stack
+    if len(matrices) <= 1:
         reject(C.GL_STACK_UNDERFLOW)
-    stack.stack.pop()
+    matrices.pop()
 
 
 @entry
 def glTranslatef(ctx, x, y, z):
-    _mult(ctx, M.translate(as_float(x), as_float(y), as_float(z)))
+    if type(x) is not float or type(y) is not float or type(z) is not float:
+        x, y, z = as_float(x), as_float(y), as_float(z)
+    _mult(ctx, M.translate(x, y, z))
 
 
 @entry

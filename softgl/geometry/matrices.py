@@ -4,9 +4,13 @@ import math
 import numpy as np
 
 
+_IDENTITY = np.eye(4)
+
+
 def translate(x, y, z):
-    return np.array([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, y], [0.0, 0.0, 1.0, z],
-                     [0.0, 0.0, 0.0, 1.0]])
+    m = _IDENTITY.copy()               # (a third of the cost of an array of nested lists)
+    m[0, 3], m[1, 3], m[2, 3] = x, y, z
+    return m
 
 
 def scale(x, y, z):
@@ -23,10 +27,10 @@ def rotate(angle_deg, x, y, z):
     a = math.radians(angle_deg)
     c, s = math.cos(a), math.sin(a)
     t = 1.0 - c
-    return np.array([[x * x * t + c, x * y * t - z * s, x * z * t + y * s, 0.0],
-                     [y * x * t + z * s, y * y * t + c, y * z * t - x * s, 0.0],
-                     [x * z * t - y * s, y * z * t + x * s, z * z * t + c, 0.0],
-                     [0.0, 0.0, 0.0, 1.0]])
+    return np.array((x * x * t + c, x * y * t - z * s, x * z * t + y * s, 0.0,
+                     y * x * t + z * s, y * y * t + c, y * z * t - x * s, 0.0,
+                     x * z * t - y * s, y * z * t + x * s, z * z * t + c, 0.0,
+                     0.0, 0.0, 0.0, 1.0)).reshape(4, 4)
 
 
 def frustum(l, r, b, t, n, f):

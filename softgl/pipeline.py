@@ -248,15 +248,14 @@ class Pending:
         if self.color is not None:
             color = batches[0].color
         else:
-            color = np.concatenate([np.broadcast_to(b.color, (len(b.pos_obj), 4))
-                                    for b in batches])
+            color = np.concatenate([_rows(b.color, len(b.pos_obj)) for b in batches])
         texcoord = None
         if self.units is not None:
             texcoord = [None if not on else np.concatenate([b.texcoord[u] for b in batches])
                         for u, on in enumerate(self.units)]
         batch = Batch(batches[0].mode, np.concatenate([b.pos_obj for b in batches]), color,
-                      np.concatenate([np.broadcast_to(b.normal, (len(b.pos_obj), 3))
-                                      for b in batches]), texcoord=texcoord,
+                      np.concatenate([_rows(b.normal, len(b.pos_obj)) for b in batches]),
+                      texcoord=texcoord,
                       prims=tuple(prims))
         batch.groups = tuple(groups) if whole else None
         if self.segments is not None:
@@ -264,6 +263,11 @@ class Pending:
             batch.segments = (np.append(rows[[i for i, _ in self.segments]], rows[-1]),
                               tuple(e for _, e in self.segments))
         draw(ctx, batch, self.d)
+
+
+def _rows(a, n):
+    """``a`` (one row for all, or n rows) as n rows (a view)."""
+    return a if len(a) == n else np.broadcast_to(a, (n, a.shape[1]))
 
 
 def _units(texcoord):

@@ -156,6 +156,8 @@ def as_int(v, what="value"):
 def as_float(v, what="value"):
     if type(v) is float:
         return v
+    if type(v) is int:                                  # (glRotatef(a, 1, 1, 0))
+        return float(v)
     if isinstance(v, (numbers.Real, np.number)) and not isinstance(v, complex):
         return float(v)
     raise TypeError(f"{what} must be a number, got {type(v).__name__} {v!r}")

@@ -138,5 +138,7 @@ def packed_materials(front, back):
 
 
 def _material_key(m):
-    return (_values(m.ambient), _values(m.diffuse), _values(m.specular), _values(m.emission),
-            float(m.shininess))
+    a, d, s, e = m.ambient, m.diffuse, m.specular, m.emission
+    if type(a) is tuple and type(d) is tuple and type(s) is tuple and type(e) is tuple:
+        return (a, d, s, e, float(m.shininess))        # (the common case, without calls)
+    return (_values(a), _values(d), _values(s), _values(e), float(m.shininess))

@@ -188,8 +188,10 @@ def _grouped_triangles(groups, codes, recording):
     batch's triangles as it would have them alone (kept: a GLU shape's prims repeat), shifted
     to its rows - the same arrays as _triangle_batch of all the prims."""
     tris, provoking, ntris, starts = [], [], [], []
+    inside = not recording and not codes.any()        # (the common case: none is split)
     for start, count, prims in groups:
-        t, p = _triangle_batch(prims, codes[start:start + count], recording)
+        t, p = _triangle_batch(prims, None if inside else codes[start:start + count],
+                               recording)
         tris.append(t)
         provoking.append(p)
         ntris.append(len(p))
@@ -202,17 +204,26 @@ def _triangle_batch(prims, codes, recording):
     """The triangles (T, 3) and provoking vertices of filled primitives ((mode, start, count),
     ...) over consecutive rows, each split as it would be alone (quads by whether a vertex of
     that primitive needs clipping); kept for batches of a few primitives.  A run of primitives
-    with the same mode, count and split is one split shifted to each primitive's rows."""
+    with the same mode, count and split is one split shifted to each primitive's rows.
+    ``codes`` None: no vertex needs clipping (and not ``recording``): none is split."""
     n = len(prims)
-    split = [recording] * n
-    if not recording and any(p[0] in _SPLIT_BY_CLIPPING for p in prims):
+    if codes is None:
+        key = (prims, None) if n <= 64 else None
+        hit = _cache.get(key) if key is not None else None
+        if hit is not None:
+            return hit
+        split = [False] * n
+    else:
+        split = [recording] * n
+    if codes is not None and not recording and any(p[0] in _SPLIT_BY_CLIPPING for p in prims):
         outside = np.logical_or.reduceat(codes != 0, [p[1] for p in prims]).tolist() \
             if n > 1 else [bool(codes.any())]
         split = [p[0] in _SPLIT_BY_CLIPPING and o for p, o in zip(prims, outside)]
-    key = (prims, tuple(split)) if n <= 64 else None
-    hit = _cache.get(key) if key is not None else None
-    if hit is not None:
-        return hit
+    if codes is not None:
+        key = (prims, tuple(split)) if n <= 64 else None
+        hit = _cache.get(key) if key is not None else None
+        if hit is not None:
+            return hit
     tris, provoking = [], []
     i = 0
     while i < n:

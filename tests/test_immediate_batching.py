@@ -626,3 +626,30 @@ def test_the_vertex_kernel_ignores_segments_that_do_not_fit_its_arrays():
                           False, np.zeros((8, 25)), 0, np.zeros(8), *out, np.zeros((0, 4)),
                           np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 6)), 0, 1)
     np.testing.assert_array_equal(out[0], np.ones((n, 4)))
+
+
+@pytest.mark.parametrize("variant", ["lit", "unlit", "color material", "smooth colours",
+                                     "two-sided"])
+def test_a_display_list_of_objects_is_batched_with_the_pixels_of_each_alone(variant):
+    """glCallList replays its glBegin/glEnd pairs (a GLU sphere's groups, cubes) through the
+    immediate-mode batching: consecutive primitives that share state are one batch (across
+    the list's matrix and material calls), with the pixels of every one drawn alone."""
+    images = []
+    for listed in (False, True):
+        ctx = softgl.Context(64, 48)
+        if listed:
+            name = gl.glGenLists(1)
+            gl.glNewList(name, gl.GL_COMPILE)
+            _objects(variant, False)
+            gl.glEndList()
+            gl.glCallList(name)
+            if variant != "color material":
+                assert ctx.pending is not None and len(ctx.pending.batches) > 1, \
+                    "the list's primitives were not batched"
+        else:
+            _objects(variant, True)
+        images.append((ctx.image().copy(), ctx.framebuffer.depth.copy()))
+    (c0, d0), (c1, d1) = images
+    assert (c0[..., :3] > 30).any()
+    np.testing.assert_array_equal(c0, c1)
+    np.testing.assert_array_equal(d0, d1)

@@ -102,3 +102,46 @@ def test_project_unproject_round_trip(ctx):
     np.testing.assert_allclose(obj, [0.3, -0.2, 0.5], atol=1e-9)
     x, y, z = gluProject(0, 0, 0)                                 # the look-at centre
     assert (x, y) == pytest.approx((4.0, 3.0))
+
+
+def test_draws_normal_matrix_is_the_geometry_one_bit_for_bit():
+    """softgl.vertex.transform.normal_matrix (the draw's, computing only the 3x3 it needs) gives
+    every bit of softgl.geometry.matrices.normal_matrix: singular, non-finite and rescaled
+    matrices included."""
+    from softgl.geometry.matrices import normal_matrix as reference
+    from softgl.vertex.transform import normal_matrix
+    rng = np.random.default_rng(7)
+    cases = [np.eye(4), np.zeros((4, 4)), np.diag([2.0, 0.5, -3.0, 1.0])]
+    for i in range(300):
+        m = rng.standard_normal((4, 4)) * 10.0 ** float(rng.integers(-3, 4))
+        if i % 4 == 0:
+            m[3] = (0, 0, 0, 1)
+        if i % 9 == 0:
+            m[1] = 2 * m[0]                              # singular
+        if i % 11 == 0:
+            m[rng.integers(4), rng.integers(4)] = (np.inf, np.nan)[i % 2]
+        cases.append(m)
+    for m in cases:
+        for normalize, rescale in ((False, False), (False, True), (True, True)):
+            want, want_scale = reference(m, normalize, rescale)
+            got, scale = normal_matrix(m, normalize, rescale)
+            assert got.shape == (3, 3) and got.flags.c_contiguous
+            np.testing.assert_array_equal(got.view(np.int64), want.view(np.int64))
+            assert scale == want_scale or (math.isnan(scale) and math.isnan(want_scale))
+
+
+def test_pushed_matrix_is_kept_when_the_top_changes(ctx):
+    """glPushMatrix keeps the matrix below by value (the stack shares the array, which no call
+    writes in place), and glLoadMatrix does not follow later changes to the caller's array."""
+    glTranslatef(1, 2, 3)
+    below = current().copy()
+    glPushMatrix()
+    glRotatef(30, 0, 0, 1)
+    glScalef(2, 2, 2)
+    glPopMatrix()
+    np.testing.assert_array_equal(current(), below)
+    m = np.eye(4)
+    m[3, 0] = 5.0                                   # column-major memory: x translation 5
+    glLoadMatrixd(m)
+    m[3, 0] = 7.0
+    assert current()[0, 3] == 5.0

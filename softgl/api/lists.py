@@ -105,12 +105,23 @@ class RecordedBatch:
                                self.elements, texcoord, fogcoord=fogcoord)
         if self.evals:
             batch = evaluate_deferred(st, batch, self.evals)
-        pipeline.draw(ctx, batch)
+            pipeline.draw(ctx, batch)
+        elif self.end_of_begin:
+            # a glBegin/glEnd pair: batched with the list's next primitives while the state
+            # holds, as glEnd batches them (softgl.pipeline.Pending; a call of the list that
+            # may change state draws the batch first, through its entry point)
+            pipeline.submit_immediate(ctx, batch)
+        else:
+            pipeline.draw(ctx, batch)
         if not self.end_of_begin:
             return
-        # the current values the list leaves, set here rather than through entry points: the
-        # next draw derives its state afresh (softgl.state.derived.derive)
-        ctx.changed |= CHANGED_ANY
+        # the current values the list leaves, set here rather than through entry points: when
+        # they reach the derived state (texture and fog coordinates, materials), the next draw
+        # derives its state afresh (softgl.state.derived.derive); the current colour and
+        # normal alone do not (but through GL_COLOR_MATERIAL)
+        if self.final_fogcoord is not None or self.final_texcoords or self.material_changes \
+                or st.enabled[C.GL_COLOR_MATERIAL]:
+            ctx.changed |= CHANGED_ANY
         if self.final_fogcoord is not None:
             st.fog_coord = self.final_fogcoord
         for u, tc in (self.final_texcoords or {}).items():

@@ -20,11 +20,10 @@ import numpy as np
 from .. import constants as C
 from ..fragment import ops
 from ..fragment import texture as texture_pack
-from ..geometry.matrices import normal_matrix
 from ..lighting import pack as lighting_pack
 from ..raster.setup import DEPTH_MRD, MAX_WIDTH, clip_rect
 from ..vertex import texgen
-from ..vertex.transform import clip_from_object_f32
+from ..vertex.transform import clip_from_object_f32, normal_matrix
 from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
 from .limits import MAX_LIGHTS
 

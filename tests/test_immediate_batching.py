@@ -604,6 +604,16 @@ def test_normal_matrices_of_all_segments_are_those_of_each():
     np.testing.assert_array_equal(got[0], np.eye(3))
 
 
+def test_the_normal_matrix_kernel_stays_inside_its_arrays():
+    from softgl.vertex.transform import _normal_matrices
+    out = np.full((2, 3, 3), -7.0)
+    _normal_matrices(np.eye(4)[None].repeat(5, 0), out)           # more matrices than rows
+    np.testing.assert_array_equal(out, np.eye(3)[None].repeat(2, 0))
+    out = np.full((3, 3, 3), -7.0)
+    _normal_matrices(np.ones((3, 3, 3)), out)                      # not 4x4: nothing written
+    assert (out == -7.0).all()
+
+
 def test_the_vertex_kernel_ignores_segments_that_do_not_fit_its_arrays():
     from softgl.vertex import _kernels
     n = 4

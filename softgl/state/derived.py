@@ -80,6 +80,7 @@ class Draw:
         # --- vertex
         mv = st.eye_from_object
         self.eye_from_object = np.ascontiguousarray(mv)
+        self._clip_from_eye = st.clip_from_eye
         self.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
         self.normalize = en[C.GL_NORMALIZE]
         self._rescale_on = en[C.GL_RESCALE_NORMAL]
@@ -152,14 +153,22 @@ class Draw:
         d = object.__new__(Draw)
         d.__dict__.update(self.__dict__)
         if matrices:
-            mv = st.eye_from_object
-            d.eye_from_object = np.ascontiguousarray(mv)
-            d.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
-            d.__dict__.pop("_normals", None)             # (computed again on first use)
+            d.eye_from_object = np.ascontiguousarray(st.eye_from_object)
+            d._clip_from_eye = st.clip_from_eye
+            # (both computed again on first use: the segments of a batch compute their MVPs
+            # together, softgl.vertex.stage)
+            d.__dict__.pop("clip_from_object", None)
+            d.__dict__.pop("_normals", None)
         d.material = material
         if self.textures:
             d.tex_units = texgen.pack(st, self.textures.units)
         return d
+
+    @functools.cached_property
+    def clip_from_object(self):
+        """The float32 MVP (4, 4) (set at once by a full derive; for a Draw whose matrices
+        changed, computed on first use)."""
+        return clip_from_object_f32(self._clip_from_eye, self.eye_from_object)
 
     @functools.cached_property
     def _normals(self):

@@ -12,6 +12,7 @@ from ..lighting import reference
 from ..state.layout import VARY
 from . import _kernels, texgen
 from .outcodes import user_codes
+from .transform import clip_from_object_f32_many, normal_matrices
 
 # Rough serial costs (ns) per vertex that decide whether the kernel is worth splitting across
 # threads (softgl._parallel.parts_for); benchmarks/ measures them.
@@ -93,55 +94,23 @@ def _segments(d, batch, n, material, normals):
         return (np.array((0, n), np.int64), d.clip_from_object[None], d.eye_from_object[None],
                 nmat[None], np.array((nscale,)), material[None])
     seg, ds = batch.segments
+    mvs = _stacked([e.eye_from_object for e in ds])
     if normals and d._rescale_on and not d.normalize:
         nm = [e._normals for e in ds]          # (the rescale factors: one norm per matrix)
-        nmats, nscales = np.stack([m for m, _ in nm]), np.array([k for _, k in nm], np.float64)
+        nmats, nscales = _stacked([m for m, _ in nm]), np.array([k for _, k in nm], np.float64)
     elif normals:
-        nmats, nscales = normal_matrices(np.stack([e.eye_from_object for e in ds])), \
-            np.zeros(len(ds))
+        nmats, nscales = normal_matrices(mvs), np.zeros(len(ds))
     else:
         nmats, nscales = np.broadcast_to(_NO_NORMALS[0], (len(ds), 3, 3)).copy(), \
             np.zeros(len(ds))
-    return (seg, np.stack([e.clip_from_object for e in ds]),
-            np.stack([e.eye_from_object for e in ds]), nmats, nscales,
-            np.stack([e.material for e in ds]))
+    mvps = clip_from_object_f32_many(_stacked([e._clip_from_eye for e in ds]), mvs)
+    return seg, mvps, mvs, nmats, nscales, _stacked([e.material for e in ds])
 
 
-def normal_matrices(mv):
-    """The normal matrices (S, 3, 3) of the modelview matrices ``mv`` (S, 4, 4), each exactly
-    the one softgl.geometry.matrices.normal_matrix gives (without GL_RESCALE_NORMAL): the
-    transposed upper 3x3 of the inverse from the same 2x2 sub-determinants, the same IEEE
-    double operations in the same order, over all S at once; the identity for a singular or
-    non-finite matrix, as there."""
-    m = [[mv[:, r, c] for c in range(4)] for r in range(4)]
-    (m00, m01, m02, m03), (m10, m11, m12, m13), (m20, m21, m22, m23), (m30, m31, m32, m33) = m
-    s0 = m00 * m11 - m10 * m01
-    s1 = m00 * m12 - m10 * m02
-    s2 = m00 * m13 - m10 * m03
-    s3 = m01 * m12 - m11 * m02
-    s4 = m01 * m13 - m11 * m03
-    s5 = m02 * m13 - m12 * m03
-    c5 = m22 * m33 - m32 * m23
-    c4 = m21 * m33 - m31 * m23
-    c3 = m21 * m32 - m31 * m22
-    c2 = m20 * m33 - m30 * m23
-    c1 = m20 * m32 - m30 * m22
-    c0 = m20 * m31 - m30 * m21
-    det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
-    out = np.empty((len(mv), 3, 3))
-    # out[:, j, i] = inverse[i, j] (the transpose)
-    out[:, 0, 0] = m11 * c5 - m12 * c4 + m13 * c3
-    out[:, 1, 0] = -m01 * c5 + m02 * c4 - m03 * c3
-    out[:, 2, 0] = m31 * s5 - m32 * s4 + m33 * s3
-    out[:, 0, 1] = -m10 * c5 + m12 * c2 - m13 * c1
-    out[:, 1, 1] = m00 * c5 - m02 * c2 + m03 * c1
-    out[:, 2, 1] = -m30 * s5 + m32 * s2 - m33 * s1
-    out[:, 0, 2] = m10 * c4 - m11 * c2 + m13 * c0
-    out[:, 1, 2] = -m00 * c4 + m01 * c2 - m03 * c0
-    out[:, 2, 2] = m30 * s4 - m31 * s2 + m33 * s0
-    out /= det[:, None, None]
-    out[(det == 0) | ~np.isfinite(det)] = np.eye(3)
-    return out
+def _stacked(arrays):
+    """np.stack of arrays of one shape, at a third of its cost (a batch has a segment per
+    object)."""
+    return np.concatenate(arrays).reshape((len(arrays),) + arrays[0].shape)
 
 
 def clip_plane_distances(d, pos_obj):

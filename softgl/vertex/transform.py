@@ -60,6 +60,18 @@ def clip_from_object_f32(clip_from_eye, eye_from_object):
     return mvp
 
 
+def clip_from_object_f32_many(clip_from_eye, eye_from_object):
+    """clip_from_object_f32 of S pairs at once: (S, 4, 4) float64 each -> (S, 4, 4) float32,
+    every element the same float32 operations in the same order (the segments of a batch:
+    one NumPy pass instead of a kernel call per matrix)."""
+    p = np.asarray(clip_from_eye, np.float64).astype(np.float32)
+    mv = np.asarray(eye_from_object, np.float64).astype(np.float32)
+    s = np.float32(0.0) + p[:, :, 0:1] * mv[:, 0:1, :]
+    for k in range(1, 4):
+        s = s + p[:, :, k:k + 1] * mv[:, k:k + 1, :]
+    return s
+
+
 @kernel
 def _mvp_f32(p, mv, out):
     """out = p @ mv in float32 (a kernel: a dozen NumPy calls on 4x4 arrays cost more)."""
@@ -69,3 +81,55 @@ def _mvp_f32(p, mv, out):
             for k in range(4):
                 s = s + np.float32(p[r, k]) * np.float32(mv[k, c])
             out[r, c] = s
+
+
+def normal_matrices(eye_from_object):
+    """The normal matrices (S, 3, 3) of the modelview matrices (S, 4, 4) (without
+    GL_RESCALE_NORMAL), each exactly normal_matrix's: the transposed upper 3x3 of the inverse
+    from the same 2x2 sub-determinants, the same IEEE double operations in the same order (a
+    kernel: the same work as some seventy NumPy calls on arrays of S); the identity for a
+    singular or non-finite matrix, as there."""
+    mv = np.ascontiguousarray(eye_from_object, np.float64)
+    out = np.empty((len(mv), 3, 3))
+    _normal_matrices(mv, out)
+    return out
+
+
+@kernel
+def _normal_matrices(mv, out):
+    n = min(mv.shape[0], out.shape[0])
+    if mv.shape[1] < 4 or mv.shape[2] < 4 or out.shape[1] < 3 or out.shape[2] < 3:
+        n = 0
+    for i in range(n):
+        m00, m01, m02, m03 = mv[i, 0, 0], mv[i, 0, 1], mv[i, 0, 2], mv[i, 0, 3]
+        m10, m11, m12, m13 = mv[i, 1, 0], mv[i, 1, 1], mv[i, 1, 2], mv[i, 1, 3]
+        m20, m21, m22, m23 = mv[i, 2, 0], mv[i, 2, 1], mv[i, 2, 2], mv[i, 2, 3]
+        m30, m31, m32, m33 = mv[i, 3, 0], mv[i, 3, 1], mv[i, 3, 2], mv[i, 3, 3]
+        s0 = m00 * m11 - m10 * m01
+        s1 = m00 * m12 - m10 * m02
+        s2 = m00 * m13 - m10 * m03
+        s3 = m01 * m12 - m11 * m02
+        s4 = m01 * m13 - m11 * m03
+        s5 = m02 * m13 - m12 * m03
+        c5 = m22 * m33 - m32 * m23
+        c4 = m21 * m33 - m31 * m23
+        c3 = m21 * m32 - m31 * m22
+        c2 = m20 * m33 - m30 * m23
+        c1 = m20 * m32 - m30 * m22
+        c0 = m20 * m31 - m30 * m21
+        det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
+        if det == 0 or not np.isfinite(det):
+            for r in range(3):
+                for c in range(3):
+                    out[i, r, c] = 1.0 if r == c else 0.0
+            continue
+        # out[i, c, r] = inverse[r, c] (the transpose)
+        out[i, 0, 0] = (m11 * c5 - m12 * c4 + m13 * c3) / det
+        out[i, 1, 0] = (-m01 * c5 + m02 * c4 - m03 * c3) / det
+        out[i, 2, 0] = (m31 * s5 - m32 * s4 + m33 * s3) / det
+        out[i, 0, 1] = (-m10 * c5 + m12 * c2 - m13 * c1) / det
+        out[i, 1, 1] = (m00 * c5 - m02 * c2 + m03 * c1) / det
+        out[i, 2, 1] = (-m30 * s5 + m32 * s2 - m33 * s1) / det
+        out[i, 0, 2] = (m10 * c4 - m11 * c2 + m13 * c0) / det
+        out[i, 1, 2] = (-m00 * c4 + m01 * c2 - m03 * c0) / det
+        out[i, 2, 2] = (m30 * s4 - m31 * s2 + m33 * s0) / det

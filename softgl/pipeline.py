@@ -141,8 +141,7 @@ def submit_immediate(ctx, batch):
         elif not ctx.changed & CHANGED_ANY and pending.takes(batch):
             # only the matrices or the materials changed (the calls that change them leave
             # the batch pending: softgl.api._entry): the primitive joins with its own
-            with np.errstate(all="ignore"):
-                d = derive(ctx)
+            d = derive(ctx)
             if pending.add(batch, d):
                 if pending.n >= SEGMENTED_VERTICES:
                     ctx.flush_pending()      # (its triangles rasterize while the program goes on)
@@ -153,8 +152,7 @@ def submit_immediate(ctx, batch):
         draw(ctx, batch, d)                  # recorded per draw, or lit per vertex in NumPy
         return
     if d is None:
-        with np.errstate(all="ignore"):
-            d = derive(ctx)
+        d = derive(ctx)
     if d.empty:
         return
     if d.phong and batch.mode in assembly.TRIANGLE_MODES:

@@ -12,7 +12,6 @@ matrix-derived fields are computed again, and the materials and the texture unit
 coordinates, which calls other than entry points set too, are packed again by value; any
 other change derives everything.
 """
-import functools
 import math
 
 import numpy as np
@@ -40,6 +39,22 @@ def _rounded_width(w):
     """A point size or line width as Mesa rasterizes it: rounded half down to an integer
     (1.5 -> 1, 1.6 -> 2), at least 1, at most MAX_WIDTH."""
     return float(max(math.ceil(min(w, MAX_WIDTH) - 0.5), 1.0))      # (min first: w may be inf)
+
+
+class _on_first_use:
+    """functools.cached_property without its lock (a microsecond per use): the value computed
+    on first use, then kept in the instance's dict (two threads computing it at once would
+    store the same value)."""
+
+    def __init__(self, compute):
+        self.compute, self.name = compute, compute.__name__
+        self.__doc__ = compute.__doc__
+
+    def __get__(self, obj, cls=None):
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.compute(obj)
+        return value
 
 
 class Draw:
@@ -161,16 +176,17 @@ class Draw:
             d.__dict__.pop("_normals", None)
         d.material = material
         if self.textures:
-            d.tex_units = texgen.pack(st, self.textures.units)
+            with np.errstate(all="ignore"):
+                d.tex_units = texgen.pack(st, self.textures.units)
         return d
 
-    @functools.cached_property
+    @_on_first_use
     def clip_from_object(self):
         """The float32 MVP (4, 4) (set at once by a full derive; for a Draw whose matrices
         changed, computed on first use)."""
         return clip_from_object_f32(self._clip_from_eye, self.eye_from_object)
 
-    @functools.cached_property
+    @_on_first_use
     def _normals(self):
         return normal_matrix(self.eye_from_object, self.normalize, self._rescale_on)
 
@@ -216,8 +232,10 @@ def derive(ctx):
     last, changed = ctx.last_draw, ctx.changed
     if last is None or changed & CHANGED_ANY or last._state is not ctx.state or \
             last._fb is not ctx.buffers or last.lighting is not ctx.state.lighting:
-        d = Draw(ctx)
+        with np.errstate(all="ignore"):     # (hostile state: NaN, inf; NumPy need not warn)
+            d = Draw(ctx)
     else:
+        # (no NumPy arithmetic: packing by value, the MVP and normal matrix on first use)
         d = last._updated(ctx.state, changed & CHANGED_MATRICES)
     ctx.last_draw, ctx.changed = d, CHANGED_NOTHING
     return d

@@ -278,18 +278,11 @@ def glEnd(ctx):
         # even of the current value, Mesa sends the colour per vertex.
         colors = np.array([col[:4]], np.float64)
     else:
-        colors = _floats(col).reshape(-1, 4)
-    batch = pipeline.Batch(mode, _floats(pos).reshape(-1, 4), colors,
-                           _floats(nrm).reshape(-1, 3), materials,
+        colors = np.array(col, np.float64).reshape(-1, 4)
+    batch = pipeline.Batch(mode, np.array(pos, np.float64).reshape(-1, 4), colors,
+                           np.array(nrm, np.float64).reshape(-1, 3), materials,
                            texcoord=texcoord, fogcoord=fogcoord)
     pipeline.submit_immediate(ctx, batch)     # batched with the next ones while state holds
-
-
-def _floats(values):
-    """np.array(values, np.float64) of a list of floats, a third faster (the list's own type
-    found, not converted to): any other list as np.array(values, np.float64) makes it."""
-    a = np.array(values)
-    return a if a.dtype == np.float64 else np.array(values, np.float64)
 
 
 def _imm_texcoords(st):

@@ -145,3 +145,19 @@ def test_pushed_matrix_is_kept_when_the_top_changes(ctx):
     glLoadMatrixd(m)
     m[3, 0] = 7.0
     assert current()[0, 3] == 5.0
+
+
+def test_a_rotation_given_again_is_the_same_matrix_bit_for_bit(ctx):
+    """glRotatef keeps the matrices of the angles and axes it was given (softgl.api.matrix):
+    given again (zeros of either sign among them) it multiplies by exactly the matrix the
+    formula gives."""
+    from softgl.geometry import matrices as M
+    values = (0.0, -0.0, 1.0, -1.0, 30.0)
+    cases = [(a, x, y, z) for a in values for x in values for y in values for z in values]
+    for _ in range(2):                                   # (the second time: kept matrices)
+        for a, x, y, z in cases:
+            glLoadIdentity()
+            glTranslatef(1.0, -2.0, 0.5)
+            base = current().copy()
+            glRotatef(a, x, y, z)
+            assert current().tobytes() == (base @ M.rotate(a, x, y, z)).tobytes(), (a, x, y, z)

@@ -207,6 +207,9 @@ def glLightModeliv(ctx, pname, params):
 
 # --- materials -------------------------------------------------------------------------
 
+_NUMBERS = (float, int)
+
+
 def _material_update(ctx, face, pname, values, integer):
     """Validate a glMaterial call -> (faces, {property: value})."""
     face = as_enum(face, "face")
@@ -214,11 +217,12 @@ def _material_update(ctx, face, pname, values, integer):
     if face not in _FACES or pname not in _MATERIAL_SIZES:
         reject(C.GL_INVALID_ENUM)
     if not integer and pname in MATERIAL_PROPERTIES and pname != C.GL_SHININESS and \
-            type(values) in (tuple, list) and len(values) == 4 and \
-            all(type(x) is float or type(x) is int for x in values):
-        # the common call, (r, g, b, a) of Python numbers: the values the NumPy path gives
+            type(values) in (tuple, list) and len(values) == 4:
         a, b, c, d = values
-        return face, {MATERIAL_PROPERTIES[pname]: (float(a), float(b), float(c), float(d))}
+        if type(a) in _NUMBERS and type(b) in _NUMBERS and type(c) in _NUMBERS and \
+                type(d) in _NUMBERS:
+            # the common call, (r, g, b, a) of Python numbers: the values the NumPy path gives
+            return face, {MATERIAL_PROPERTIES[pname]: (float(a), float(b), float(c), float(d))}
     v = _color_or_vector(values, _MATERIAL_SIZES[pname],
                          pname in _COLOR_PARAMS + (C.GL_EMISSION, C.GL_AMBIENT_AND_DIFFUSE))
     if pname == C.GL_COLOR_INDEXES:

@@ -1,4 +1,6 @@
 """Matrix stacks: glMatrixMode, load/mult, push/pop, and the transforms of 2.11.2."""
+import math
+
 import numpy as np
 
 from .. import constants as C
@@ -88,9 +90,27 @@ def glScalef(ctx, x, y, z):
     _mult(ctx, M.scale(as_float(x), as_float(y), as_float(z)))
 
 
+# glRotate's matrices by their (angle, x, y, z): programs rotate by the same angles frame after
+# frame (each object its own), and a lookup costs a fifth of building the matrix.  The arrays
+# are shared: no call writes a matrix in place.
+_ROTATIONS = {}
+_ROTATIONS_KEPT = 1024
+
+
 @entry
 def glRotatef(ctx, angle, x, y, z):
-    _mult(ctx, M.rotate(as_float(angle), as_float(x), as_float(y), as_float(z)))
+    a, x, y, z = as_float(angle), as_float(x), as_float(y), as_float(z)
+    key = (a, x, y, z)
+    if not (a and x and y and z):              # a zero's sign reaches the matrix's zeros
+        key += (math.copysign(1.0, a), math.copysign(1.0, x), math.copysign(1.0, y),
+                math.copysign(1.0, z))
+    m = _ROTATIONS.get(key)
+    if m is None:
+        m = M.rotate(a, x, y, z)
+        if len(_ROTATIONS) >= _ROTATIONS_KEPT:
+            _ROTATIONS.clear()
+        _ROTATIONS[key] = m
+    _mult(ctx, m)
 
 
 glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef

@@ -61,7 +61,7 @@ _shapes = {}
 def _draw(q, build, *params):
     """Draw the groups ``build(q, out, *params)`` makes, kept per shape."""
     # (the parameters' types too: a np.float32 radius is computed with in single precision)
-    key = (build, tuple((type(p), p) for p in params), q.normals, q.texture, q.orientation,
+    key = (build, params, tuple(map(type, params)), q.normals, q.texture, q.orientation,
            q.draw_style)
     try:
         shape = _shapes.get(key)

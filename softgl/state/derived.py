@@ -222,6 +222,7 @@ class Draw:
         return self.lights, self.nlights, material, model
 
     def __repr__(self):
+        self.clip_from_object                       # (shown, when not computed yet)
         fields = ", ".join(f"{k}={v!r}" for k, v in vars(self).items()
                            if not k.startswith("_") and k not in ("lighting", "packed_lights"))
         return f"Draw({fields})"

@@ -20,6 +20,7 @@ _GL_DTYPES = {
     C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64,
 }
 INDEX_TYPES = (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT)
+_DTYPES = {t: np.dtype(d) for t, d in _GL_DTYPES.items()}
 
 
 # --- the current colour and normal ------------------------------------------------------
@@ -417,10 +418,12 @@ def _fetch(a, indices, which, out=None):
     """Gather elements ``indices`` (an index array, or a range as a slice) of client array
     ``a`` -> float64 (M, size), normalised as the spec says for colours and normals of integer
     type; into the first columns of ``out`` (M, >= size) when given."""
-    dtype = np.dtype(_GL_DTYPES[a.type])
+    dtype = _DTYPES[a.type]
     raw = buffers.array_bytes(a).reshape(-1).view(np.uint8)
-    stride = a.stride or a.size * dtype.itemsize
-    count = _array_length(a)
+    elem = a.size * dtype.itemsize
+    stride = a.stride or elem
+    n = raw.nbytes
+    count = 0 if n < elem else (n - elem) // stride + 1          # (_array_length)
     last = (indices.stop - 1 if indices.stop > indices.start else -1) if isinstance(indices, slice) \
         else (int(indices.max()) if indices.size else -1)
     if last >= count:
@@ -442,7 +445,7 @@ def _fetch(a, indices, which, out=None):
 
 def _array_length(a):
     """How many whole elements client array ``a`` holds."""
-    itemsize = np.dtype(_GL_DTYPES[a.type]).itemsize
+    itemsize = _DTYPES[a.type].itemsize
     elem = a.size * itemsize
     stride = a.stride or elem
     n = buffers.array_bytes(a).nbytes
@@ -452,17 +455,25 @@ def _array_length(a):
 def _check_range(ctx, last):
     """Index ``last`` must lie in every enabled array: else a ValueError naming the short one."""
     st = ctx.state
-    if not st.client_enabled[C.GL_VERTEX_ARRAY]:
+    enabled = st.client_enabled
+    if not enabled[C.GL_VERTEX_ARRAY]:
         return
-    arrays = [(which, st.arrays[which], st.client_enabled[which])
-              for which in (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY,
-                            C.GL_FOG_COORD_ARRAY)]
-    arrays += [(C.GL_TEXTURE_COORD_ARRAY, *st.texture.unit_array(st, u))
-               for u in range(MAX_TEXTURE_UNITS)]
-    for which, a, enabled in arrays:
-        if enabled and a.data is not None and last >= _array_length(a):
-            raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
-                             f" array, which holds {_array_length(a)} elements")
+    for which in _RANGE_CHECKED:
+        if enabled[which]:
+            _check_length(st.arrays[which], last, which)
+    for u in range(MAX_TEXTURE_UNITS):
+        a, on = st.texture.unit_array(st, u)
+        if on:
+            _check_length(a, last, C.GL_TEXTURE_COORD_ARRAY)
+
+
+_RANGE_CHECKED = (C.GL_VERTEX_ARRAY, C.GL_COLOR_ARRAY, C.GL_NORMAL_ARRAY, C.GL_FOG_COORD_ARRAY)
+
+
+def _check_length(a, last, which):
+    if a.data is not None and last >= _array_length(a):
+        raise ValueError(f"index {last} reads past the end of the {_ARRAY_NAMES[which]}"
+                         f" array, which holds {_array_length(a)} elements")
 
 
 def _gather(ctx, indices):

@@ -1,4 +1,5 @@
 """Matrix stacks: glMatrixMode, load/mult, push/pop, and the transforms of 2.11.2."""
+import functools
 import math
 
 import numpy as np
@@ -8,11 +9,26 @@ from ..geometry import matrices as M
 from ._entry import as_enum, as_float, as_vector, entry, reject
 
 
+def _quietly(f):
+    """``f`` under np.errstate(all="ignore"): NaN / inf matrices are the user's to make.  NumPy
+    2's errstate decorator (a token per call: thread-safe) costs 0.5 us less per call than a
+    with-block - a glTranslate / glRotate costs 3 to 4; NumPy 1's keeps its state on the
+    instance, so there the with-block."""
+    if int(np.__version__.split(".")[0]) >= 2:
+        return np.errstate(all="ignore")(f)
+
+    @functools.wraps(f)
+    def quiet(*args):
+        with np.errstate(all="ignore"):
+            return f(*args)
+    return quiet
+
+
+@_quietly
 def _mult(ctx, m):
     st = ctx.state
     stack = st.stacks[st.matrix_mode].stack      # (the current stack's list: top is [-1])
-    with np.errstate(all="ignore"):              # NaN / inf matrices are the user's to make
-        stack[-1] = stack[-1] @ m
+    stack[-1] = stack[-1] @ m
 
 
 @entry

@@ -141,8 +141,7 @@ def submit_immediate(ctx, batch):
         elif not ctx.changed & CHANGED_ANY and pending.takes(batch):
             # only the matrices or the materials changed (the calls that change them leave
             # the batch pending: softgl.api._entry): the primitive joins with its own
-            with np.errstate(all="ignore"):
-                d = derive(ctx)
+            d = derive(ctx)
             if pending.add(batch, d):
                 if pending.n >= SEGMENTED_VERTICES:
                     ctx.flush_pending()      # (its triangles rasterize while the program goes on)
@@ -153,8 +152,7 @@ def submit_immediate(ctx, batch):
         draw(ctx, batch, d)                  # recorded per draw, or lit per vertex in NumPy
         return
     if d is None:
-        with np.errstate(all="ignore"):
-            d = derive(ctx)
+        d = derive(ctx)
     if d.empty:
         return
     if d.phong and batch.mode in assembly.TRIANGLE_MODES:
@@ -248,15 +246,14 @@ class Pending:
         if self.color is not None:
             color = batches[0].color
         else:
-            color = np.concatenate([np.broadcast_to(b.color, (len(b.pos_obj), 4))
-                                    for b in batches])
+            color = np.concatenate([_rows(b.color, len(b.pos_obj)) for b in batches])
         texcoord = None
         if self.units is not None:
             texcoord = [None if not on else np.concatenate([b.texcoord[u] for b in batches])
                         for u, on in enumerate(self.units)]
         batch = Batch(batches[0].mode, np.concatenate([b.pos_obj for b in batches]), color,
-                      np.concatenate([np.broadcast_to(b.normal, (len(b.pos_obj), 3))
-                                      for b in batches]), texcoord=texcoord,
+                      np.concatenate([_rows(b.normal, len(b.pos_obj)) for b in batches]),
+                      texcoord=texcoord,
                       prims=tuple(prims))
         batch.groups = tuple(groups) if whole else None
         if self.segments is not None:
@@ -264,6 +261,11 @@ class Pending:
             batch.segments = (np.append(rows[[i for i, _ in self.segments]], rows[-1]),
                               tuple(e for _, e in self.segments))
         draw(ctx, batch, self.d)
+
+
+def _rows(a, n):
+    """``a`` (one row for all, or n rows) as n rows (a view)."""
+    return a if len(a) == n else np.broadcast_to(a, (n, a.shape[1]))
 
 
 def _units(texcoord):

@@ -1,4 +1,7 @@
 """Matrix stacks: glMatrixMode, load/mult, push/pop, and the transforms of 2.11.2."""
+import functools
+import math
+
 import numpy as np
 
 from .. import constants as C
@@ -6,10 +9,26 @@ from ..geometry import matrices as M
 from ._entry import as_enum, as_float, as_vector, entry, reject
 
 
+def _quietly(f):
+    """``f`` under np.errstate(all="ignore"): NaN / inf matrices are the user's to make.  NumPy
+    2's errstate decorator (a token per call: thread-safe) costs 0.5 us less per call than a
+    with-block - a glTranslate / glRotate costs 3 to 4; NumPy 1's keeps its state on the
+    instance, so there the with-block."""
+    if int(np.__version__.split(".")[0]) >= 2:
+        return np.errstate(all="ignore")(f)
+
+    @functools.wraps(f)
+    def quiet(*args):
+        with np.errstate(all="ignore"):
+            return f(*args)
+    return quiet
+
+
+@_quietly
 def _mult(ctx, m):
-    stack = ctx.state.current_stack
-    with np.errstate(all="ignore"):              # NaN / inf matrices are the user's to make
-        stack.top = stack.top @ m
+    st = ctx.state
+    stack = st.stacks[st.matrix_mode].stack      # (the current stack's list: top is [-1])
+    stack[-1] = stack[-1] @ m
 
 
 @entry
@@ -27,7 +46,8 @@ def glLoadIdentity(ctx):
 
 @entry
 def glLoadMatrixf(ctx, m):
-    ctx.state.current_stack.top = M.from_gl(as_vector(m, 16, "matrix"))
+    # (a copy, in the view's memory order: the matrix must not follow the caller's array)
+    ctx.state.current_stack.top = np.array(M.from_gl(as_vector(m, 16, "matrix")), order="K")
 
 
 @entry
@@ -55,23 +75,30 @@ glMultTransposeMatrixd = glMultTransposeMatrixf
 
 @entry
 def glPushMatrix(ctx):
-    stack = ctx.state.current_stack
-    if len(stack) >= stack.max_depth:
+    st = ctx.state
+    stack = st.stacks[st.matrix_mode]
+    matrices = stack.stack
+    if len(matrices) >= stack.max_depth:
         reject(C.GL_STACK_OVERFLOW)
-    stack.stack.append(stack.top.copy())
+    # (the matrices are never written in place - each call stores a new array - so the
+    # pushed copy can be the same array)
+    matrices.append(matrices[-1])
 
 
 @entry
 def glPopMatrix(ctx):
-    stack = ctx.state.current_stack
-    if len(stack) <= 1:
+    st = ctx.state
+    matrices = st.stacks[st.matrix_mode].stack
+    if len(matrices) <= 1:
         reject(C.GL_STACK_UNDERFLOW)
-    stack.stack.pop()
+    matrices.pop()
 
 
 @entry
 def glTranslatef(ctx, x, y, z):
-    _mult(ctx, M.translate(as_float(x), as_float(y), as_float(z)))
+    if type(x) is not float or type(y) is not float or type(z) is not float:
+        x, y, z = as_float(x), as_float(y), as_float(z)
+    _mult(ctx, M.translate(x, y, z))
 
 
 @entry
@@ -79,9 +106,27 @@ def glScalef(ctx, x, y, z):
     _mult(ctx, M.scale(as_float(x), as_float(y), as_float(z)))
 
 
+# glRotate's matrices by their (angle, x, y, z): programs rotate by the same angles frame after
+# frame (each object its own), and a lookup costs a fifth of building the matrix.  The arrays
+# are shared: no call writes a matrix in place.
+_ROTATIONS = {}
+_ROTATIONS_KEPT = 1024
+
+
 @entry
 def glRotatef(ctx, angle, x, y, z):
-    _mult(ctx, M.rotate(as_float(angle), as_float(x), as_float(y), as_float(z)))
+    a, x, y, z = as_float(angle), as_float(x), as_float(y), as_float(z)
+    key = (a, x, y, z)
+    if not (a and x and y and z):              # a zero's sign reaches the matrix's zeros
+        key += (math.copysign(1.0, a), math.copysign(1.0, x), math.copysign(1.0, y),
+                math.copysign(1.0, z))
+    m = _ROTATIONS.get(key)
+    if m is None:
+        m = M.rotate(a, x, y, z)
+        if len(_ROTATIONS) >= _ROTATIONS_KEPT:
+            _ROTATIONS.clear()
+        _ROTATIONS[key] = m
+    _mult(ctx, m)
 
 
 glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef

@@ -12,7 +12,6 @@ matrix-derived fields are computed again, and the materials and the texture unit
 coordinates, which calls other than entry points set too, are packed again by value; any
 other change derives everything.
 """
-import functools
 import math
 
 import numpy as np
@@ -20,11 +19,10 @@ import numpy as np
 from .. import constants as C
 from ..fragment import ops
 from ..fragment import texture as texture_pack
-from ..geometry.matrices import normal_matrix
 from ..lighting import pack as lighting_pack
 from ..raster.setup import DEPTH_MRD, MAX_WIDTH, clip_rect
 from ..vertex import texgen
-from ..vertex.transform import clip_from_object_f32
+from ..vertex.transform import clip_from_object_f32, normal_matrix
 from .layout import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE, FS, LIGHT, MATERIAL, MODEL
 from .limits import MAX_LIGHTS
 
@@ -41,6 +39,22 @@ def _rounded_width(w):
     """A point size or line width as Mesa rasterizes it: rounded half down to an integer
     (1.5 -> 1, 1.6 -> 2), at least 1, at most MAX_WIDTH."""
     return float(max(math.ceil(min(w, MAX_WIDTH) - 0.5), 1.0))      # (min first: w may be inf)
+
+
+class _on_first_use:
+    """functools.cached_property without its lock (a microsecond per use): the value computed
+    on first use, then kept in the instance's dict (two threads computing it at once would
+    store the same value)."""
+
+    def __init__(self, compute):
+        self.compute, self.name = compute, compute.__name__
+        self.__doc__ = compute.__doc__
+
+    def __get__(self, obj, cls=None):
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.compute(obj)
+        return value
 
 
 class Draw:
@@ -81,6 +95,7 @@ class Draw:
         # --- vertex
         mv = st.eye_from_object
         self.eye_from_object = np.ascontiguousarray(mv)
+        self._clip_from_eye = st.clip_from_eye
         self.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
         self.normalize = en[C.GL_NORMALIZE]
         self._rescale_on = en[C.GL_RESCALE_NORMAL]
@@ -153,16 +168,25 @@ class Draw:
         d = object.__new__(Draw)
         d.__dict__.update(self.__dict__)
         if matrices:
-            mv = st.eye_from_object
-            d.eye_from_object = np.ascontiguousarray(mv)
-            d.clip_from_object = clip_from_object_f32(st.clip_from_eye, mv)
-            d.__dict__.pop("_normals", None)             # (computed again on first use)
+            d.eye_from_object = np.ascontiguousarray(st.eye_from_object)
+            d._clip_from_eye = st.clip_from_eye
+            # (both computed again on first use: the segments of a batch compute their MVPs
+            # together, softgl.vertex.stage)
+            d.__dict__.pop("clip_from_object", None)
+            d.__dict__.pop("_normals", None)
         d.material = material
         if self.textures:
-            d.tex_units = texgen.pack(st, self.textures.units)
+            with np.errstate(all="ignore"):
+                d.tex_units = texgen.pack(st, self.textures.units)
         return d
 
-    @functools.cached_property
+    @_on_first_use
+    def clip_from_object(self):
+        """The float32 MVP (4, 4) (set at once by a full derive; for a Draw whose matrices
+        changed, computed on first use)."""
+        return clip_from_object_f32(self._clip_from_eye, self.eye_from_object)
+
+    @_on_first_use
     def _normals(self):
         return normal_matrix(self.eye_from_object, self.normalize, self._rescale_on)
 
@@ -198,6 +222,7 @@ class Draw:
         return self.lights, self.nlights, material, model
 
     def __repr__(self):
+        self.clip_from_object                       # (shown, when not computed yet)
         fields = ", ".join(f"{k}={v!r}" for k, v in vars(self).items()
                            if not k.startswith("_") and k not in ("lighting", "packed_lights"))
         return f"Draw({fields})"
@@ -208,8 +233,10 @@ def derive(ctx):
     last, changed = ctx.last_draw, ctx.changed
     if last is None or changed & CHANGED_ANY or last._state is not ctx.state or \
             last._fb is not ctx.buffers or last.lighting is not ctx.state.lighting:
-        d = Draw(ctx)
+        with np.errstate(all="ignore"):     # (hostile state: NaN, inf; NumPy need not warn)
+            d = Draw(ctx)
     else:
+        # (no NumPy arithmetic: packing by value, the MVP and normal matrix on first use)
         d = last._updated(ctx.state, changed & CHANGED_MATRICES)
     ctx.last_draw, ctx.changed = d, CHANGED_NOTHING
     return d

@@ -362,6 +362,16 @@ def environment(cs, pk, j0, n, mode, base, tf):
             cs[c, i] = _env_channel(mode, base, c, cc, f32(cs[c, i]), tc, ta)
 
 
+@span_helper
+def _blended(lv, j0, j1):
+    """Does any quad j0 .. j1 - 1 of lv blend in its next level (a weight above 0)?  Where none
+    does (magnified rows), one level is sampled: _lerp32 of weight 0 returns its first texel."""
+    k = _I(0)
+    for j in range(j0, j1):
+        k = k | lv[6, _u(j)]
+    return k != _I(0)
+
+
 @helper
 def _same_planes(pl, row, lk):
     """Are the planes the levels read (1/w, s, t, q) those of the key lk[0:12]?"""
@@ -436,6 +446,8 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex):
             lv[0, _u(j)] = off
             lv[1, _u(j)] = w
             lv[2, _u(j)] = h
+    if two and not _blended(lv, j0, j1):
+        two = False                  # (a weight of 0 gives the first level's texel exactly)
     if linear:                       # (a loop for each: the flags are constants in it)
         if two:
             _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, True, pk)

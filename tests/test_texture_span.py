@@ -434,3 +434,31 @@ def test_levels_kept_for_the_other_row_of_a_quad(ctx, height):
     _texels_of_rows(pl, 2, packed.tu, packed.texels, spans, height, True, got)
     assert (want != 0).sum() > 100
     np.testing.assert_array_equal(got, want)
+
+
+def test_stages_with_q_one_and_bad_one_over_w(ctx):
+    """q = 1 at the vertices (the q/w plane is the 1/w plane, where the stages skip the
+    division when they can prove q is exactly 1) with 1/w through zero, tiny, huge or not a
+    number across the span: the per-fragment bytes."""
+    def planes(rng):
+        pl = _random_planes(rng, 1, scale=3.0)
+        kind = int(rng.integers(0, 5))
+        if kind == 0:                          # through zero inside the span
+            pl[0] = (rng.uniform(-0.5, 0.5), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05))
+        elif kind == 1:                        # tiny
+            pl[0] *= 2.0 ** -1010
+        elif kind == 2:                        # huge
+            pl[0] *= 2.0 ** 1015
+        elif kind == 3:                        # a zero coefficient and a NaN one
+            pl[0, 1] = 0.0
+            pl[0, 2] = NASTY[int(rng.integers(0, len(NASTY)))]
+        pl[5] = pl[0]                          # q/w == 1/w
+        return pl
+
+    rng = np.random.default_rng(23)
+    for min_filter, mag_filter in ((gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR),
+                                   (gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST),
+                                   (gl.GL_LINEAR, gl.GL_LINEAR)):
+        _texture(rng, gl.GL_TEXTURE_2D, 16, 8, gl.GL_RGB, min_filter, mag_filter,
+                 (gl.GL_REPEAT, gl.GL_REPEAT))
+        _compare_stages(ctx, rng, spans=40, planes=planes)

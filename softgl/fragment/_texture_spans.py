@@ -105,10 +105,13 @@ def _safe(x):
 
 
 @helper
-def _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv):
-    """_texture._coords_at given 1/(1/w): the projected float32 (s, t), 1/q as a select."""
+def _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv, affine=False):
+    """_texture._coords_at given 1/(1/w): the projected float32 (s, t), 1/q as a select;
+    ``affine`` (a constant): q is 1 there (_q_is_one), nothing to divide."""
     s = np.float32((s0 + s1 * wx + s2 * wy) * inv)
     t = np.float32((t0 + t1 * wx + t2 * wy) * inv)
+    if affine:
+        return s, t
     q = np.float32((q0 + q1 * wx + q2 * wy) * inv)
     iq = f32(_ONE / q)
     sq = f32(s * iq)
@@ -122,8 +125,38 @@ def _inv(o0, o1, o2, wx, wy):
     return 1.0 / oow if oow != 0.0 else 0.0
 
 
+_TINY, _HUGE, _ROUNDING = 2.0 ** -1000, 2.0 ** 1000, 2.0 ** -40
+
+
+@helper
+def _q_is_one(pl, row, xa, xb, ya, yb):
+    """Is q exactly 1 at every pixel centre of the rectangle [xa, xb] x [ya, yb] (window
+    coordinates), so that _coords has nothing to divide?  When the q/w plane is the 1/w plane
+    (q = 1 at the vertices: the same values, set up the same way), q there is f32(1/w *
+    (1 / (1/w))), which is 1 wherever 1/w and its reciprocal are normal doubles: 1/w at the
+    corners of the same sign, between 2^-1000 and 2^1000 and far above the rounding of its
+    terms (2^-40 of their size: 1/w is affine, so the pixels between lie between the corners
+    but for that rounding)."""
+    o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
+    if not (pl[row + 3, 0] == o0 and pl[row + 3, 1] == o1 and pl[row + 3, 2] == o2):
+        return False
+    size = abs(o0) + abs(o1) * max(abs(xa), abs(xb)) + abs(o2) * max(abs(ya), abs(yb))
+    low = max(_ROUNDING * size, _TINY)
+    sign = 0
+    for wx in (xa, xb):
+        for wy in (ya, yb):
+            v = o0 + o1 * wx + o2 * wy
+            if not (abs(v) >= low and abs(v) <= _HUGE):      # (also NaN)
+                return False
+            k = 1 if v > 0.0 else -1
+            if sign != 0 and k != sign:
+                return False
+            sign = k
+    return True
+
+
 @span_helper
-def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv):
+def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv, affine):
     """lv[:, J] = the level of the quad J = qa / 2 + q of the row (q < nq; its left pixel at x
     = qa + 2 q, qa even) as texel offset, width, height (rows 0-2), the same of the next level
     (3-5: the level itself when it has weight 0) and the 8-bit weight of the next level (6), as
@@ -138,11 +171,11 @@ def _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv):
         xl = (qa + 2 * q) + 0.5
         xr = (qa + 2 * q) + 1.5
         inv = _inv(o0, o1, o2, xl, wtl)
-        sl, tl = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wtl, inv)
+        sl, tl = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wtl, inv, affine)
         inv = _inv(o0, o1, o2, xr, wtl)
-        sr, tr = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xr, wtl, inv)
+        sr, tr = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xr, wtl, inv, affine)
         inv = _inv(o0, o1, o2, xl, wb)
-        sb, tb = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wb, inv)
+        sb, tb = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, xl, wb, inv, affine)
         # _rho
         dsdx = f32(sr - sl)
         dsdy = f32(sb - sl)
@@ -253,9 +286,9 @@ def _fetch(tex, off, w, h, cs_, ct, linear, s, t):
 
 @helper
 def _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, wx, wy, tex, lv, j, rs, rt, linear,
-           two):
+           two, affine):
     """The RGBA8 texel of the pixel at (wx, wy) on its quad's level(s) lv[:, j]."""
-    s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, _inv(o0, o1, o2, wx, wy))
+    s, t = _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, _inv(o0, o1, o2, wx, wy), affine)
     lo, hi = _fetch(tex, lv[0, j], lv[1, j], lv[2, j], rs, rt, linear, s, t)
     if two:
         lo1, hi1 = _fetch(tex, lv[3, j], lv[4, j], lv[5, j], rs, rt, linear, s, t)
@@ -266,7 +299,7 @@ def _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, wx, wy, tex, lv, j, r
 
 
 @span_helper
-def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, pk):
+def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, affine, pk):
     """pk[2 q], pk[2 q + 1] = the RGBA8 texels of the two pixels of quad q in this row (x = qa
     + 2 q and qa + 2 q + 1) on the quad's level(s) lv[:, qa / 2 + q], as sample_selected gives them
     (``two``: blended with the next level by the weight lv[6]).  A quad per iteration: its
@@ -279,9 +312,9 @@ def _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, pk):
         j = _u((qa >> 1) + q)
         x = qa + 2 * q
         pk[_u(2 * q)] = _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, x + 0.5, wy, tex,
-                               lv, j, rs, rt, linear, two)
+                               lv, j, rs, rt, linear, two, affine)
         pk[_u(2 * q + 1)] = _pixel(s0, s1, s2, t0, t1, t2, q0, q1, q2, o0, o1, o2, x + 1.5, wy,
-                                   tex, lv, j, rs, rt, linear, two)
+                                   tex, lv, j, rs, rt, linear, two, affine)
 
 
 @helper
@@ -410,9 +443,10 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex):
     nq = (x0 + n - qa + 1) >> 1
     j0 = qa >> 1                                     # the quads j0 .. j1 - 1 of the row
     j1 = j0 + nq
+    yd = height - 1 - py                             # the row, counted from the top
+    wtl = height - 1 - (yd - (yd & 1)) + 0.5         # the quad's top row (window y of its centre)
+    affine = _q_is_one(pl, row, qa + 0.5, qa + 2 * nq - 0.5, wtl, wtl - 1.0)
     if tu[0, TU_NEED_LOD] == 1:
-        yd = height - 1 - py                         # the row, counted from the top
-        wtl = height - 1 - (yd - (yd & 1)) + 0.5     # the quad's top row (window y of its centre)
         for i in range(3 * last + 3):      # the levels' offsets and sizes in 32 bits
             lt[_u(i)] = tu[0, _u(TU_LEVELS + i)]
         w0 = f32(tu[0, TU_LEVELS + 1])
@@ -422,13 +456,15 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex):
             lo = np.int64(lk[13])
             hi = np.int64(lk[14])
             if j0 < lo:                        # (the quads before those in lv, to them)
-                _levels(pl, row, 2 * j0, lo - j0, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+                _levels_for(pl, row, 2 * j0, lo - j0, wtl, w0, h0, _I(last), mip_linear, lt,
+                            lv, affine)
                 lo = j0
             if j1 > hi:                        # (those after, from them)
-                _levels(pl, row, 2 * hi, j1 - hi, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+                _levels_for(pl, row, 2 * hi, j1 - hi, wtl, w0, h0, _I(last), mip_linear, lt,
+                            lv, affine)
                 hi = j1
         else:
-            _levels(pl, row, qa, nq, wtl, w0, h0, _I(last), mip_linear, lt, lv)
+            _levels_for(pl, row, qa, nq, wtl, w0, h0, _I(last), mip_linear, lt, lv, affine)
             lo = j0
             hi = j1
             for i, r in enumerate((0, row, row + 1, row + 3)):
@@ -448,15 +484,34 @@ def texture_texels(pl, row, x0, n, py, height, tu, lv, lt, lk, pk, tex):
             lv[2, _u(j)] = h
     if two and not _blended(lv, j0, j1):
         two = False                  # (a weight of 0 gives the first level's texel exactly)
+    if affine:
+        _samples(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, True, pk)
+    else:
+        _samples(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, False, pk)
+
+
+@span_helper
+def _levels_for(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv, affine):
+    """_levels with ``affine`` made a constant of its loop."""
+    if affine:
+        _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv, True)
+    else:
+        _levels(pl, row, qa, nq, wtl, w, h, last, mip_linear, lt, lv, False)
+
+
+@span_helper
+def _samples(pl, row, qa, nq, wy, lv, tex, rs, rt, linear, two, affine, pk):
+    """_sample with ``linear`` and ``two`` made constants of its loop (``affine`` is one
+    already)."""
     if linear:                       # (a loop for each: the flags are constants in it)
         if two:
-            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, True, pk)
+            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, True, affine, pk)
         else:
-            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, False, pk)
+            _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, True, False, affine, pk)
     elif two:
-        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, True, pk)
+        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, True, affine, pk)
     else:
-        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, False, pk)
+        _sample(pl, row, qa, nq, wy, lv, tex, rs, rt, False, False, affine, pk)
 
 
 @span_call

@@ -180,3 +180,48 @@ def test_a_per_fragment_draw_before_leaves_no_triangle_ids(monkeypatch, threads)
     got = _phong_then_textured(monkeypatch, threads, True)
     assert len(np.unique(want.reshape(-1, 4), axis=0)) > 100
     np.testing.assert_array_equal(got, want)
+
+
+def _wide_floor(monkeypatch, staged):
+    """A trilinear floor to the horizon across a 700-pixel-wide window: its rows are spans
+    longer than the staged kernel's chunks (raster._kernels.SPAN_CHUNK)."""
+    monkeypatch.setenv("SOFTGL_THREADS", "1")
+    if not staged:
+        real = _kernels.triangle_kernel
+        monkeypatch.setattr(_kernels, "triangle_kernel", lambda d, t, m, vl, fs: (
+            _kernels.draw_triangles_textured if real(d, t, m, vl, fs) is
+            _kernels.draw_triangles_staged else real(d, t, m, vl, fs)))
+    w, h = 700, 90
+    ctx = softgl.Context(w, h)
+    try:
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(40, w / h, 0.3, 100)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        glu.gluLookAt(0, 1, 3, 0, 0, -5, 0, 1, 0)
+        name = int(np.ravel(gl.glGenTextures(1))[0])
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 32, 16, gl.GL_RGB,
+                              gl.GL_UNSIGNED_BYTE, _texture(5).tobytes())
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER,
+                           gl.GL_LINEAR_MIPMAP_LINEAR)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBegin(gl.GL_QUADS)
+        for x, z, s, t in ((-30, 3, 0, 0), (30, 3, 40, 0), (30, -60, 40, 40), (-30, -60, 0, 40)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex3f(x, 0, z)
+        gl.glEnd()
+        return np.frombuffer(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+                             np.uint8).reshape(h, w, 4).copy()
+    finally:
+        del ctx
+
+
+def test_long_spans_by_chunks_give_the_per_fragment_bytes(monkeypatch):
+    want = _wide_floor(monkeypatch, False)
+    monkeypatch.undo()
+    got = _wide_floor(monkeypatch, True)
+    assert (want[..., :3].sum(axis=2) > 0).sum() > 0.4 * want.shape[0] * want.shape[1]
+    assert _kernels.SPAN_CHUNK < 700
+    np.testing.assert_array_equal(got, want)

@@ -76,6 +76,7 @@ BAND_BITS = 4
 BAND_ROWS = 1 << BAND_BITS  # rows are dealt to threads in interleaved bands of this many
 NARROW_SPAN = 8             # spans this wide or less are found by stepping, not dividing
 PIXEL_SPAN = 8              # spans this wide or less are shaded pixel by pixel
+SPAN_CHUNK = 256            # (draw_triangles_staged: a longer span's stages by chunks this wide)
 
 
 @helper
@@ -462,17 +463,29 @@ def _make_draw_triangles(TEXTURED, STAGED):
                 if mode == VISIBILITY:
                     _spans.visibility(pl, xs, n, py, wy, depth, ids, fs, t, mk, zs)
                     continue
+                if STAGED:
+                    # the same stages chunk by chunk of the row (the chunks' scratch stays in
+                    # the first-level cache; chunks end at even x, so no quad is cut)
+                    a = xs
+                    while a < xe:
+                        b = min(xe, (a // SPAN_CHUNK + 1) * SPAN_CHUNK)
+                        m = b - a
+                        _spans.prepare(pl, colour, a, m, py, wy, flat, use_flat, True, depth, fs,
+                                       mk, zs, cs)
+                        if covered(mk, m):   # (not a chunk the depth test hid entirely)
+                            texture_colors(pl, tex_row, a, m, py, height, tu, tf, texels[0], cs,
+                                           lv, lt, lk, pk)
+                        _spans.operations(zs, cs, color, color32, depth, stencil, py, a, m, mk,
+                                          fs, fsf)
+                        a = b
+                    continue
                 # coverage, depth, the depth test (hidden pixels: nothing to colour), the primary
                 # colour: flat or interpolated (lit per fragment below) ...
                 _spans.prepare(pl, colour, xs, n, py, wy, flat, use_flat and not lit,
                                lit or not use_flat or fog != 0 or textured, depth, fs, mk, zs, cs)
                 # ... then texturing stage by stage (the common case), or per fragment lighting,
                 # texturing and the colour sum, and fog
-                if STAGED:
-                    if covered(mk, n):           # (not a span the depth test hid entirely)
-                        texture_colors(pl, tex_row, xs, n, py, height, tu, tf, texels[0], cs,
-                                       lv, lt, lk, pk)
-                elif lit or fog != 0 or (TEXTURED and textured):
+                if lit or fog != 0 or (TEXTURED and textured):
                     for i in range(n):
                         if not mk[i]:
                             continue

@@ -17,11 +17,12 @@ from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _at3, compare,
                                  write_plain)
 from ..lighting._equation import unit_normal
 from ..lighting import _spans as _lit_spans
-from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer, texture_pixel,
-                                 texture_span)
-from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, covered, environment, level0_texels,
-                                       noalias_kernel, point_coords, span_unit_ok, texel_at,
-                                       texel_environment, texture_colors, texture_texels)
+from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer,
+                                 texture_pixel, texture_span)
+from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, covered, environment,
+                                       level0_texels, noalias_kernel, point_coords,
+                                       span_unit_ok, texel_at, texel_environment, texture_colors,
+                                       texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS

@@ -52,6 +52,8 @@ class Bands:
 
 
 def after(before, kernel, args, part, parts, run=run_part):
+    """On a band thread: ``run`` the part once the launches before it (the Futures ``before``)
+    are done."""
     for f in set(before):
         if f is not None:
             f.result()             # (the rows' earlier launches; their failure, if any)

@@ -199,9 +199,10 @@ def triangle_launch(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two
 
 def _hands_off(ctx):
     """May the textured or per-fragment lit draws of ``ctx`` be handed to the band threads
-    (behind) rather than run now?  A softgl.Context's, with no batch pending (explain's targets and recording
-    contexts draw at once).  (A texture's texels are only ever replaced, never written in
-    place, but by glTexSubImage, which first waits: Context.finish_drawing.)"""
+    (behind) rather than run now?  A softgl.Context's, with no batch pending (explain's
+    targets and recording contexts draw at once).  (A texture's texels are only ever
+    replaced, never written in place, but by glTexSubImage, which first waits:
+    Context.finish_drawing.)"""
     if getattr(ctx, "recorder", True) is not None or ctx.pending is not None:
         return False
     if ctx.queued is not None:                 # (in order: the queue first)
@@ -221,12 +222,9 @@ def draw(ctx, d, prims, lighting=None):
             return
         textures = _kernels.texture_args(d)
         if _texels_after(d, verts, prims):
-            if _hands_off(ctx):
-                _passes_behind(ctx, d, prims, None, _kernels.shade_visible_texels,
-                               (verts.vl, *textures))
-            else:
-                _two_pass(ctx, d, prims, d.lighting_state(False),
-                          _kernels.shade_visible_texels, (verts.vl, *textures), PIXEL_NS)
+            (_passes_behind if _hands_off(ctx) else _two_pass)(
+                ctx, d, prims, d.lighting_state(False), _kernels.shade_visible_texels,
+                (verts.vl, *textures), PIXEL_NS)
             return
         if _hands_off(ctx):
             kernel, args, parts, _, _ = triangle_launch(
@@ -253,11 +251,9 @@ def draw(ctx, d, prims, lighting=None):
         return
     kernel = _kernels.shade_visible_textured if _kernels.textures_or_sum(d, textures) else \
         _kernels.shade_visible
-    args = (verts.vl, *lighting, d.fs, *textures, bool(d.separate_specular))
-    if _hands_off(ctx):
-        _passes_behind(ctx, d, prims, lighting, kernel, args)
-    else:
-        _two_pass(ctx, d, prims, lighting, kernel, args, PHONG_PIXEL_NS)
+    (_passes_behind if _hands_off(ctx) else _two_pass)(
+        ctx, d, prims, lighting, kernel,
+        (verts.vl, *lighting, d.fs, *textures, bool(d.separate_specular)), PHONG_PIXEL_NS)
 
 
 # A textured draw whose triangles' boxes hold at most this many pixels each on average is
@@ -284,26 +280,31 @@ def _texels_after(d, verts, prims):
     return _area(pixel_box(verts.fixed, d.rect)) <= TEXELS_AFTER_BOX * ntris
 
 
-def _passes_behind(ctx, d, prims, lighting, kernel, args):
-    """_two_pass handed to the band threads (behind): the visibility pass, then ``kernel``
-    (shade_visible, its textured variant, or shade_visible_texels, given (color, ids, box,
-    planes[, back]) + ``args``), one after the other on each band's thread (band b's shading
-    reads the ids of band b's rows alone, and the planes of the triangles that won them, which
-    band b's visibility pass stored).  The triangle-id buffer is -1 wherever no pass is using it
-    (the shading kernels leave it so)."""
+def _passes(fb, d, prims, box, lighting, kernel, args):
+    """A visibility pass first resolves depth, so that only the fragment that survives is
+    shaded, by ``kernel`` (shade_visible, its textured variant or shade_visible_texels, given
+    (color, ids, box, planes[, back]) + ``args``) over the pixels of ``box``: (the visibility
+    launch's kernel, arguments and parts, the shading pass's arguments).  The triangle-id
+    buffer is -1 wherever no pass is using it (the shading kernels leave it so)."""
     verts = prims.verts
-    box = pixel_box(verts.fixed, d.rect)
+    ids = fb.triangle_ids()
+    texels = kernel is _kernels.shade_visible_texels
+    vis, vis_args, parts, planes, back = triangle_launch(
+        fb, d, verts, prims.index, prims.provoking, box, d.fs, _kernels.VISIBILITY, False,
+        False if texels else d.two_side, prims.polygon, lighting, ids, len(prims.index))
+    return vis, vis_args, parts, (fb.color, ids, box, planes) + (args if texels else
+                                                                  (back,) + args)
+
+
+def _passes_behind(ctx, d, prims, lighting, kernel, args, pixel_ns):
+    """_passes handed to the band threads (behind): both passes one after the other on each
+    band's thread (band b's shading reads the ids of band b's rows alone, and the planes of
+    the triangles that won them, which band b's visibility pass stored)."""
+    box = pixel_box(prims.verts.fixed, d.rect)
     area = _area(box)
     if area == 0:
         return
-    fb = ctx.buffers
-    ids = fb.triangle_ids()
-    vis, vis_args, _, planes, back = triangle_launch(
-        fb, d, verts, prims.index, prims.provoking, box, d.fs, _kernels.VISIBILITY, False,
-        d.two_side if lighting is not None else False, prims.polygon,
-        lighting if lighting is not None else d.lighting_state(False), ids, len(prims.index))
-    shade = (fb.color, ids, box, planes) + \
-        (args if kernel is _kernels.shade_visible_texels else (back,) + args)
+    vis, vis_args, _, shade = _passes(ctx.buffers, d, prims, box, lighting, kernel, args)
     behind(ctx, vis, vis_args, worth_splitting(len(prims.index), area), _Passes(kernel, shade))
 
 
@@ -323,23 +324,17 @@ class _Passes:
 
 
 def _two_pass(ctx, d, prims, lighting, kernel, args, pixel_ns):
-    """_passes_behind run now, on this thread (and split across threads where it pays), for
-    the contexts that may not hand work on (_hands_off); the shading pass's serial cost is
-    about ``pixel_ns`` a pixel of the box."""
-    verts = prims.verts
-    box = pixel_box(verts.fixed, d.rect)
+    """_passes run now, on this thread (and split across threads where it pays), for the
+    contexts that may not hand work on (_hands_off); the shading pass's serial cost is about
+    ``pixel_ns`` a pixel of the box."""
+    box = pixel_box(prims.verts.fixed, d.rect)
     if _area(box) == 0:
         return
     fb = ctx.framebuffer
-    ids = fb.triangle_ids()
-    ids[box[1]:box[3], box[0]:box[2]] = -1         # (as the shading passes leave it)
-    planes, back = run_kernel(fb, d, verts, prims.index, prims.provoking, box, d.fs,
-                              _kernels.VISIBILITY, False,
-                              d.two_side if kernel is not _kernels.shade_visible_texels else
-                              False, prims.polygon, lighting, ids, len(prims.index))
-    args = (fb.color, ids, box, planes) + \
-        (args if kernel is _kernels.shade_visible_texels else (back,) + args)
-    launch(kernel, args, parts_for((box[2] - box[0]) * (box[3] - box[1]) * pixel_ns))
+    fb.triangle_ids()[box[1]:box[3], box[0]:box[2]] = -1   # (as the shading passes leave it)
+    vis, vis_args, parts, shade = _passes(fb, d, prims, box, lighting, kernel, args)
+    launch(vis, vis_args, parts)
+    launch(kernel, shade, parts_for((box[2] - box[0]) * (box[3] - box[1]) * pixel_ns))
 
 
 def pixel_box(fixed, rect):

@@ -1,5 +1,4 @@
 """Vertex transform (2.11): object -> eye -> clip, NumPy over all vertices of a draw."""
-import math
 
 import numpy as np
 
@@ -13,42 +12,16 @@ def to_eye(eye_from_object, pos_obj):
 
 
 def normal_matrix(eye_from_object, normalize, rescale):
-    """softgl.geometry.matrices.normal_matrix, the same values (every entry the same IEEE
-    double operations in the same order as geometry.matrices.inverse, then divided by the
-    determinant) at a third of the cost: only the nine entries of the inverse's upper 3x3 are
-    computed (a draw whose matrix changed needs it at once).  -> (normal matrix (3, 3), the
-    GL_RESCALE_NORMAL factor or 0)."""
-    (m00, m01, m02, m03), (m10, m11, m12, m13), (m20, m21, m22, m23), (m30, m31, m32, m33) = \
-        np.asarray(eye_from_object, dtype=np.float64).tolist()
-    s0 = m00 * m11 - m10 * m01
-    s1 = m00 * m12 - m10 * m02
-    s2 = m00 * m13 - m10 * m03
-    s3 = m01 * m12 - m11 * m02
-    s4 = m01 * m13 - m11 * m03
-    s5 = m02 * m13 - m12 * m03
-    c5 = m22 * m33 - m32 * m23
-    c4 = m21 * m33 - m31 * m23
-    c3 = m21 * m32 - m31 * m22
-    c2 = m20 * m33 - m30 * m23
-    c1 = m20 * m32 - m30 * m22
-    c0 = m20 * m31 - m30 * m21
-    det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0
-    if det == 0 or not math.isfinite(det):
-        inv = np.eye(3)                              # Mesa keeps identity for a singular one
-    else:
-        # inv[r][c] of the inverse; the normal matrix is its transpose
-        inv = np.array([
-            [(m11 * c5 - m12 * c4 + m13 * c3) / det, (-m01 * c5 + m02 * c4 - m03 * c3) / det,
-             (m31 * s5 - m32 * s4 + m33 * s3) / det],
-            [(-m10 * c5 + m12 * c2 - m13 * c1) / det, (m00 * c5 - m02 * c2 + m03 * c1) / det,
-             (-m30 * s5 + m32 * s2 - m33 * s1) / det],
-            [(m10 * c4 - m11 * c2 + m13 * c0) / det, (-m00 * c4 + m01 * c2 - m03 * c0) / det,
-             (m30 * s4 - m31 * s2 + m33 * s0) / det]])
+    """softgl.geometry.matrices.normal_matrix, the same values (normal_matrices of the one
+    matrix: every entry the same IEEE double operations in the same order as
+    geometry.matrices.inverse, then divided by the determinant; a draw whose matrix changed
+    needs it at once).  -> (normal matrix (3, 3), the GL_RESCALE_NORMAL factor or 0)."""
+    nm = normal_matrices(np.asarray(eye_from_object, dtype=np.float64)[None])[0]
     scale = 0.0
     if rescale and not normalize:
-        row = np.linalg.norm(inv[2])
+        row = np.linalg.norm(np.ascontiguousarray(nm[:, 2]))     # (the inverse's third row)
         scale = 1.0 / row if row > 0 else 0.0
-    return np.ascontiguousarray(inv.T), scale
+    return nm, scale
 
 
 def clip_from_object_f32(clip_from_eye, eye_from_object):

@@ -74,10 +74,20 @@ def run_window(state):
                 root.quit()
         return call
 
+    # each frame is shown as it is made (glutSwapBuffers, or glFlush in a single-buffered
+    # window): the copy the frame hook already takes is the one put on the screen, not a
+    # second read of the colour buffer after the display callback has returned
+    keep = config.on_frame
+
+    def on_frame(index, image):
+        _present(view, shown, image)
+        if keep is not None:
+            keep(index, image)
+    config.on_frame = on_frame
+
     def show():
         state.render_frame(shown["index"])
         shown["index"] += 1
-        _present(view, shown, win.context.image())
 
     @guarded
     def tick():
@@ -148,6 +158,7 @@ def run_window(state):
         root.mainloop()
     finally:
         state.real_start = None
+        config.on_frame = keep
         try:
             root.destroy()
         except tk.TclError:

@@ -358,7 +358,10 @@ def run(program, args=(), frames=1, output=None, size=None, keys=(), fps=30.0, w
         sink(index, image)
         if on_frame is not None:
             on_frame(index, image)
-    cfg.frames, cfg.keys, cfg.size, cfg.fps, cfg.on_frame = frames, list(keys), size, fps, frame
+    cfg.frames, cfg.keys, cfg.size, cfg.fps = frames, list(keys), size, fps
+    # a GLUT window shown live with nothing to write keeps no copy of its frames (the window
+    # shows them from its colour buffer)
+    cfg.on_frame = frame if output or on_frame is not None or not window else None
     cfg.managed = True
     if window:
         from softgl import viewer

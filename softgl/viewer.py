@@ -22,22 +22,26 @@ _BUTTONS = {1: G.GLUT_LEFT_BUTTON, 2: G.GLUT_MIDDLE_BUTTON, 3: G.GLUT_RIGHT_BUTT
             4: 3, 5: 4}                      # freeglut reports the wheel as buttons 3 and 4
 
 
-def _present(view, holder, image):
-    """Show ``image`` ((H, W, 3 or 4) uint8, top row first) in the Tk label ``view``: pasted into
-    the PhotoImage ``holder["photo"]`` shows already (a fifth of the cost of a new PhotoImage
-    per frame: 0.7 against 3.7 ms at 300x300), a new one only when the size changes."""
+def _present(view, holder, image, bottom_up=False):
+    """Show ``image`` ((H, W, 3 or 4) uint8, top row first; with ``bottom_up`` bottom row
+    first, as a colour buffer) in the Tk label ``view``: pasted into the PhotoImage
+    ``holder["photo"]`` shows already (a fifth of the cost of a new PhotoImage per frame: 0.7
+    against 3.7 ms at 300x300), a new one only when the size changes."""
     from PIL import Image, ImageTk
     h, w = image.shape[:2]
     if image.ndim == 3 and image.shape[2] == 4 and image.flags.c_contiguous:
-        # RGBA8 pixels read as RGB in one pass (the raw decoder skips every fourth byte)
-        frame = Image.frombuffer("RGB", (w, h), image, "raw", "RGBX", 0, 1)
+        # RGBA8 pixels seen as RGBX where they are (no copy), rows in either order: the paste
+        # converts them to the photo's RGB in one pass
+        frame = Image.frombuffer("RGBX", (w, h), image, "raw", "RGBX", 0, -1 if bottom_up else 1)
     else:
-        frame = Image.fromarray(np.ascontiguousarray(image[..., :3]))
+        rows = image[::-1] if bottom_up else image
+        frame = Image.fromarray(np.ascontiguousarray(rows[..., :3]))
     photo = holder.get("photo")
     if photo is not None and (photo.width(), photo.height()) == frame.size:
         photo.paste(frame)
         return
-    holder["photo"] = ImageTk.PhotoImage(frame)
+    holder["photo"] = ImageTk.PhotoImage("RGB", frame.size)
+    holder["photo"].paste(frame)
     view.configure(image=holder["photo"], width=frame.size[0], height=frame.size[1])
 
 
@@ -75,15 +79,9 @@ def run_window(state):
         return call
 
     # each frame is shown as it is made (glutSwapBuffers, or glFlush in a single-buffered
-    # window): the copy the frame hook already takes is the one put on the screen, not a
-    # second read of the colour buffer after the display callback has returned
-    keep = config.on_frame
-
-    def on_frame(index, image):
-        _present(view, shown, image)
-        if keep is not None:
-            keep(index, image)
-    config.on_frame = on_frame
+    # window), from the colour buffer itself (bottom row first): no copy of the frame is taken
+    # for the screen
+    config.on_present = lambda w: _present(view, shown, w.context.framebuffer.color, True)
 
     def show():
         state.render_frame(shown["index"])
@@ -158,7 +156,7 @@ def run_window(state):
         root.mainloop()
     finally:
         state.real_start = None
-        config.on_frame = keep
+        config.on_present = None
         try:
             root.destroy()
         except tk.TclError:

@@ -28,6 +28,7 @@ class Config:
         self.size = None           # (w, h) overriding every window's size
         self.fps = 30.0            # virtual clock: each frame advances it by 1000 / fps ms
         self.on_frame = None       # f(index, (H, W, 4) uint8 image), after each displayed frame
+        self.on_present = None     # f(window): show its colour buffer as it is at each frame
         self.driver = None         # None: headless; else a callable(glut_state) that runs the loop
         self.managed = False       # run by softgl run: a program's own loop ends after the frames
 
@@ -272,6 +273,8 @@ class GlutState:
         self.after_present = self.in_display
 
     def emit(self, w):
+        if config.on_present is not None:      # softgl run --window: on the screen
+            config.on_present(w)
         if config.on_frame is not None:
             config.on_frame(self.frame_count, w.context.image())
         self.frame_count += 1

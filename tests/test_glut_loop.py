@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from softgl import glut
+from softgl import gl, glut
 from softgl.glut import window as glut_window
 from softgl.gl import (GL_ACCUM_RED_BITS, GL_ALPHA_BITS, GL_DEPTH_BITS, GL_STENCIL_BITS, glFlush,
                        glGetIntegerv)
@@ -271,3 +271,30 @@ def test_accum_motion_blur_matches_mesa_and_freeglut(args, xdisplay, tmp_path):
     img = load(theirs)
     assert len(np.unique(img.reshape(-1, 3), axis=0)) > 8     # a trail of fading bars
     _same_picture(theirs, ours, tmp_path, f"accum blur {args}")
+
+
+def test_on_present_sees_each_swapped_picture_before_the_frame_hook():
+    # softgl run --window shows a frame from the colour buffer at the swap (config.on_present):
+    # the picture swapped, even when the display callback draws on after the swap
+    _headless(frames=2)
+    seen = []
+    glut_window.config.on_present = lambda w: seen.append(
+        ("present", w.context.framebuffer.color[0, 0, :3].tolist()))
+    shades = iter([0.2, 0.6])
+
+    def display():
+        gl.glClearColor(next(shades), 0.0, 0.0, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        glut.glutSwapBuffers()
+        gl.glClearColor(1.0, 1.0, 1.0, 1.0)      # after the swap: not in the frame
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        glut.glutPostRedisplay()
+    frames = _window(display)
+    glut_window.config.on_frame = lambda i, img: (seen.append(("frame", img[0, 0, :3].tolist())),
+                                                  frames.append(img))
+    try:
+        glut.glutMainLoop()
+    finally:
+        glut_window.config.on_present = None
+    assert seen == [("present", [51, 0, 0]), ("frame", [51, 0, 0]),
+                    ("present", [153, 0, 0]), ("frame", [153, 0, 0])]

@@ -83,3 +83,36 @@ def test_gears_turn_live_and_escape_quits(xdisplay, xdotool, tmp_path):
     assert proc.returncode == 0, stderr
     frames = int(stderr.split("(300x300, ")[1].split()[0])
     assert frames > 5                                     # the idle callback kept redrawing
+
+
+def test_a_colour_buffer_is_shown_top_row_first_and_without_its_alpha(xdisplay):
+    # the window shows a frame from the colour buffer itself (bottom row first, RGBA): the photo
+    # holds its rows the other way up and its RGB, alpha ignored; a new size makes a new photo
+    import numpy as np
+    tk = pytest.importorskip("tkinter")
+    from softgl.viewer import _present
+    root = tk.Tk(screenName=xdisplay)
+    try:
+        view = tk.Label(root)
+        view.pack()
+        holder, photos = {}, []
+        color = np.zeros((3, 2, 4), np.uint8)            # 2x3, bottom row first
+        color[..., 3] = 7                                # alpha, not shown
+        color[0, :, 0] = 200                             # the bottom row: red
+        color[2, 1] = (10, 20, 30, 0)                    # the top row's right pixel
+        for _ in range(2):                               # a new photo, then a paste into it
+            _present(view, holder, color, bottom_up=True)
+            photo = holder["photo"]
+            rgb = lambda x, y: tuple(int(v) for v in root.tk.splitlist(         # noqa: E731
+                root.tk.call(str(photo), "get", x, y)))
+            assert (photo.width(), photo.height()) == (2, 3)
+            assert rgb(1, 0) == (10, 20, 30) and rgb(0, 0) == (0, 0, 0)
+            assert rgb(0, 2) == (200, 0, 0) and rgb(1, 2) == (200, 0, 0)
+            photos.append(photo)
+        assert photos[0] is photos[1]
+        _present(view, holder, np.ascontiguousarray(color[:2]), bottom_up=True)
+        assert holder["photo"] is not photos[0] and holder["photo"].height() == 2
+        assert [int(v) for v in root.tk.splitlist(root.tk.call(str(holder["photo"]), "get", 0,
+                                                                1))] == [200, 0, 0]
+    finally:
+        root.destroy()

@@ -7,8 +7,9 @@ one Xvfb display:
 Each program runs unmodified inside a small harness (this file, run as the program) that counts
 the calls of its display callback: the frames after the first second (compiling, loading) over the
 seconds they took.  A program that redraws only on events (the Red Book's) gets an idle
-callback that posts a redisplay, so both sides redraw as fast as they can.  Only timing is
-reported (no assertions).  Needs Xvfb and Debian's freeglut (make install-test installs them).
+callback that posts a redisplay, so both sides redraw as fast as they can.  On softgl each
+swapped frame is put in the window before the program goes on (none is dropped), so the frames
+counted are frames shown.  Only timing is reported (no assertions).  Needs Xvfb and Debian's freeglut (make install-test installs them).
 """
 import argparse
 import json

@@ -96,6 +96,11 @@ def test_self_rearming_zero_ms_timer_runs_once_a_pass_and_ends(xdisplay, tmp_pat
                                               freeglut_frames=1)
     assert ours.stdout.splitlines() == [f"display after {k} ticks" for k in range(1, 9)]
     assert driver.stdout == ours.stdout
+    for _ in range(2):       # (freeglut's pass takes more than a millisecond on a busy machine)
+        if real.stdout.splitlines() == ["display after 8 ticks"]:
+            break
+        real = _mesa("rearm.py", paths["freeglut"], xdisplay, 1, (), freeglut_loop=True)
+        assert real.returncode == 0, real.stderr
     assert real.stdout.splitlines() == ["display after 8 ticks"]
     assert "12 frames" in ours.stderr
     _same_picture(paths["freeglut"], paths["softgl"], tmp_path, "rearm vs freeglut")

@@ -225,3 +225,32 @@ def test_long_spans_by_chunks_give_the_per_fragment_bytes(monkeypatch):
     assert (want[..., :3].sum(axis=2) > 0).sum() > 0.4 * want.shape[0] * want.shape[1]
     assert _kernels.SPAN_CHUNK < 700
     np.testing.assert_array_equal(got, want)
+
+
+def test_at_most_max_behind_launches_are_handed_on(monkeypatch):
+    """Each handed-on launch holds its vertices and planes until it has run: after
+    bands.MAX_BEHIND of them the next waits for those first."""
+    from softgl.raster import bands
+    monkeypatch.setenv("SOFTGL_THREADS", "2")
+    counts = []
+    ctx = softgl.Context(W, H)
+    try:
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glShadeModel(gl.GL_PHONG_WIN)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        glu.gluPerspective(50, W / H, 0.5, 50)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        q = glu.gluNewQuadric()
+        for k in range(3 * bands.MAX_BEHIND):
+            gl.glPushMatrix()
+            gl.glTranslatef(-0.8 + 0.15 * k, 0, -3)
+            glu.gluSphere(q, 0.3, 12, 8)
+            gl.glPopMatrix()
+            gl.glShadeModel(gl.GL_PHONG_WIN)        # (a state call: draws the pending batch)
+            counts.append(ctx.inflight.count if ctx.inflight is not None else 0)
+        assert max(counts) == bands.MAX_BEHIND
+        assert counts.count(1) >= 2                # (it waited, then began again)
+    finally:
+        del ctx

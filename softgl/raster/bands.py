@@ -5,16 +5,24 @@ the threads; softgl.raster.triangles: the launches.)"""
 from .._parallel import band_thread, run_part, thread_count
 
 
+# At most this many launches are handed on and not done: each holds its vertices (and a
+# two-pass draw its planes) until it has run, so that memory stays bounded while the program
+# draws on.
+MAX_BEHIND = 4
+
+
 def behind(ctx, kernel, args, split, run=None):
     """Run the launch ``kernel(*args, part, parts)`` on the band threads
     (softgl._parallel.band_thread) after what they were given already, while this thread goes
     on (the next access to the buffers waits for it: Context.finish_drawing): band b of its
     rows on thread b when ``split``, else whole on thread 0 once every band is done with what
     came before; now, on this thread, when softgl runs on one thread.  ``run`` replaces
-    softgl._parallel.run_part as what runs a part."""
+    softgl._parallel.run_part as what runs a part.  After MAX_BEHIND launches it first waits
+    for those."""
     run = run or run_part
     previous, bands = ctx.inflight, thread_count()
-    if previous is not None and (bands <= 1 or len(previous.futures) != bands):
+    if previous is not None and (bands <= 1 or len(previous.futures) != bands or
+                                 previous.count >= MAX_BEHIND):
         ctx.inflight = None
         previous.result()                  # (first what the threads were given)
         previous = None
@@ -27,17 +35,19 @@ def behind(ctx, kernel, args, split, run=None):
                    for b in range(bands)]
     else:
         futures = [band_thread(0).submit(after, before, kernel, args, 0, 1, run)] * bands
-    ctx.inflight = Bands(futures)
+    ctx.inflight = Bands(futures, previous.count + 1 if previous is not None else 1)
 
 
 class Bands:
     """The queued launches handed to the band threads: for each band, the Future of the last
-    launch that writes its rows."""
+    launch that writes its rows, and how many launches have been handed on since the buffers
+    were last waited for (``count``)."""
 
-    __slots__ = ("futures",)
+    __slots__ = ("futures", "count")
 
-    def __init__(self, futures):
+    def __init__(self, futures, count=1):
         self.futures = futures
+        self.count = count
 
     def result(self):
         """Wait for every band; then re-raise the first failure, if any."""

@@ -228,8 +228,8 @@ def test_long_spans_by_chunks_give_the_per_fragment_bytes(monkeypatch):
 
 
 def test_at_most_max_behind_launches_are_handed_on(monkeypatch):
-    """Each handed-on launch holds its vertices and planes until it has run: after
-    bands.MAX_BEHIND of them the next waits for those first."""
+    """Each handed-on launch holds its vertices and planes until it has run: with
+    bands.MAX_BEHIND of them not done, the next waits for the oldest first."""
     from softgl.raster import bands
     monkeypatch.setenv("SOFTGL_THREADS", "2")
     counts = []
@@ -251,6 +251,6 @@ def test_at_most_max_behind_launches_are_handed_on(monkeypatch):
             gl.glShadeModel(gl.GL_PHONG_WIN)        # (a state call: draws the pending batch)
             counts.append(ctx.inflight.count if ctx.inflight is not None else 0)
         assert max(counts) == bands.MAX_BEHIND
-        assert counts.count(1) >= 2                # (it waited, then began again)
+        assert counts[-1] == bands.MAX_BEHIND        # (a window of the newest, not drained)
     finally:
         del ctx

@@ -7,7 +7,7 @@ from .._parallel import band_thread, run_part, thread_count
 
 # At most this many launches are handed on and not done: each holds its vertices (and a
 # two-pass draw its planes) until it has run, so that memory stays bounded while the program
-# draws on.
+# draws on (the oldest is waited for, the others go on).
 MAX_BEHIND = 4
 
 
@@ -17,12 +17,11 @@ def behind(ctx, kernel, args, split, run=None):
     on (the next access to the buffers waits for it: Context.finish_drawing): band b of its
     rows on thread b when ``split``, else whole on thread 0 once every band is done with what
     came before; now, on this thread, when softgl runs on one thread.  ``run`` replaces
-    softgl._parallel.run_part as what runs a part.  After MAX_BEHIND launches it first waits
-    for those."""
+    softgl._parallel.run_part as what runs a part.  With MAX_BEHIND launches not done it first
+    waits for the oldest."""
     run = run or run_part
     previous, bands = ctx.inflight, thread_count()
-    if previous is not None and (bands <= 1 or len(previous.futures) != bands or
-                                 previous.count >= MAX_BEHIND):
+    if previous is not None and (bands <= 1 or len(previous.futures) != bands):
         ctx.inflight = None
         previous.result()                  # (first what the threads were given)
         previous = None
@@ -35,19 +34,29 @@ def behind(ctx, kernel, args, split, run=None):
                    for b in range(bands)]
     else:
         futures = [band_thread(0).submit(after, before, kernel, args, 0, 1, run)] * bands
-    ctx.inflight = Bands(futures, previous.count + 1 if previous is not None else 1)
+    older = previous.older + (previous.futures,) if previous is not None else ()
+    if len(older) >= MAX_BEHIND:
+        for f in set(older[0]):
+            f.result()                     # (the oldest launch: its arrays are then let go)
+        older = older[1:]
+    ctx.inflight = Bands(futures, older)
 
 
 class Bands:
     """The queued launches handed to the band threads: for each band, the Future of the last
-    launch that writes its rows, and how many launches have been handed on since the buffers
-    were last waited for (``count``)."""
+    launch that writes its rows, and those of the launches before it that may not be done
+    (``older``, oldest first, fewer than MAX_BEHIND)."""
 
-    __slots__ = ("futures", "count")
+    __slots__ = ("futures", "older")
 
-    def __init__(self, futures, count=1):
+    def __init__(self, futures, older=()):
         self.futures = futures
-        self.count = count
+        self.older = older
+
+    @property
+    def count(self):
+        """How many launches may not be done."""
+        return len(self.older) + 1
 
     def result(self):
         """Wait for every band; then re-raise the first failure, if any."""

@@ -1,6 +1,7 @@
 """The triangle driver: runs the fused setup + raster + fragment kernel
-(softgl.raster._kernels.draw_triangles) over a draw's triangles, with the per-fragment
-lighting path's visibility pass where the fragment state allows it.
+(softgl.raster._kernels.draw_triangles) over a draw's triangles, with a visibility pass first
+where the fragment state allows it, for per-fragment lighting and for textured small triangles
+(_passes: each pixel then shaded once).
 
 Untextured triangles with interpolated or flat colours (and the lines drawn as triangles) are
 queued on the context rather than rasterized at once, as llvmpipe bins a scene's triangles and
@@ -12,6 +13,8 @@ A queue handed on while the program draws on is split into bands of rows, one pe
 band b of every launch on band thread b (softgl._parallel.band_thread): as llvmpipe's
 threads own their tiles, no thread waits for another, and each keeps primitive order
 (a launch of many tiny triangles, which costs more split, runs whole after all bands).
+Textured and per-fragment lit draws are not queued but handed on the same way at once
+(softgl.raster.bands.behind); contexts that record (softgl explain) draw at once.
 """
 import numpy as np
 
@@ -25,7 +28,7 @@ from . import _kernels
 # Rough serial costs (ns) that decide whether the kernel is worth splitting across threads
 # (softgl._parallel.parts_for): per triangle, per pixel of the draw's bounding box.
 TRIANGLE_NS, PIXEL_NS, PHONG_PIXEL_NS = 20, 60, 150
-TEXTURED_PIXEL_NS = 130      # (textured-720p's lit textured spheres, 1.3-2.9 ms each: worth two parts)
+TEXTURED_PIXEL_NS = 130      # (a textured pixel of the one-pass kernels)
 _NO_IDS = np.zeros((1, 1), np.int32)
 _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 

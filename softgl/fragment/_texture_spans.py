@@ -257,8 +257,9 @@ _HALF32 = np.uint32(0x00800080)
 def _lerp32(w, a, b):
     """_texture._lerp_lanes in 32 bits: both lanes' terms stay below 2^16 (a, b <= 255, w <=
     255), so the word never exceeds 2^32 and nothing carries from one lane into the other."""
-    t = np.uint32(a * np.uint32(256 - w) + b * w + _HALF32)
-    return np.uint32(t >> np.uint32(8)) & _LANES32
+    u = np.uint32
+    t = u(u(u(a * u(u(256) - w)) + u(b * w)) + _HALF32)
+    return u(u(t >> u(8)) & _LANES32)
 
 
 @helper

@@ -91,9 +91,16 @@ def _cached(**options):
 kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
-helper = _cached(forceinline=True)
+helper = _cached(forceinline=True, _nrt=False)
 """Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a
-call that passes arrays costs more than the work of a small helper."""
+call that passes arrays costs more than the work of a small helper.  Without Numba's reference
+counting (they may not allocate, slice or return arrays): inlined, a helper that counts
+references still increments and decrements each array argument at every call, atomically, and
+two band threads passing the same buffers (the framebuffer, the draw's tables) contend for each
+count's cache line - a third of shadows-720p's kernel time went there."""
+
+allocating_helper = _cached(forceinline=True)
+"""The same for the few inlined helpers that allocate an array (once per kernel call)."""
 
 span_helper = _cached(forceinline=True, _nrt=False)
 """Decorator for the inlined helpers that take arrays and run per span or per fragment

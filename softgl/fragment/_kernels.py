@@ -12,7 +12,7 @@ varyings are plane equations ``pl`` whose rows the layout VARY names.
 """
 import numpy as np
 
-from .._jit import _cached, helper, kernel, span_helper
+from .._jit import _cached, helper, span_helper
 from ..lighting._equation import shade, unit_normal
 from ..state.layout import FOG_EXP, FOG_LINEAR, FS, FSF, VARY
 from ._texture import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, TU_NEED_LOD, texture_pixel,  # noqa: F401
@@ -181,7 +181,13 @@ def _at3(planes, t, row, wx, wy):
     return planes[t, row, 0] + planes[t, row, 1] * wx + planes[t, row, 2] * wy
 
 
-@kernel
+# A kernel without Numba's reference counting: it allocates nothing, and the many array
+# arguments of the sampling helpers it inlines otherwise cost an atomic increment and
+# decrement each, several times per fragment (measured: a nearest sample took 150 ns, 26 without).
+plain_kernel = _cached(_nrt=False)
+
+
+@plain_kernel
 def lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
     """_lit as a call, for the rasterizers: inlined there, the lighting equation added a third
     copy of itself to every kernel's compile time, for no measurable speed."""
@@ -191,12 +197,6 @@ def lit_call(pl, vl, wx, wy, inv, back, lights, nlights, material, model, out):
 def needs_lod(ntex, tu):
     """Does some packed unit compute a level of detail (and so need the fragment's 2x2 quad)?"""
     return any(tu[k, TU_NEED_LOD] == 1 for k in range(ntex))
-
-
-# A kernel without Numba's reference counting: it allocates nothing, and the many array
-# arguments of the sampling helpers it inlines otherwise cost an atomic increment and
-# decrement each, several times per fragment (measured: a nearest sample took 150 ns, 26 without).
-plain_kernel = _cached(_nrt=False)
 
 
 @plain_kernel

@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-from .._jit import _cached, helper
+from .._jit import _cached, allocating_helper, helper
 
 f32 = np.float32
 
@@ -648,7 +648,7 @@ SPEC_NONE, SPEC_PLANE, SPEC_LIT = 0, 1, 2       # where the secondary colour com
 _plain_kernel = _cached(_nrt=False)
 
 
-@helper
+@allocating_helper
 def span_buffer(ntex, n):
     """A span buffer for ``ntex`` packed units and spans of up to ``n`` pixels."""
     return np.zeros((max(ntex, 0) + 1, max(n, 1) + 2, 4), np.float32)

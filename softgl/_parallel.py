@@ -27,7 +27,8 @@ _pool_lock = threading.Lock()
 
 
 _background = None
-_bands = []                              # the band threads (band_thread), one executor each
+_bands = []                              # the band threads (band_pool): [n] the pool of n
+_handed = set()                          # the Futures of the parts handed to them, not done
 
 
 def _reset_after_fork():
@@ -36,17 +37,19 @@ def _reset_after_fork():
     _pool_lock = threading.Lock()
     _background = None
     _bands = []
+    _handed.clear()
 
 
 def _drain_before_fork():
     """Let the background and band threads finish what they were given, so that no context of
     a forked child waits for work those threads (which the child does not have) were to do."""
-    for bg in [_background] + list(_bands):
-        if bg is not None:
-            try:
-                bg.submit(int).result()
-            except RuntimeError:                   # (shut down: nothing runs there)
-                pass
+    if _background is not None:
+        try:
+            _background.submit(int).result()
+        except RuntimeError:                       # (shut down: nothing runs there)
+            pass
+    for f in list(_handed):
+        f.result()
 
 
 if hasattr(os, "register_at_fork"):
@@ -115,15 +118,27 @@ def background(fn, *args):
         return _background.submit(fn, *args)
 
 
-def band_thread(b):
-    """Band thread b: one thread taking its work in the order it is given.  The raster queue
-    splits its launches there, band b of each on thread b (softgl.raster.triangles): the
-    bands of a launch own disjoint rows, so each thread keeps primitive order for its rows
-    alone, and no thread waits for another."""
+def band_pool(n):
+    """The band threads: ``n`` threads taking the parts of the launches handed on
+    (softgl.raster.bands) in the order they are given, each part once those before it that
+    write its rows are done (the parts wait for them themselves: first in, first out, a part
+    only ever waits for parts another thread took earlier).  Whichever thread is free takes
+    the next part, so that a thread the program's own Python keeps from its core does less."""
     with _pool_lock:
-        while len(_bands) <= b:
-            _bands.append(ThreadPoolExecutor(1, thread_name_prefix=f"softgl-band{len(_bands)}"))
-        return _bands[b]
+        while len(_bands) <= n:
+            _bands.append(None)
+        if _bands[n] is None:
+            _bands[n] = ThreadPoolExecutor(n, thread_name_prefix=f"softgl-band{n}")
+        return _bands[n]
+
+
+def hand_to_bands(n, fn, *args):
+    """``fn(*args)`` on the pool of n band threads (band_pool); its Future, kept until done (a
+    fork first waits for every part handed on)."""
+    f = band_pool(n).submit(fn, *args)
+    _handed.add(f)
+    f.add_done_callback(_handed.discard)
+    return f
 
 
 def run_part(kernel, args, part, parts):

@@ -1,55 +1,76 @@
-"""The band threads' work in primitive order: a launch handed to them (``behind``), each band of
-rows on its own thread after what that band was given before, while the program goes on (the
-next access to the buffers waits for it: Context.finish_drawing).  (softgl._parallel.band_thread:
-the threads; softgl.raster.triangles: the launches.)"""
-from .._parallel import band_thread, run_part, thread_count
+"""The band threads' work in primitive order: a launch handed to them (``behind``) runs in parts,
+each a band of rows, while the program goes on (the next access to the buffers waits for it:
+Context.finish_drawing).  (softgl._parallel.band_pool: the threads; softgl.raster.triangles: the
+launches.)
+
+The rows are dealt to FINE x threads fine bands (rows r with (r // BAND_ROWS) % fine == k).  A
+launch runs whole (1 part), a part per thread, or a part per fine band: part p of n covers the
+fine bands k with k % n == p, and waits for the last part before it on each of them.  Any free
+thread takes the next part, so the parts of a launch of large triangles (a part per fine band)
+spread over the threads as they are free: a thread the program's Python holds off its core
+draws fewer of them, where with a band per thread the other would wait for it at the end."""
+from .._parallel import hand_to_bands, run_part, thread_count
 
 
 # At most this many launches are handed on and not done: each holds its vertices (and a
 # two-pass draw its planes) until it has run, so that memory stays bounded while the program
 # draws on (the oldest is waited for, the others go on).
 MAX_BEHIND = 4
+FINE = 4                 # fine bands per thread
 
 
-def behind(ctx, kernel, args, split, run=None):
+def fine_bands():
+    """How many fine bands the rows are dealt to (FINE per thread)."""
+    return FINE * thread_count()
+
+
+def behind(ctx, kernel, args, parts, run=None):
     """Run the launch ``kernel(*args, part, parts)`` on the band threads
-    (softgl._parallel.band_thread) after what they were given already, while this thread goes
-    on (the next access to the buffers waits for it: Context.finish_drawing): band b of its
-    rows on thread b when ``split``, else whole on thread 0 once every band is done with what
-    came before; now, on this thread, when softgl runs on one thread.  ``run`` replaces
+    (softgl._parallel.band_pool) after what they were given already, while this thread goes on
+    (the next access to the buffers waits for it: Context.finish_drawing): in ``parts`` parts
+    (1: whole; else the threads or the fine bands, fine_bands()), each after the parts before
+    it on its rows; now, on this thread, when softgl runs on one thread.  ``run`` replaces
     softgl._parallel.run_part as what runs a part.  With MAX_BEHIND launches not done it first
     waits for the oldest."""
     run = run or run_part
-    previous, bands = ctx.inflight, thread_count()
-    if previous is not None and (bands <= 1 or len(previous.futures) != bands):
+    previous, threads = ctx.inflight, thread_count()
+    fine = FINE * threads
+    if previous is not None and (threads <= 1 or len(previous.last) != fine):
         ctx.inflight = None
         previous.result()                  # (first what the threads were given)
         previous = None
-    if bands <= 1:
+    if threads <= 1:
         run(kernel, args, 0, 1)
         return
-    before = previous.futures if previous is not None else [None] * bands
-    if split:
-        futures = [band_thread(b).submit(after, (before[b],), kernel, args, b, bands, run)
-                   for b in range(bands)]
-    else:
-        futures = [band_thread(0).submit(after, before, kernel, args, 0, 1, run)] * bands
+    if parts not in (1, threads, fine):
+        parts = threads if parts > 1 else 1
+    last = list(previous.last) if previous is not None else [None] * fine
+    futures = []
+    for p in range(parts):
+        covered = range(p, fine, parts)
+        before = tuple({last[k] for k in covered if last[k] is not None})
+        f = hand_to_bands(threads, after, before, kernel, args, p, parts, run)
+        for k in covered:
+            last[k] = f
+        futures.append(f)
     older = previous.older + (previous.futures,) if previous is not None else ()
     if len(older) >= MAX_BEHIND:
-        for f in set(older[0]):
+        for f in older[0]:
             f.result()                     # (the oldest launch: its arrays are then let go)
         older = older[1:]
-    ctx.inflight = Bands(futures, older)
+    ctx.inflight = Bands(last, futures, older)
 
 
 class Bands:
-    """The queued launches handed to the band threads: for each band, the Future of the last
-    launch that writes its rows, and those of the launches before it that may not be done
-    (``older``, oldest first, fewer than MAX_BEHIND)."""
+    """The launches handed to the band threads: for each fine band, the Future of the last
+    part that writes its rows (``last``); the Futures of the last launch's parts, and those of
+    the launches before it that may not be done (``older``, oldest first, fewer than
+    MAX_BEHIND)."""
 
-    __slots__ = ("futures", "older")
+    __slots__ = ("last", "futures", "older")
 
-    def __init__(self, futures, older=()):
+    def __init__(self, last, futures, older=()):
+        self.last = last
         self.futures = futures
         self.older = older
 
@@ -59,9 +80,12 @@ class Bands:
         return len(self.older) + 1
 
     def result(self):
-        """Wait for every band; then re-raise the first failure, if any."""
+        """Wait for every part (the last on each fine band waited for those before it); then
+        re-raise the first failure, if any."""
         error = None
-        for f in self.futures:
+        for f in set(self.last):
+            if f is None:
+                continue
             try:
                 f.result()
             except BaseException as e:     # noqa: B036 (re-raised below, once all are done)
@@ -71,9 +95,8 @@ class Bands:
 
 
 def after(before, kernel, args, part, parts, run=run_part):
-    """On a band thread: ``run`` the part once the launches before it (the Futures ``before``)
-    are done."""
-    for f in set(before):
-        if f is not None:
-            f.result()             # (the rows' earlier launches; their failure, if any)
+    """On a band thread: ``run`` the part once the parts before it on its rows (the Futures
+    ``before``) are done."""
+    for f in before:
+        f.result()                 # (the rows' earlier launches; their failure, if any)
     run(kernel, args, part, parts)

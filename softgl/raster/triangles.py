@@ -9,17 +9,17 @@ rasterizes them at a flush: a launch that differs from the queued ones only in i
 triangles joins them, and the queue is run as one launch, in primitive order, when a launch
 with other arguments comes or anything else touches the buffers (Context.framebuffer, glFinish,
 glFlush).  The kernel sees each triangle as it would alone, so the pixels are the same.
-A queue handed on while the program draws on is split into bands of rows, one per thread,
-band b of every launch on band thread b (softgl._parallel.band_thread): as llvmpipe's
-threads own their tiles, no thread waits for another, and each keeps primitive order
-(a launch of many tiny triangles, which costs more split, runs whole after all bands).
+A queue handed on while the program draws on is split into bands of rows (softgl.raster.bands:
+a part per thread, or per fine band for a few large triangles, each part after the earlier
+ones on its rows, taken by whichever band thread is free), so that every pixel keeps
+primitive order (a launch of many tiny triangles, which costs more split, runs whole).
 Textured and per-fragment lit draws are not queued but handed on the same way at once
 (softgl.raster.bands.behind); contexts that record (softgl explain) draw at once.
 """
 import numpy as np
 
 from .._parallel import launch, parts_for, run_part, thread_count
-from .bands import behind
+from .bands import behind, fine_bands
 from ..fragment._texture import TU_NEED_LOD
 from ..state.layout import CULL_NONE, FS, VARY
 from ..vertex.viewport import SUBPIXEL_BITS
@@ -34,7 +34,7 @@ _NO_TEXTURES = (0,) + _kernels.NO_TEXTURES
 
 
 # The queue is run once it holds this many vertices; from this many triangles on, it is run
-# on the band threads (softgl._parallel.band_thread) while the program draws on.
+# on the band threads (softgl.raster.bands) while the program draws on.
 QUEUE_VERTICES = 1 << 18
 BACKGROUND_TRIANGLES = 4096
 
@@ -151,7 +151,7 @@ def _hand_off(ctx, q):
     split into bands of rows when that pays (worth_splitting)."""
     ctx.queued = None
     kernel, args, ntris, area = q.launch_args()
-    behind(ctx, kernel, args, worth_splitting(ntris, area))
+    behind(ctx, kernel, args, handed_parts(worth_splitting(ntris, area), ntris, area))
 
 
 def worth_splitting(ntris, area):
@@ -163,6 +163,22 @@ def worth_splitting(ntris, area):
 
 
 BAND_TRIANGLE_NS, SPLIT_MIN_NS = 10, 500_000
+
+
+def handed_parts(split, ntris, area):
+    """How many parts a launch handed to the band threads runs in (bands.behind): 1 unless
+    ``split``; a part per fine band when its pixels outweigh its triangles' walk by every fine
+    band FINE_WALKS times over (a few large triangles: the parts then spread over the threads
+    as they are free), else a part per thread."""
+    if not split:
+        return 1
+    fine = fine_bands()
+    if area * PIXEL_NS >= FINE_WALKS * ntris * BAND_TRIANGLE_NS * fine:
+        return fine
+    return thread_count()
+
+
+FINE_WALKS = 32
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,
@@ -234,7 +250,8 @@ def draw(ctx, d, prims, lighting=None):
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
                 textures=textures)
-            behind(ctx, kernel, args, parts > 1)
+            behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
+                                                   _area(pixel_box(verts.fixed, d.rect))))
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
@@ -246,7 +263,8 @@ def draw(ctx, d, prims, lighting=None):
             kernel, args, parts, _, _ = triangle_launch(
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.PHONG, False, d.two_side, prims.polygon, lighting, textures=textures)
-            behind(ctx, kernel, args, parts > 1)
+            behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
+                                                   _area(pixel_box(verts.fixed, d.rect))))
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.PHONG, False, d.two_side, prims.polygon, lighting,
@@ -308,7 +326,9 @@ def _passes_behind(ctx, d, prims, lighting, kernel, args, pixel_ns):
     if area == 0:
         return
     vis, vis_args, _, shade = _passes(ctx.buffers, d, prims, box, lighting, kernel, args)
-    behind(ctx, vis, vis_args, worth_splitting(len(prims.index), area), _Passes(kernel, shade))
+    ntris = len(prims.index)
+    behind(ctx, vis, vis_args, handed_parts(worth_splitting(ntris, area), ntris, area),
+           _Passes(kernel, shade))
 
 
 class _Passes:

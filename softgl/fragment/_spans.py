@@ -291,6 +291,17 @@ def write_points(cs, color32, py, xs, n):
             (np.uint32(_to8(cs[A, i])) << np.uint32(24))
 
 
+@span_helper
+def write_row(cs, color32, py, x0, n):
+    """write_points for the pixels x0 .. x0 + n - 1 of row py, contiguous (stores the compiler
+    vectorises, where write_points stores pixel by pixel)."""
+    for i in range(n):
+        color32[py, _u(x0 + i)] = np.uint32(_to8(cs[R, i])) | \
+            (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
+            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
+            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+
+
 @helper
 def _term(k, x):
     """k x for a coefficient k of 0, 1 or -1, and exactly 0 for k = 0 (whatever x is)."""

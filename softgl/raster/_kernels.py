@@ -703,7 +703,10 @@ def shade_visible_texels(color, ids, rect, planes, vl, ntex, tu, tf, texels, ban
             ss[i], tt[i] = point_coords(planes, t, tex_row, wx, wy, inv)
         level0_texels(ss, tt, n, tu, texels[0], pk)
         environment(cs, pk, 0, n, mode, base, tf)
-        _spans.write_points(cs, color32, py, xs, n)
+        if xs[n - 1] - xs[0] == n - 1 and xs[0] >= 0:   # (the row's fragments contiguous)
+            _spans.write_row(cs, color32, py, xs[0], n)
+        else:
+            _spans.write_points(cs, color32, py, xs, n)
 
 
 def raster_points(color, depth, stencil, xyz, vary, vl, size, clip_rect, fs, fsf):

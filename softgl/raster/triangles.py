@@ -209,7 +209,7 @@ def triangle_launch(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two
             tris, provoking, rect, cull, d.front_ccw, two_side, use_flat, factor, units, fs,
             d.fsf, mode, ids, planes, back, *lighting, *(textures or _NO_TEXTURES),
             bool(d.separate_specular))
-    parts = parts_for(len(tris) * TRIANGLE_NS + _area(pixel_box(verts.fixed, rect)) *
+    parts = parts_for(len(tris) * TRIANGLE_NS + _area(verts_box(verts, rect)) *
                       (PHONG_PIXEL_NS if mode == _kernels.PHONG else
                        TEXTURED_PIXEL_NS if textures is not None and textures[0] > 0 else
                        PIXEL_NS))
@@ -251,7 +251,7 @@ def draw(ctx, d, prims, lighting=None):
                 _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
                 textures=textures)
             behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
-                                                   _area(pixel_box(verts.fixed, d.rect))))
+                                                   _area(verts_box(verts, d.rect))))
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
@@ -264,7 +264,7 @@ def draw(ctx, d, prims, lighting=None):
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.PHONG, False, d.two_side, prims.polygon, lighting, textures=textures)
             behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
-                                                   _area(pixel_box(verts.fixed, d.rect))))
+                                                   _area(verts_box(verts, d.rect))))
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.PHONG, False, d.two_side, prims.polygon, lighting,
@@ -298,7 +298,7 @@ def _texels_after(d, verts, prims):
     ntris = len(prims.index)
     if ntris == 0 or t.n != 1 or t.tu[0, TU_NEED_LOD] != 0 or not t.staged():
         return False
-    return _area(pixel_box(verts.fixed, d.rect)) <= TEXELS_AFTER_BOX * ntris
+    return _area(verts_box(verts, d.rect)) <= TEXELS_AFTER_BOX * ntris
 
 
 def _passes(fb, d, prims, box, lighting, kernel, args):
@@ -321,7 +321,7 @@ def _passes_behind(ctx, d, prims, lighting, kernel, args, pixel_ns):
     """_passes handed to the band threads (behind): both passes one after the other on each
     band's thread (band b's shading reads the ids of band b's rows alone, and the planes of
     the triangles that won them, which band b's visibility pass stored)."""
-    box = pixel_box(prims.verts.fixed, d.rect)
+    box = verts_box(prims.verts, d.rect)
     area = _area(box)
     if area == 0:
         return
@@ -350,7 +350,7 @@ def _two_pass(ctx, d, prims, lighting, kernel, args, pixel_ns):
     """_passes run now, on this thread (and split across threads where it pays), for the
     contexts that may not hand work on (_hands_off); the shading pass's serial cost is about
     ``pixel_ns`` a pixel of the box."""
-    box = pixel_box(prims.verts.fixed, d.rect)
+    box = verts_box(prims.verts, d.rect)
     if _area(box) == 0:
         return
     fb = ctx.framebuffer
@@ -370,6 +370,17 @@ def pixel_box(fixed, rect):
                      max(int(y.min()) >> SUBPIXEL_BITS, rect[1]),
                      min((int(x.max()) >> SUBPIXEL_BITS) + 1, rect[2]),
                      min((int(y.max()) >> SUBPIXEL_BITS) + 1, rect[3])], np.int64)
+
+
+def verts_box(verts, rect):
+    """pixel_box of the vertices ``verts`` (softgl.vertex.stage.Vertices) in the clip rectangle
+    ``rect``, computed once per draw (the driver asks for it several times)."""
+    cached = getattr(verts, "box", None)
+    if cached is not None and cached[0] is rect:
+        return cached[1]
+    box = pixel_box(verts.fixed, rect)
+    verts.box = (rect, box)
+    return box
 
 
 def _area(box):

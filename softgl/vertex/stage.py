@@ -30,6 +30,7 @@ class Vertices:
     def __init__(self, pos_clip, win, fixed, codes, user, vary, vary_back, vl):
         self.pos_clip, self.win, self.fixed, self.codes, self.user = pos_clip, win, fixed, codes, user
         self.vary, self.vary_back, self.vl = vary, vary_back, vl
+        self.box = None              # (clip rectangle, pixel box): raster.triangles.verts_box
 
     def take(self, rows, vary=None):
         """The vertices ``rows`` (with other varyings ``vary`` for them, when given)."""

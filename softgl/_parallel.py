@@ -133,8 +133,10 @@ def band_pool(n):
 
 
 def hand_to_bands(n, fn, *args):
-    """``fn(*args)`` on the pool of n band threads (band_pool); its Future, kept until done (a
-    fork first waits for every part handed on)."""
+    """``fn(*args)`` on the pool of n band threads (band_pool), or on the whole-launch thread
+    when n is 1 (band_pool(1): a launch not split, which waits for every earlier part, runs
+    after the one before it on the same thread, not on whichever pool thread is woken); its
+    Future, kept until done (a fork first waits for every part handed on)."""
     f = band_pool(n).submit(fn, *args)
     _handed.add(f)
     f.add_done_callback(_handed.discard)

@@ -1,6 +1,7 @@
-"""The band threads' scheduler (softgl.raster.bands): launches handed on run in parts - whole, a
-part per thread or a part per fine band - taken by whichever thread is free, each part after
-every earlier part on its rows; and the pixels of split launches are those of one thread."""
+"""The band threads' scheduler (softgl.raster.bands): launches handed on run in parts - a part
+per thread or per fine band, taken by whichever pool thread is free, or whole on a thread of
+its own - each part after every earlier part on its rows; and the pixels of split launches are
+those of one thread."""
 import threading
 import time
 
@@ -49,7 +50,10 @@ def test_each_fine_band_sees_its_parts_in_launch_order_and_never_two_at_once(mon
                       if k in _fine_bands_of(part, parts, fine))
         assert [launch for _, _, launch in runs] == [i for i, _ in plan]     # launch order
         assert all(a[1] <= b[0] for a, b in zip(runs, runs[1:]))            # one at a time
-    assert len({thread for *_, thread in log}) == 2          # both threads took parts
+    split = {thread for _, _, parts, *_, thread in log if parts > 1}
+    whole = {thread for _, _, parts, *_, thread in log if parts == 1}
+    assert len(split) == 2                   # both pool threads took parts of split launches
+    assert len(whole) == 1 and not whole & split     # whole launches one after another on one
 
 
 def test_a_failing_part_fails_the_wait_and_those_after_it_on_its_rows(monkeypatch):

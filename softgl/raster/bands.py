@@ -49,7 +49,8 @@ def behind(ctx, kernel, args, parts, run=None):
     for p in range(parts):
         covered = range(p, fine, parts)
         before = tuple({last[k] for k in covered if last[k] is not None})
-        f = hand_to_bands(threads, after, before, kernel, args, p, parts, run)
+        f = hand_to_bands(threads if parts > 1 else 1, after, before, kernel, args, p, parts,
+                          run)
         for k in covered:
             last[k] = f
         futures.append(f)

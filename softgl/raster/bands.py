@@ -6,9 +6,11 @@ launches.)
 The rows are dealt to FINE x threads fine bands (rows r with (r // BAND_ROWS) % fine == k).  A
 launch runs whole (1 part), a part per thread, or a part per fine band: part p of n covers the
 fine bands k with k % n == p, and waits for the last part before it on each of them.  Any free
-thread takes the next part, so the parts of a launch of large triangles (a part per fine band)
-spread over the threads as they are free: a thread the program's Python holds off its core
-draws fewer of them, where with a band per thread the other would wait for it at the end."""
+pool thread takes the next part, so that the parts of a launch of large triangles (a part per
+fine band) spread over the threads as they are free: a slower core (one vCPU here ran the same
+band work up to 60% slower than the other) draws fewer of them, where with a band per thread
+the other would wait for it at the end.  A launch run whole waits for every part before it
+anyway: those run one after another on a thread of their own (no pool thread to wake for each)."""
 from .._parallel import hand_to_bands, run_part, thread_count
 
 

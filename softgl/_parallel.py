@@ -49,7 +49,10 @@ def _drain_before_fork():
         except RuntimeError:                       # (shut down: nothing runs there)
             pass
     for f in list(_handed):
-        f.result()
+        try:
+            f.result()
+        except BaseException:                      # noqa: BLE001 (its context's wait raises it)
+            pass
 
 
 if hasattr(os, "register_at_fork"):

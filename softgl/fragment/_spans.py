@@ -293,8 +293,8 @@ def write_points(cs, color32, py, xs, n):
 
 @span_helper
 def write_row(cs, color32, py, x0, n):
-    """write_points for the pixels x0 .. x0 + n - 1 of row py, contiguous (stores the compiler
-    vectorises, where write_points stores pixel by pixel)."""
+    """write_points for the pixels x0 .. x0 + n - 1 of row py: contiguous stores, where
+    write_points stores pixel by pixel at its indices."""
     for i in range(n):
         color32[py, _u(x0 + i)] = np.uint32(_to8(cs[R, i])) | \
             (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \

@@ -256,7 +256,9 @@ _HALF32 = np.uint32(0x00800080)
 @helper
 def _lerp32(w, a, b):
     """_texture._lerp_lanes in 32 bits: both lanes' terms stay below 2^16 (a, b <= 255, w <=
-    255), so the word never exceeds 2^32 and nothing carries from one lane into the other."""
+    255), so the word never exceeds 2^32 and nothing carries from one lane into the other.
+    Every step is truncated back to 32 bits: Numba widens unsigned 32-bit arithmetic to 64, and
+    the sampling loops then ran 8 lanes wide with emulated 64-bit multiplies (16 lanes now)."""
     u = np.uint32
     t = u(u(u(a * u(u(256) - w)) + u(b * w)) + _HALF32)
     return u(u(t >> u(8)) & _LANES32)

@@ -318,9 +318,9 @@ def _passes(fb, d, prims, box, lighting, kernel, args):
 
 
 def _passes_behind(ctx, d, prims, lighting, kernel, args, pixel_ns):
-    """_passes handed to the band threads (behind): both passes one after the other on each
-    band's thread (band b's shading reads the ids of band b's rows alone, and the planes of
-    the triangles that won them, which band b's visibility pass stored)."""
+    """_passes handed to the band threads (behind): both passes of a part one after the other
+    on the thread that took it (part p's shading reads the ids of part p's rows alone, and the
+    planes of the triangles that won them, which part p's visibility pass stored)."""
     box = verts_box(prims.verts, d.rect)
     area = _area(box)
     if area == 0:

@@ -27,7 +27,7 @@ _pool_lock = threading.Lock()
 
 
 _background = None
-_bands = []                              # the band threads (band_pool): [n] the pool of n
+_bands = {}                              # the band threads (band_pool): n -> the pool of n
 _handed = set()                          # the Futures of the parts handed to them, not done
 
 
@@ -36,7 +36,7 @@ def _reset_after_fork():
     _pool = None                         # (executor, size): its threads did not survive the fork
     _pool_lock = threading.Lock()
     _background = None
-    _bands = []
+    _bands = {}
     _handed.clear()
 
 
@@ -128,9 +128,7 @@ def band_pool(n):
     only ever waits for parts another thread took earlier).  Whichever thread is free takes
     the next part, so that a thread the program's own Python keeps from its core does less."""
     with _pool_lock:
-        while len(_bands) <= n:
-            _bands.append(None)
-        if _bands[n] is None:
+        if n not in _bands:
             _bands[n] = ThreadPoolExecutor(n, thread_name_prefix=f"softgl-band{n}")
         return _bands[n]
 

@@ -266,6 +266,14 @@ def _color_mask(fs):
     return cm
 
 
+@helper
+def _packed(cs, i):
+    """The colour cs[:, i] clamped and converted as unorm8, as one RGBA8 pixel (uint32)."""
+    return np.uint32(_to8(cs[R, i])) | (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
+        (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
+        (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+
+
 @span_helper
 def _write(cs, color32, py, x0, n, mk, cm):
     """Colours clamped, converted as unorm8 and written through the mask (no blending)."""
@@ -273,9 +281,7 @@ def _write(cs, color32, py, x0, n, mk, cm):
     for i in range(n):
         j = _u(x0 + i)
         old = color32[py, j]
-        p = np.uint32(_to8(cs[R, i])) | (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
-            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
-            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+        p = _packed(cs, i)
         color32[py, j] = ((p & cm) | (old & keep)) if mk[i] else old
 
 
@@ -285,10 +291,7 @@ def write_points(cs, color32, py, xs, n):
     row py, all channels (no blending or mask: a shading pass of fragments that are only
     written, raster._kernels.shade_visible_texels)."""
     for i in range(n):
-        color32[py, _u(xs[i])] = np.uint32(_to8(cs[R, i])) | \
-            (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
-            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
-            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+        color32[py, _u(xs[i])] = _packed(cs, i)
 
 
 @span_helper
@@ -296,10 +299,7 @@ def write_row(cs, color32, py, x0, n):
     """write_points for the pixels x0 .. x0 + n - 1 of row py: contiguous stores, where
     write_points stores pixel by pixel at its indices."""
     for i in range(n):
-        color32[py, _u(x0 + i)] = np.uint32(_to8(cs[R, i])) | \
-            (np.uint32(_to8(cs[G, i])) << np.uint32(8)) | \
-            (np.uint32(_to8(cs[B, i])) << np.uint32(16)) | \
-            (np.uint32(_to8(cs[A, i])) << np.uint32(24))
+        color32[py, _u(x0 + i)] = _packed(cs, i)
 
 
 @helper

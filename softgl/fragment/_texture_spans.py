@@ -119,6 +119,9 @@ def _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv, affine=False):
     return (s if q == _ONE else sq), (t if q == _ONE else tq)
 
 
+coords = _coords                 # (for raster._kernels' shade_visible_texels)
+
+
 @helper
 def _inv(o0, o1, o2, wx, wy):
     oow = o0 + o1 * wx + o2 * wy

@@ -20,7 +20,7 @@ from ..lighting import _spans as _lit_spans
 from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer,
                                  texture_pixel, texture_span)
 from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, covered, environment,
-                                       level0_texels, noalias_kernel, point_coords,
+                                       level0_texels, noalias_kernel, point_coords, coords,
                                        span_unit_ok, texel_at, texel_environment, texture_colors,
                                        texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
@@ -677,30 +677,51 @@ def shade_visible_texels(color, ids, rect, planes, vl, ntex, tu, tf, texels, ban
     pk = np.empty(w, np.uint32)
     xs = np.empty(w, np.int64)
     ts = np.empty(w, np.int64)
+    starts = np.empty(w + 1, np.int64)
     color32 = color.view(np.uint32).reshape(h, w)
     for py in range(max(rect[1], 0), min(rect[3], h)):
         if (py >> BAND_BITS) % nbands != band:
             continue
         wy = py + 0.5
         n = 0
+        runs = 0
+        last = -1
         for px in range(max(rect[0], 0), min(rect[2], w)):     # the row's fragments, densely
             t = ids[py, px]
             ids[py, px] = -1                  # (the buffer left as the visibility pass found it)
             if t < 0 or t >= planes.shape[0]:
                 continue
-            ts[n] = t
+            if t != last:                     # a run of one triangle's fragments begins
+                ts[runs] = t
+                starts[runs] = n
+                runs += 1
+                last = t
             xs[n] = px
             n += 1
         if n == 0:
             continue
-        for i in range(n):               # (a loop of gathers from the planes, without branches)
-            t = ts[i]
-            wx = xs[i] + 0.5
-            oow = planes[t, 0, 0] + planes[t, 0, 1] * wx + planes[t, 0, 2] * wy
-            inv = 1.0 / oow if oow != 0.0 else 0.0
-            for c in range(4):
-                cs[c, i] = _at3(planes, t, colour + c, wx, wy) * inv
-            ss[i], tt[i] = point_coords(planes, t, tex_row, wx, wy, inv)
+        starts[runs] = n
+        for r in range(runs):            # each run with its triangle's planes read once
+            t = ts[r]
+            o0, o1, o2 = planes[t, 0, 0], planes[t, 0, 1], planes[t, 0, 2]
+            r0, r1, r2 = planes[t, colour, 0], planes[t, colour, 1], planes[t, colour, 2]
+            g0, g1, g2 = planes[t, colour + 1, 0], planes[t, colour + 1, 1], planes[t, colour + 1, 2]
+            b0, b1, b2 = planes[t, colour + 2, 0], planes[t, colour + 2, 1], planes[t, colour + 2, 2]
+            a0, a1, a2 = planes[t, colour + 3, 0], planes[t, colour + 3, 1], planes[t, colour + 3, 2]
+            s0, s1, s2 = planes[t, tex_row, 0], planes[t, tex_row, 1], planes[t, tex_row, 2]
+            t0, t1, t2 = planes[t, tex_row + 1, 0], planes[t, tex_row + 1, 1], \
+                planes[t, tex_row + 1, 2]
+            q0, q1, q2 = planes[t, tex_row + 3, 0], planes[t, tex_row + 3, 1], \
+                planes[t, tex_row + 3, 2]
+            for i in range(starts[r], starts[r + 1]):
+                wx = xs[i] + 0.5
+                oow = o0 + o1 * wx + o2 * wy
+                inv = 1.0 / oow if oow != 0.0 else 0.0
+                cs[0, i] = (r0 + r1 * wx + r2 * wy) * inv
+                cs[1, i] = (g0 + g1 * wx + g2 * wy) * inv
+                cs[2, i] = (b0 + b1 * wx + b2 * wy) * inv
+                cs[3, i] = (a0 + a1 * wx + a2 * wy) * inv
+                ss[i], tt[i] = coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv)
         level0_texels(ss, tt, n, tu, texels[0], pk)
         environment(cs, pk, 0, n, mode, base, tf)
         if xs[n - 1] - xs[0] == n - 1 and xs[0] >= 0:   # (the row's fragments contiguous)

@@ -119,7 +119,7 @@ def _coords(s0, s1, s2, t0, t1, t2, q0, q1, q2, wx, wy, inv, affine=False):
     return (s if q == _ONE else sq), (t if q == _ONE else tq)
 
 
-coords = _coords                 # (for raster._kernels' shade_visible_texels)
+coords = _coords     # (raster._kernels' shade_visible_texels: a run's planes read once)
 
 
 @helper
@@ -543,16 +543,6 @@ def texel_environment(tu, tf, p, rgba):
     for c in range(4):
         tc = f32((x >> _CHANNEL_SHIFT[c]) & 255) * _INV255
         rgba[c] = _env_channel(mode, base, c, tf[0, TF_ENV_COLOR + c], f32(rgba[c]), tc, ta)
-
-
-@helper
-def point_coords(planes, t, row, wx, wy, inv):
-    """texel_at's projected float32 (s, t) at the pixel (wx, wy), 1/(1/w) = inv there, from the
-    (s, t, r, q)/w plane rows row .. row + 3 of triangle t of ``planes`` (T, K, 3)."""
-    return _coords(planes[t, row, 0], planes[t, row, 1], planes[t, row, 2],
-                   planes[t, row + 1, 0], planes[t, row + 1, 1], planes[t, row + 1, 2],
-                   planes[t, row + 3, 0], planes[t, row + 3, 1], planes[t, row + 3, 2],
-                   wx, wy, inv)
 
 
 @span_helper

@@ -19,10 +19,9 @@ from ..lighting._equation import unit_normal
 from ..lighting import _spans as _lit_spans
 from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer,
                                  texture_pixel, texture_span)
-from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, covered, environment,
-                                       level0_texels, noalias_kernel, point_coords, coords,
-                                       span_unit_ok, texel_at, texel_environment, texture_colors,
-                                       texture_texels)
+from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, coords, covered, environment,
+                                       level0_texels, noalias_kernel, span_unit_ok, texel_at,
+                                       texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY
 from ..vertex.viewport import SUBPIXEL, SUBPIXEL_BITS
@@ -705,9 +704,12 @@ def shade_visible_texels(color, ids, rect, planes, vl, ntex, tu, tf, texels, ban
             t = ts[r]
             o0, o1, o2 = planes[t, 0, 0], planes[t, 0, 1], planes[t, 0, 2]
             r0, r1, r2 = planes[t, colour, 0], planes[t, colour, 1], planes[t, colour, 2]
-            g0, g1, g2 = planes[t, colour + 1, 0], planes[t, colour + 1, 1], planes[t, colour + 1, 2]
-            b0, b1, b2 = planes[t, colour + 2, 0], planes[t, colour + 2, 1], planes[t, colour + 2, 2]
-            a0, a1, a2 = planes[t, colour + 3, 0], planes[t, colour + 3, 1], planes[t, colour + 3, 2]
+            g0, g1, g2 = planes[t, colour + 1, 0], planes[t, colour + 1, 1], \
+                planes[t, colour + 1, 2]
+            b0, b1, b2 = planes[t, colour + 2, 0], planes[t, colour + 2, 1], \
+                planes[t, colour + 2, 2]
+            a0, a1, a2 = planes[t, colour + 3, 0], planes[t, colour + 3, 1], \
+                planes[t, colour + 3, 2]
             s0, s1, s2 = planes[t, tex_row, 0], planes[t, tex_row, 1], planes[t, tex_row, 2]
             t0, t1, t2 = planes[t, tex_row + 1, 0], planes[t, tex_row + 1, 1], \
                 planes[t, tex_row + 1, 2]

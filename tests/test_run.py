@@ -73,7 +73,11 @@ def test_program_error_is_reported_with_its_own_traceback(tmp_path):
     assert r.returncode == 1
     assert "KeyError: 'no such key'" in r.stderr
     assert 'raises.py", line 11, in broken_helper' in r.stderr
-    assert "softgl" + os.sep not in r.stderr and "runpy" not in r.stderr   # only the program's
+    # only the program's frames: none from softgl's package (a clone's own directory may be
+    # called softgl too, so the package directory is named, not the word) or from runpy
+    for package in {os.path.dirname(sys.modules["softgl"].__file__), os.path.join(ROOT, "softgl")}:
+        assert package + os.sep not in r.stderr
+    assert "runpy" not in r.stderr
     assert not os.path.exists(out)                       # nothing half-written
 
 

@@ -44,6 +44,24 @@ def test_raster_colour_is_the_lit_colour_at_glrasterpos():
                                atol=1e-6)
 
 
+def test_raster_texture_coordinates_are_taken_through_the_texture_matrix():
+    import warnings
+    softgl.Context(4, 4)
+    glTexCoord4f(0.25, 0.5, 0, 1)
+    glRasterPos2f(0, 0)
+    glTexCoord2f(0.75, 0.75)                               # later coordinates do not matter
+    np.testing.assert_allclose(glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS), [0.25, 0.5, 0, 1])
+    glMatrixMode(GL_TEXTURE)
+    glScalef(2, 4, 1)
+    glRasterPos2f(0, 0)
+    np.testing.assert_allclose(glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS), [1.5, 3, 0, 1])
+    glTexCoord4f(float("nan"), float("inf"), 1e30, 1)     # hostile: no NumPy warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        glRasterPos2f(0, 0)
+    assert np.isnan(glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS)[0])
+
+
 def test_bitmap_bits_msb_first_rows_bottom_up_and_the_move():
     ctx = softgl.Context(8, 5)
     pixel_space(8, 5)

@@ -64,7 +64,8 @@ def _set_raster_pos(ctx, x, y, z, w):
         wx, wy, wz, oow = batch.win[0]
         st.raster_pos = (float(wx), float(wy), float(wz), float(batch.pos_clip[0, 3]))
         st.raster_color = tuple(float(c) for c in np.clip(batch.front[0], 0, 1))
-        tex = st.texture.unit_stack(st, 0).top @ np.asarray(st.texture.units[0].texcoord)
+        with np.errstate(all="ignore"):           # (hostile coordinates: NaN, inf)
+            tex = st.texture.unit_stack(st, 0).top @ np.asarray(st.texture.units[0].texcoord)
         st.raster_texcoord = tuple(float(c) for c in tex.astype(np.float32))   # (no texgen)
         # the fog coordinate itself (signed) when it is the fog source, as Mesa sets it
         st.raster_distance = st.fog_coord if st.fog_coord_src == C.GL_FOG_COORD else \

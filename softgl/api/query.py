@@ -90,6 +90,8 @@ _QUERIES = {
     C.GL_CURRENT_RASTER_POSITION_VALID: _S(lambda c: (c.state.raster_valid,), "b"),
     C.GL_CURRENT_RASTER_COLOR: _S(lambda c: c.state.raster_color, "n"),
     C.GL_CURRENT_RASTER_DISTANCE: _S(lambda c: (c.state.raster_distance,), "f"),
+    # (unit 0's, which is all the raster position keeps: Mesa keeps each unit's)
+    C.GL_CURRENT_RASTER_TEXTURE_COORDS: _S(lambda c: c.state.raster_texcoord, "f"),
     C.GL_ZOOM_X: _S(lambda c: (c.state.pixel_zoom[0],), "f"),
     C.GL_ZOOM_Y: _S(lambda c: (c.state.pixel_zoom[1],), "f"),
     C.GL_LIST_BASE: _S(lambda c: (c.state.list_base,)),

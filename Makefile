@@ -50,6 +50,7 @@ test: install-test
 
 fuzz: install-test
 	$(BIN)/python -m tests.fuzz --cases 100000
+	$(BIN)/python -m tests.fuzz --cases 20000 --textured
 
 bench: install-test
 	$(BIN)/python -m benchmarks

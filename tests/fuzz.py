@@ -5,7 +5,7 @@ TypeError, ValueError); nothing is written outside the viewport and scissor boxe
 used (a canary in the colour, depth and stencil buffers); the buffers keep their shapes and
 dtypes; a call that raises leaves the GL state as it was.
 
-    python -m tests.fuzz [--cases N]      # make fuzz: at least 100,000 sequences
+    python -m tests.fuzz [--cases N] [--textured]   # make fuzz: at least 100,000 sequences
 """
 import copy
 import sys
@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import softgl
-from softgl import gl
+from softgl import gl, glu
 
 W, H = 24, 20
 NASTY = [float("nan"), float("inf"), -float("inf"), 1e30, -1e30, 1e-310, 0.0, -0.0, 5e5, 1.0,
@@ -32,16 +32,33 @@ ENUMS = MODES + [gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_CULL_FACE, gl.GL_LIGHTING,
                  gl.GL_CLIP_PLANE0, gl.GL_CLIP_PLANE5, gl.GL_POINT, gl.GL_LINE, gl.GL_FILL,
                  gl.GL_FRONT_AND_BACK, gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE, gl.GL_EXP2,
                  gl.GL_COLOR_LOGIC_OP, gl.GL_POLYGON_STIPPLE,
+                 gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D, gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T,
+                 gl.GL_TEXTURE,
                  0, 1, 0x1234, 0xFFFF, -1]
+# texturing: small and odd sizes, every filter and wrap, bad values among them
+TEX_FORMATS = [gl.GL_RGB, gl.GL_RGBA, gl.GL_LUMINANCE, gl.GL_ALPHA, gl.GL_LUMINANCE_ALPHA, 0]
+TEX_PARAMS = [gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER, gl.GL_TEXTURE_WRAP_S,
+              gl.GL_TEXTURE_WRAP_T, gl.GL_TEXTURE_BASE_LEVEL, gl.GL_TEXTURE_MAX_LEVEL]
+TEX_VALUES = [gl.GL_NEAREST, gl.GL_LINEAR, gl.GL_NEAREST_MIPMAP_NEAREST,
+              gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_NEAREST_MIPMAP_LINEAR, gl.GL_LINEAR_MIPMAP_LINEAR,
+              gl.GL_REPEAT, gl.GL_CLAMP, gl.GL_CLAMP_TO_EDGE, gl.GL_MIRRORED_REPEAT,
+              0, 1, 2, -1, 1000]
 
 number = st.one_of(st.sampled_from(NASTY), st.floats(-4, 4, allow_nan=False, width=32))
 small_int = st.integers(-40, 60)
+coord = st.one_of(st.floats(-1.5, 1.5, allow_nan=False, width=32), st.sampled_from(NASTY))
 enum = st.sampled_from(ENUMS)
 
 
 def _call(name, *args):
     return (name, args)
 
+
+# a complete texture, bound and on (what the draws after it sample, with any filter)
+texture_on = st.builds(lambda *v: _call("texture_on", *v), st.integers(1, 9), st.integers(1, 9),
+                       st.sampled_from(TEX_FORMATS[:-1]), st.sampled_from(TEX_VALUES[:6]),
+                       st.sampled_from(TEX_VALUES[:2]), st.sampled_from(TEX_VALUES[6:10]),
+                       st.sampled_from(TEX_VALUES[6:10]))
 
 ops = st.one_of(
     st.builds(lambda c: _call("glEnable", c), enum),
@@ -115,6 +132,33 @@ ops = st.one_of(
     st.builds(lambda *v: _call("glCopyPixels", *v), small_int, small_int, small_int, small_int,
               st.sampled_from([gl.GL_COLOR, gl.GL_DEPTH, gl.GL_STENCIL, 0])),
     st.just(_call("glPopAttrib")),
+    # texturing (softgl.fragment._texture*: texel addresses come from the coordinates)
+    st.builds(lambda w, h, lvl, f: _call("teximage", w, h, lvl, f), st.integers(-1, 9),
+              st.integers(-1, 9), st.integers(-1, 4), st.sampled_from(TEX_FORMATS)),
+    st.builds(lambda w, f: _call("teximage1d", w, f), st.integers(-1, 9),
+              st.sampled_from(TEX_FORMATS)),
+    st.builds(lambda p, v: _call("glTexParameteri", gl.GL_TEXTURE_2D, p, v),
+              st.sampled_from(TEX_PARAMS), st.sampled_from(TEX_VALUES)),
+    st.builds(lambda p, v: _call("glTexParameterf", gl.GL_TEXTURE_2D, p, v),
+              st.sampled_from([gl.GL_TEXTURE_MIN_LOD, gl.GL_TEXTURE_MAX_LOD,
+                               gl.GL_TEXTURE_LOD_BIAS]), number),
+    st.builds(lambda s_, t, r, q: _call("glTexCoord4f", s_, t, r, q), number, number, number,
+              number),
+    st.builds(lambda s_, t: _call("glTexCoord2f", s_, t), number, number),
+    st.builds(lambda m: _call("glTexEnvi", gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, m),
+              st.sampled_from([gl.GL_MODULATE, gl.GL_DECAL, gl.GL_BLEND, gl.GL_REPLACE, gl.GL_ADD,
+                               0])),
+    st.builds(lambda c, m: _call("glTexGeni", c, gl.GL_TEXTURE_GEN_MODE, m),
+              st.sampled_from([gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q]),
+              st.sampled_from([gl.GL_OBJECT_LINEAR, gl.GL_EYE_LINEAR, gl.GL_SPHERE_MAP, 0])),
+    st.builds(lambda n: _call("glBindTexture", gl.GL_TEXTURE_2D, n), st.integers(0, 3)),
+    texture_on,
+    # a whole primitive in one step (random steps rarely complete one): mostly on-screen
+    # vertices, hostile ones among them, each with texture coordinates
+    st.builds(lambda m, v: _call("prim", m, v), st.sampled_from(MODES + [0x1234]),
+              st.lists(st.tuples(coord, coord, coord, st.sampled_from([1.0, 1.0, 0.5, 0.0, -1.0]),
+                                 number, number), max_size=9)),
+    st.builds(lambda u: _call("glActiveTexture", gl.GL_TEXTURE0 + u), st.sampled_from([0, 1, 5])),
 )
 
 
@@ -125,7 +169,7 @@ def clip_box(ctx):
     return clip_rect(s.viewport, s.scissor, s.enabled[gl.GL_SCISSOR_TEST], W, H)
 
 
-DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements", "glRectf"}
+DRAWS = {"glEnd", "glDrawArrays", "elements", "glDrawElements", "glRectf", "prim"}
 WINDOW_DRAWS = {"glBitmap", "glDrawPixels", "glCopyPixels"}     # limited by the window and scissor, not the viewport
 ANYWHERE = {"glCallList", "glEndList"}         # a list may change the viewport as it replays
 
@@ -164,6 +208,37 @@ def run_sequence(seq):
                     gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, np.arange(k * 4, dtype=np.uint8))
                 else:
                     gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+            elif name == "prim":                    # (a glBegin that fails changes nothing)
+                mode, vertices = args
+                gl.glBegin(mode)
+                for x, y, z, w, s_, t in vertices:
+                    gl.glTexCoord2f(s_, t)
+                    gl.glVertex4f(x, y, z, w)
+                gl.glEnd()
+            elif name == "texture_on":
+                w, h, fmt, min_filter, mag_filter, wrap_s, wrap_t = args
+                texels = (bytes(range(7, 256, 3)) * 8)[:4 * w * h + 16]
+                if min_filter in (gl.GL_NEAREST, gl.GL_LINEAR):
+                    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE,
+                                    texels)
+                else:
+                    glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, fmt, w, h, fmt, gl.GL_UNSIGNED_BYTE,
+                                          texels)
+                for pname, value in ((gl.GL_TEXTURE_MIN_FILTER, min_filter),
+                                     (gl.GL_TEXTURE_MAG_FILTER, mag_filter),
+                                     (gl.GL_TEXTURE_WRAP_S, wrap_s),
+                                     (gl.GL_TEXTURE_WRAP_T, wrap_t)):
+                    gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, value)
+                gl.glEnable(gl.GL_TEXTURE_2D)
+            elif name in ("teximage", "teximage1d"):
+                w, h, lvl, fmt = args if name == "teximage" else (args[0], 1, 0, args[1])
+                texels = (bytes(range(7, 256, 3)) * 8)[:max(4 * max(w, 0) * max(h, 0) + 16, 0)]
+                if name == "teximage":
+                    gl.glTexImage2D(gl.GL_TEXTURE_2D, lvl, fmt, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE,
+                                    texels)
+                else:
+                    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, fmt, w, 0, fmt, gl.GL_UNSIGNED_BYTE,
+                                    texels)
             elif name == "elements":
                 mode, idx = args
                 gl.glDrawElements(mode, len(idx), gl.GL_UNSIGNED_INT, np.array(idx, np.uint32))
@@ -185,6 +260,22 @@ def run_sequence(seq):
     assert (fb.stencil[outside] == 77).all(), "stencil written outside the clip box"
 
 
+def _fields(v):
+    """An object's attributes, its __slots__ included (a texture level keeps its texels in
+    slots), or None for a plain value."""
+    slots = []
+    for cls in type(v).__mro__:
+        names = cls.__dict__.get("__slots__", ())
+        slots += [names] if isinstance(names, str) else list(names)
+    if not hasattr(v, "__dict__") and not slots:
+        return None
+    fields = dict(vars(v)) if hasattr(v, "__dict__") else {}
+    for name in slots:
+        if name not in ("__dict__", "__weakref__") and hasattr(v, name):
+            fields[name] = getattr(v, name)
+    return fields
+
+
 def _same_state(a, b):
     def norm(v):
         if isinstance(v, np.ndarray):
@@ -195,8 +286,9 @@ def _same_state(a, b):
             return tuple(sorted((k, norm(x)) for k, x in v.items()))
         if isinstance(v, (list, tuple)):
             return tuple(norm(x) for x in v)
-        if hasattr(v, "__dict__"):
-            return tuple(sorted((k, norm(x)) for k, x in vars(v).items()))
+        fields = _fields(v)
+        if fields is not None:
+            return tuple(sorted((k, norm(x)) for k, x in fields.items()))
         if isinstance(v, float) and v != v:
             return "nan"
         return v
@@ -204,6 +296,8 @@ def _same_state(a, b):
 
 
 sequences = st.lists(ops, min_size=1, max_size=30)
+# the same, after a complete texture is bound and on (--textured): the draws sample it
+textured_sequences = st.builds(lambda first, rest: [first] + rest, texture_on, sequences)
 
 
 def make_test(max_examples, deadline=None):
@@ -219,12 +313,14 @@ def main(argv=None):
     import argparse
     ap = argparse.ArgumentParser(prog="python -m tests.fuzz")
     ap.add_argument("--cases", type=int, default=100_000)
+    ap.add_argument("--textured", action="store_true",
+                    help="every sequence starts with a complete texture bound and on")
     args = ap.parse_args(argv)
     counter = {"ran": 0}
 
     @settings(max_examples=args.cases, deadline=None, database=None,
               suppress_health_check=list(HealthCheck))
-    @given(sequences)
+    @given(textured_sequences if args.textured else sequences)
     def fuzz(seq):
         counter["ran"] += 1
         if counter["ran"] % 5000 == 0:

@@ -183,6 +183,12 @@ def clear_box(ctx):
     return max(x, 0), max(y, 0), min(x + w, W), min(y + h, H)
 
 
+def _texels(w, h):
+    """Bytes enough for a w x h image of any format (4 bytes a texel, plus row padding), varied
+    (16 bytes for a negative size, which is an error anyway)."""
+    return (bytes(range(7, 256, 3)) * 8)[:4 * max(w, 0) * max(h, 0) + 16]
+
+
 def run_sequence(seq):
     softgl.ERROR_CHECKING = True
     ctx = softgl.Context(W, H)
@@ -217,7 +223,7 @@ def run_sequence(seq):
                 gl.glEnd()
             elif name == "texture_on":
                 w, h, fmt, min_filter, mag_filter, wrap_s, wrap_t = args
-                texels = (bytes(range(7, 256, 3)) * 8)[:4 * w * h + 16]
+                texels = _texels(w, h)
                 if min_filter in (gl.GL_NEAREST, gl.GL_LINEAR):
                     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE,
                                     texels)
@@ -232,7 +238,7 @@ def run_sequence(seq):
                 gl.glEnable(gl.GL_TEXTURE_2D)
             elif name in ("teximage", "teximage1d"):
                 w, h, lvl, fmt = args if name == "teximage" else (args[0], 1, 0, args[1])
-                texels = (bytes(range(7, 256, 3)) * 8)[:max(4 * max(w, 0) * max(h, 0) + 16, 0)]
+                texels = _texels(w, h)
                 if name == "teximage":
                     gl.glTexImage2D(gl.GL_TEXTURE_2D, lvl, fmt, w, h, 0, fmt, gl.GL_UNSIGNED_BYTE,
                                     texels)

@@ -4,10 +4,9 @@ import subprocess
 import sys
 
 from tests.fuzz import make_test
+from tests.glut_programs import ROOT
 
 test_random_call_sequences = make_test(int(os.environ.get("SOFTGL_FUZZ_CASES", "400")))
-
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def test_regression_nan_vertex_then_state_call_inside_begin():

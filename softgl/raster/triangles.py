@@ -229,6 +229,13 @@ def _hands_off(ctx):
     return True
 
 
+def _hand_launch(ctx, kernel, args, parts, prims, rect):
+    """Hand a draw's launch to the band threads (behind), in the parts handed_parts gives it:
+    split when ``parts`` (parts_for's, in triangle_launch) is more than one."""
+    behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
+                                           _area(verts_box(prims.verts, rect))))
+
+
 def draw(ctx, d, prims, lighting=None):
     """Filled triangles: colours interpolated (or flat), or - given the draw's packed
     ``lighting`` state - lit per fragment (GL_PHONG_WIN)."""
@@ -250,8 +257,7 @@ def draw(ctx, d, prims, lighting=None):
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
                 textures=textures)
-            behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
-                                                   _area(verts_box(verts, d.rect))))
+            _hand_launch(ctx, kernel, args, parts, prims, d.rect)
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.COLOR, d.flat, two_side, prims.polygon, d.lighting_state(False),
@@ -263,8 +269,7 @@ def draw(ctx, d, prims, lighting=None):
             kernel, args, parts, _, _ = triangle_launch(
                 ctx.buffers, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                 _kernels.PHONG, False, d.two_side, prims.polygon, lighting, textures=textures)
-            behind(ctx, kernel, args, handed_parts(parts > 1, len(prims.index),
-                                                   _area(verts_box(verts, d.rect))))
+            _hand_launch(ctx, kernel, args, parts, prims, d.rect)
             return
         run_kernel(ctx.framebuffer, d, verts, prims.index, prims.provoking, d.rect, d.fs,
                    _kernels.PHONG, False, d.two_side, prims.polygon, lighting,

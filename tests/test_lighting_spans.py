@@ -69,3 +69,34 @@ def test_a_span_is_lit_as_each_fragment(seed):
         span, one = _both(inp, n, packed, count, material, model, separate)
         assert np.array_equal(span, one), np.argwhere(span != one)[:5]
     assert np.ptp(one[:, :3]) > 0.05             # lit, not a constant
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_hostile_points_and_black_lights_are_lit_as_each_fragment(seed):
+    """The same on points of hostile values (zero, huge, NaN, inf and denormal coordinates,
+    unnormalised and zero normals; the vertex kernel lights normals as they come) and with
+    black lights, whose highlight loops are left out."""
+    rng = np.random.default_rng(300 + seed)
+    lm, enabled = random_lighting(rng, two_side=seed % 2 == 0, local=seed % 3 == 0,
+                                  phong=seed % 4 < 2, cm_mode=CM_MODES[seed % len(CM_MODES)])
+    for lt in lm.lights[seed % 2::2]:
+        lt.specular = (0.0, 0.0, 0.0, 1.0)
+    packed, count, model = lighting_pack.pack(lighting_pack.PackedLights(lm, enabled))
+    material = lighting_pack.packed_materials(lm.front, lm.back)
+    if CM_MODES[seed % len(CM_MODES)] is not None:
+        model = lighting_pack.with_color_material(model, lm)
+    n = 203
+    inp = np.empty((_spans.INP_ROWS, n))
+    inp[0:3] = rng.normal(0, 3, (3, n))
+    inp[3:6] = rng.normal(0, 1, (3, n))
+    inp[6:10] = rng.random((4, n))
+    inp[10] = rng.random(n) < 0.5
+    hostile = (0.0, -0.0, 1e300, -1e300, np.inf, -np.inf, np.nan, 1e-320)
+    for i in range(0, n, 7):                     # a hostile value in one row every 7 points
+        inp[rng.integers(0, 10), i] = hostile[(i // 7) % len(hostile)]
+    inp[3:6, 3] = 0.0                            # a zero normal
+    for separate in (False, True):
+        span, one = _both(inp, n, packed, count, material, model, separate)
+        assert np.array_equal(span, one, equal_nan=True), \
+            np.argwhere((span != one) & ~(np.isnan(span) & np.isnan(one)))[:5]
+    assert np.ptp(np.nan_to_num(one[:, :3])) > 0.05

@@ -46,76 +46,110 @@ ACC_ROWS = 6
 @span_helper
 def _materials(inp, mat, acc, n, material, model):
     """mat and the starting colour (emission + ambient of the model) of each fragment, as the
-    first part of ``shade``."""
+    first part of ``shade``.  Each face's material and colour-material flags are read once:
+    per fragment, selects between the two faces' values (no gather), so that the loop is
+    vectorised; the viewer's direction in a loop of its own when it is local."""
     cmf = np.int64(model[MODEL.COLOR_MATERIAL_FACES])
     cmc = np.int64(model[MODEL.COLOR_MATERIAL])
     cm0 = cmc if (cmf & 1) != 0 else 0
     cm1 = cmc if (cmf & 2) != 0 else 0
+    a0 = (cm0 & CM_AMBIENT) != 0
+    d0 = (cm0 & CM_DIFFUSE) != 0
+    s0 = (cm0 & CM_SPECULAR) != 0
+    e0 = (cm0 & CM_EMISSION) != 0
+    a1 = (cm1 & CM_AMBIENT) != 0
+    d1 = (cm1 & CM_DIFFUSE) != 0
+    s1 = (cm1 & CM_SPECULAR) != 0
+    e1 = (cm1 & CM_EMISSION) != 0
+    ma, md, ms, me = MATERIAL.AMBIENT, MATERIAL.DIFFUSE, MATERIAL.SPECULAR, MATERIAL.EMISSION
+    far0, fag0, fab0 = material[0, ma], material[0, ma + 1], material[0, ma + 2]
+    fdr0, fdg0, fdb0, fda0 = material[0, md], material[0, md + 1], material[0, md + 2], \
+        material[0, md + 3]
+    fsr0, fsg0, fsb0 = material[0, ms], material[0, ms + 1], material[0, ms + 2]
+    fer0, feg0, feb0 = material[0, me], material[0, me + 1], material[0, me + 2]
+    fsh0 = material[0, MATERIAL.SHININESS]
+    far1, fag1, fab1 = material[1, ma], material[1, ma + 1], material[1, ma + 2]
+    fdr1, fdg1, fdb1, fda1 = material[1, md], material[1, md + 1], material[1, md + 2], \
+        material[1, md + 3]
+    fsr1, fsg1, fsb1 = material[1, ms], material[1, ms + 1], material[1, ms + 2]
+    fer1, feg1, feb1 = material[1, me], material[1, me + 1], material[1, me + 2]
+    fsh1 = material[1, MATERIAL.SHININESS]
     local = model[MODEL.LOCAL_VIEWER] != 0.0
-    m0 = MATERIAL.AMBIENT
-    d0 = MATERIAL.DIFFUSE
-    s0 = MATERIAL.SPECULAR
-    e0 = MATERIAL.EMISSION
     amr = model[MODEL.AMBIENT]
     amg = model[MODEL.AMBIENT + 1]
     amb = model[MODEL.AMBIENT + 2]
+    # (loops of a few rows each: one writing all of mat's rows is not vectorised)
     for i in range(n):
+        back = inp[INP_FACE, i] != 0.0
+        cr = inp[INP_R, i]
+        cg = inp[INP_G, i]
+        cb = inp[INP_B, i]
+        mat[MAT_AR, i] = (cr if a1 else far1) if back else (cr if a0 else far0)
+        mat[MAT_AG, i] = (cg if a1 else fag1) if back else (cg if a0 else fag0)
+        mat[MAT_AB, i] = (cb if a1 else fab1) if back else (cb if a0 else fab0)
+    for i in range(n):
+        back = inp[INP_FACE, i] != 0.0
         cr = inp[INP_R, i]
         cg = inp[INP_G, i]
         cb = inp[INP_B, i]
         ca = inp[INP_A, i]
+        mat[MAT_DR, i] = (cr if d1 else fdr1) if back else (cr if d0 else fdr0)
+        mat[MAT_DG, i] = (cg if d1 else fdg1) if back else (cg if d0 else fdg0)
+        mat[MAT_DB, i] = (cb if d1 else fdb1) if back else (cb if d0 else fdb0)
+        mat[MAT_ALPHA, i] = (ca if d1 else fda1) if back else (ca if d0 else fda0)
+    for i in range(n):
         back = inp[INP_FACE, i] != 0.0
-        f = 1 if back else 0
-        cm = cm1 if back else cm0
-        ca_ = (cm & CM_AMBIENT) != 0
-        cd_ = (cm & CM_DIFFUSE) != 0
-        cs_ = (cm & CM_SPECULAR) != 0
-        ce_ = (cm & CM_EMISSION) != 0
-        ar = cr if ca_ else material[f, m0]
-        ag = cg if ca_ else material[f, m0 + 1]
-        ab = cb if ca_ else material[f, m0 + 2]
-        dr = cr if cd_ else material[f, d0]
-        dg = cg if cd_ else material[f, d0 + 1]
-        db = cb if cd_ else material[f, d0 + 2]
-        alpha = ca if cd_ else material[f, d0 + 3]
-        sr = cr if cs_ else material[f, s0]
-        sg = cg if cs_ else material[f, s0 + 1]
-        sb = cb if cs_ else material[f, s0 + 2]
-        er = cr if ce_ else material[f, e0]
-        eg = cg if ce_ else material[f, e0 + 1]
-        eb = cb if ce_ else material[f, e0 + 2]
-        mat[MAT_AR, i] = ar
-        mat[MAT_AG, i] = ag
-        mat[MAT_AB, i] = ab
-        mat[MAT_DR, i] = dr
-        mat[MAT_DG, i] = dg
-        mat[MAT_DB, i] = db
-        mat[MAT_ALPHA, i] = alpha
+        cr = inp[INP_R, i]
+        cg = inp[INP_G, i]
+        cb = inp[INP_B, i]
+        sr = (cr if s1 else fsr1) if back else (cr if s0 else fsr0)
+        sg = (cg if s1 else fsg1) if back else (cg if s0 else fsg0)
+        sb = (cb if s1 else fsb1) if back else (cb if s0 else fsb0)
         mat[MAT_SR, i] = sr
         mat[MAT_SG, i] = sg
         mat[MAT_SB, i] = sb
-        mat[MAT_SH, i] = material[f, MATERIAL.SHININESS]
-        mat[MAT_SPEC, i] = 1.0 if (sr != 0.0 or sg != 0.0 or sb != 0.0) else 0.0
+        mat[MAT_SH, i] = fsh1 if back else fsh0
+        mat[MAT_SPEC, i] = 1.0 if (sr != 0.0) | (sg != 0.0) | (sb != 0.0) else 0.0
+    for i in range(n):
+        back = inp[INP_FACE, i] != 0.0
         nx = inp[INP_NX, i]
         ny = inp[INP_NY, i]
         nz = inp[INP_NZ, i]
         mat[MAT_NX, i] = -nx if back else nx
         mat[MAT_NY, i] = -ny if back else ny
         mat[MAT_NZ, i] = -nz if back else nz
-        ex = inp[INP_EX, i]
-        ey = inp[INP_EY, i]
-        ez = inp[INP_EZ, i]
-        vl = math.sqrt(ex * ex + ey * ey + ez * ez)
-        ok = local and vl > 0.0
-        mat[MAT_VX, i] = -ex / vl if ok else 0.0           # (not local: (0, 0, 1))
-        mat[MAT_VY, i] = -ey / vl if ok else 0.0
-        mat[MAT_VZ, i] = (-ez / vl if ok else 0.0) if local else 1.0
+    for i in range(n):
+        back = inp[INP_FACE, i] != 0.0
+        cr = inp[INP_R, i]
+        cg = inp[INP_G, i]
+        cb = inp[INP_B, i]
+        ar = (cr if a1 else far1) if back else (cr if a0 else far0)
+        ag = (cg if a1 else fag1) if back else (cg if a0 else fag0)
+        ab = (cb if a1 else fab1) if back else (cb if a0 else fab0)
+        er = (cr if e1 else fer1) if back else (cr if e0 else fer0)
+        eg = (cg if e1 else feg1) if back else (cg if e0 else feg0)
+        eb = (cb if e1 else feb1) if back else (cb if e0 else feb0)
         acc[ACC_R, i] = er + ar * amr
         acc[ACC_G, i] = eg + ag * amg
         acc[ACC_B, i] = eb + ab * amb
         acc[ACC_SR, i] = 0.0
         acc[ACC_SG, i] = 0.0
         acc[ACC_SB, i] = 0.0
+    if local:                                          # towards the eye
+        for i in range(n):
+            ex = inp[INP_EX, i]
+            ey = inp[INP_EY, i]
+            ez = inp[INP_EZ, i]
+            vl = math.sqrt(ex * ex + ey * ey + ez * ez)
+            ok = vl > 0.0
+            mat[MAT_VX, i] = -ex / vl if ok else 0.0
+            mat[MAT_VY, i] = -ey / vl if ok else 0.0
+            mat[MAT_VZ, i] = -ez / vl if ok else 0.0
+    else:
+        for i in range(n):
+            mat[MAT_VX, i] = 0.0
+            mat[MAT_VY, i] = 0.0
+            mat[MAT_VZ, i] = 1.0
 
 
 @span_helper
@@ -296,8 +330,12 @@ def shade_span(inp, mat, geo, hil, acc0, acc1, n, lights, nlights, material, mod
         ls = LIGHT.SPECULAR
         light_specular = lights[k, ls] != 0.0 or lights[k, ls + 1] != 0.0 or \
             lights[k, ls + 2] != 0.0
-        _highlight_base(mat, geo, hil, n, phong, light_specular)
-        _highlight_powers(mat, hil, n)
+        if light_specular:
+            _highlight_base(mat, geo, hil, n, phong, light_specular)
+            _highlight_powers(mat, hil, n)
+        else:                              # a black light: no highlight anywhere
+            for i in range(n):
+                hil[HIL_SPEC, i] = 0.0
         if which == 0:
             _accumulate(mat, geo, hil, acc0, acc1, n, lights, k, separate)
         else:

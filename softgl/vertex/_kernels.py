@@ -5,15 +5,15 @@ of a draw in one pass (split across threads when the draw is big: softgl._parall
 It computes exactly what the NumPy references compute (softgl.vertex.outcodes.outcodes,
 softgl.vertex.viewport.to_window / snap_array, softgl.lighting.reference): the clip position
 through one single-precision ModelViewProjection matrix, as Mesa does; window coordinates in
-single precision; the lighting equation by the same function the per-fragment path uses
-(softgl.lighting._equation.shade).
+single precision; the lighting equation by the same arithmetic the per-fragment path uses
+(softgl.lighting._spans.shade_span: softgl.lighting._equation.shade over many points).
 """
 import math
 
 import numpy as np
 
 from .._jit import helper, kernel
-from ..lighting._equation import shade
+from ..lighting import _spans as _lit_spans
 from .outcodes import (GUARD_BAND, NON_FINITE, OUT_BOTTOM, OUT_FAR, OUT_GUARD_BAND, OUT_LEFT,
                        OUT_NEAR, OUT_RIGHT, OUT_TOP, OUT_W, W_MIN)
 from .viewport import snap
@@ -37,7 +37,11 @@ def vertex_stage(pos, normal, color, seg, mvps, mvs, nmats, nscales, materials, 
     out_normal (N, 3) receive eye-space position and normal when they have N rows.  Works on
     the vertices of ``part`` of ``parts`` equal slices (one per thread).  With N rows, out_spec
     receives GL_SEPARATE_SPECULAR_COLOR's secondary colours (front in columns 0:3, back in
-    3:6), and the lit colours leave the specular out."""
+    3:6), and the lit colours leave the specular out.
+
+    The vertices are lit CHUNK at a time by softgl.lighting._spans.shade_span (``shade``'s
+    arithmetic as loops the compiler vectorises), from their eye positions and normals, which
+    the transform loop leaves in its scratch."""
     n = pos.shape[0]
     want_eye = out_eye.shape[0] == n
     per_vertex_color = color.shape[0] == n
@@ -46,27 +50,70 @@ def vertex_stage(pos, normal, color, seg, mvps, mvs, nmats, nscales, materials, 
     if seg.shape[0] < nseg + 1 or mvs.shape[0] < nseg or nmats.shape[0] < nseg or \
             nscales.shape[0] < nseg or materials.shape[0] < nseg:
         return
+    if lit and (out_front.shape[0] < n or (two_side and out_back.shape[0] < n)):
+        return
     separate = lit and out_spec.shape[0] == n
-    rgba = np.empty(7 if separate else 4)
+    m = CHUNK if lit else 1
+    inp = np.empty((_lit_spans.INP_ROWS, m))
+    mat = np.empty((_lit_spans.MAT_ROWS, m))
+    geo = np.empty((_lit_spans.GEO_ROWS, m))
+    hil = np.empty((_lit_spans.HIL_ROWS, m))
+    acc0 = np.empty((_lit_spans.ACC_ROWS, m))
+    acc1 = np.empty((_lit_spans.ACC_ROWS, m))
     start, end = part * n // parts, (part + 1) * n // parts
     for s in range(nseg):
         lo, hi = max(seg[s], start), min(seg[s + 1], end)
-        if lo < hi:
+        while lo < hi:
+            top = min(lo + CHUNK, hi) if lit else hi
             _segment(pos, normal, color, mvps[s], mvs[s], nmats[s], nscales[s], normalize,
-                     vp_scale, vp_trans, lit, two_side, lights, nlights, materials[s], model,
-                     out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
-                     out_normal, out_spec, lo, hi, want_eye, per_vertex_color,
-                     per_vertex_normal, separate, rgba)
+                     vp_scale, vp_trans, lit, out_clip, out_win, out_fixed, out_codes,
+                     out_front, out_eye, out_normal, lo, top, want_eye, per_vertex_color,
+                     per_vertex_normal, inp)
+            if lit:
+                for face in range(2 if two_side else 1):    # the front, then the back
+                    _light(inp, mat, geo, hil, acc0, acc1, top - lo, face, lights, nlights,
+                           materials[s], model, separate,
+                           out_back if face == 1 else out_front, out_spec, lo)
+            lo = top
+
+
+# The vertices lit at a time (the lighting scratch stays in the first-level cache).
+CHUNK = 64
 
 
 @helper
-def _segment(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans,
-             lit, two_side, lights, nlights, material, model,
-             out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,
-             out_normal, out_spec, lo, hi, want_eye, per_vertex_color, per_vertex_normal,
-             separate, rgba):
+def _light(inp, mat, geo, hil, acc0, acc1, m, face, lights, nlights, material, model,
+           separate, out, out_spec, lo):
+    """Light the m vertices of ``inp`` (rows lo .. lo + m - 1) for ``face`` (1: the back of
+    two-sided lighting): out[lo + j] the colours (single precision, clamped to [0, 1], as
+    ``shade`` writes them); with ``separate``, out_spec's columns of the face the specular
+    sums."""
+    f = 1.0 if face == 1 else 0.0
+    for j in range(m):
+        inp[_lit_spans.INP_FACE, j] = f
+    which = _lit_spans.shade_span(inp, mat, geo, hil, acc0, acc1, m, lights, nlights,
+                                  material, model, separate)
+    acc = acc1 if which == 1 else acc0
+    f32 = np.float32
+    for j in range(m):
+        i = lo + j
+        for c in range(3):                           # colours are single precision in GL
+            out[i, c] = np.float64(f32(min(max(acc[_lit_spans.ACC_R + c, j], 0.0), 1.0)))
+        out[i, 3] = np.float64(f32(min(max(mat[_lit_spans.MAT_ALPHA, j], 0.0), 1.0)))
+        if separate:
+            for c in range(3):
+                out_spec[i, 3 * face + c] = np.float64(
+                    f32(min(max(acc[_lit_spans.ACC_SR + c, j], 0.0), 1.0)))
+
+
+@helper
+def _segment(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_trans, lit,
+             out_clip, out_win, out_fixed, out_codes, out_front, out_eye, out_normal, lo, hi,
+             want_eye, per_vertex_color, per_vertex_normal, inp):
     """The vertices lo .. hi - 1 of vertex_stage, all of one segment (inlined: one call per
-    segment, not per vertex)."""
+    segment, not per vertex): transformed, and their colours clamped when unlit; when ``lit``
+    (at most CHUNK of them) their eye positions, normals and colours are left in ``inp`` (the
+    rows of softgl.lighting._spans) for _light."""
     f32 = np.float32
     for i in range(lo, hi):
         ci = i if per_vertex_color else 0
@@ -135,15 +182,12 @@ def _segment(pos, normal, color, mvp, mv, nmat, nscale, normalize, vp_scale, vp_
             for c in range(4):
                 out_front[i, c] = min(max(np.float64(f32(color[ci, c])), 0.0), 1.0)
             continue
-        for face in range(2 if two_side else 1):    # the front, then the back (two-sided)
-            back = face == 1        # (a run-time bool: one compiled shade for every caller)
-            shade(ex, ey, ez, nx, ny, nz, color[ci, 0], color[ci, 1], color[ci, 2],
-                  color[ci, 3], back, lights, nlights, material, model, rgba)
-            for c in range(4):                       # colours are single precision in GL
-                if back:
-                    out_back[i, c] = np.float64(f32(rgba[c]))
-                else:
-                    out_front[i, c] = np.float64(f32(rgba[c]))
-            if separate:
-                for c in range(3):
-                    out_spec[i, 3 * face + c] = np.float64(f32(rgba[4 + c]))
+        j = i - lo
+        inp[_lit_spans.INP_EX, j] = ex
+        inp[_lit_spans.INP_EY, j] = ey
+        inp[_lit_spans.INP_EZ, j] = ez
+        inp[_lit_spans.INP_NX, j] = nx
+        inp[_lit_spans.INP_NY, j] = ny
+        inp[_lit_spans.INP_NZ, j] = nz
+        for c in range(4):
+            inp[_lit_spans.INP_R + c, j] = color[ci, c]

@@ -27,33 +27,38 @@ def normal_matrix(eye_from_object, normalize, rescale):
 def clip_from_object_f32(clip_from_eye, eye_from_object):
     """The ModelViewProjection matrix in float32, each element summed left to right as Mesa
     does (((a0 b0 + a1 b1) + a2 b2) + a3 b3), the factors and every step rounded to float32."""
-    mvp = np.empty((4, 4), np.float32)
-    _mvp_f32(np.ascontiguousarray(clip_from_eye, np.float64),
-             np.ascontiguousarray(eye_from_object, np.float64), mvp)
-    return mvp
+    mvp = np.empty((1, 4, 4), np.float32)
+    _mvp_f32(np.ascontiguousarray(clip_from_eye, np.float64).reshape(1, 4, 4),
+             np.ascontiguousarray(eye_from_object, np.float64).reshape(1, 4, 4), mvp)
+    return mvp[0]
 
 
 def clip_from_object_f32_many(clip_from_eye, eye_from_object):
     """clip_from_object_f32 of S pairs at once: (S, 4, 4) float64 each -> (S, 4, 4) float32,
     every element the same float32 operations in the same order (the segments of a batch:
-    one NumPy pass instead of a kernel call per matrix)."""
-    p = np.asarray(clip_from_eye, np.float64).astype(np.float32)
-    mv = np.asarray(eye_from_object, np.float64).astype(np.float32)
-    s = np.float32(0.0) + p[:, :, 0:1] * mv[:, 0:1, :]
-    for k in range(1, 4):
-        s = s + p[:, :, k:k + 1] * mv[:, k:k + 1, :]
-    return s
+    one kernel call for all their matrices)."""
+    p = np.ascontiguousarray(clip_from_eye, np.float64)
+    mv = np.ascontiguousarray(eye_from_object, np.float64)
+    out = np.empty((len(mv), 4, 4), np.float32)
+    _mvp_f32(p, mv, out)
+    return out
 
 
 @kernel
 def _mvp_f32(p, mv, out):
-    """out = p @ mv in float32 (a kernel: a dozen NumPy calls on 4x4 arrays cost more)."""
-    for r in range(4):
-        for c in range(4):
-            s = np.float32(0.0)                     # (0 + t0: a -0 first product sums to +0)
-            for k in range(4):
-                s = s + np.float32(p[r, k]) * np.float32(mv[k, c])
-            out[r, c] = s
+    """out[s] = p[s] @ mv[s] in float32 (a kernel: a dozen NumPy calls on 4x4 arrays cost
+    more), for every s of the three (S, 4, 4) arrays."""
+    n = min(p.shape[0], mv.shape[0], out.shape[0])
+    if p.shape[1] < 4 or p.shape[2] < 4 or mv.shape[1] < 4 or mv.shape[2] < 4 or \
+            out.shape[1] < 4 or out.shape[2] < 4:
+        n = 0
+    for i in range(n):
+        for r in range(4):
+            for c in range(4):
+                s = np.float32(0.0)                 # (0 + t0: a -0 first product sums to +0)
+                for k in range(4):
+                    s = s + np.float32(p[i, r, k]) * np.float32(mv[i, k, c])
+                out[i, r, c] = s
 
 
 def normal_matrices(eye_from_object):

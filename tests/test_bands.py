@@ -79,6 +79,7 @@ def test_handed_parts_splits_large_triangles_per_fine_band(monkeypatch):
     assert triangles.handed_parts(False, 2, 10 ** 6) == 1
     assert triangles.handed_parts(True, 2, 10 ** 6) == fine            # a floor
     assert triangles.handed_parts(True, 3072, 53_000) == 2             # a GLU sphere
+    assert triangles.handed_parts(True, 40, 20_000) == 2               # a gear at 300x300
 
 
 def _big_and_small(threads, monkeypatch):
@@ -93,7 +94,7 @@ def _big_and_small(threads, monkeypatch):
         real(ctx, kernel, args, parts, run)
 
     monkeypatch.setattr(triangles, "behind", behind)
-    ctx = softgl.Context(200, 150)
+    ctx = softgl.Context(320, 240)
     gl.glClearColor(0.2, 0.1, 0.3, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_BLEND)

@@ -169,16 +169,21 @@ def handed_parts(split, ntris, area):
     """How many parts a launch handed to the band threads runs in (bands.behind): 1 unless
     ``split``; a part per fine band when its pixels outweigh its triangles' walk by every fine
     band FINE_WALKS times over (a few large triangles: the parts then spread over the threads
-    as they are free), else a part per thread."""
+    as they are free) and each part has FINE_PART_NS of them, else a part per thread."""
     if not split:
         return 1
     fine = fine_bands()
-    if area * PIXEL_NS >= FINE_WALKS * ntris * BAND_TRIANGLE_NS * fine:
+    pixels = area * PIXEL_NS
+    if pixels >= FINE_WALKS * ntris * BAND_TRIANGLE_NS * fine and pixels >= FINE_PART_NS * fine:
         return fine
     return thread_count()
 
 
-FINE_WALKS = 32
+# A part costs about 50 us of the two threads' Python (handed on, taken, waited for) besides
+# its pixels: a launch of a few large triangles in a small window (a GLUT program's gear,
+# a box of some 20,000 pixels) ran in 8 parts for 0.1 ms of pixels, and gears drew 2.4 ms
+# a frame where it drew 3.3 (headless, 300x300); the benchmark loads' launches split as before.
+FINE_WALKS, FINE_PART_NS = 32, 250_000
 
 
 def run_kernel(fb, d, verts, tris, provoking, rect, fs, mode, use_flat, two_side, polygon,

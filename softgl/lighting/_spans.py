@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from .._jit import span_call, span_helper
+from .._jit import allocating_helper, helper, span_call, span_helper
 from ..state.layout import CM_AMBIENT, CM_DIFFUSE, CM_EMISSION, CM_SPECULAR, LIGHT, MATERIAL, MODEL
 
 # inp rows: eye position, normal (unit length, as the fragment's), colour, face (0 front, 1 back)
@@ -41,6 +41,14 @@ HIL_ROWS = 3
 # acc rows: the colour so far, and the specular sum (GL_SEPARATE_SPECULAR_COLOR)
 ACC_R, ACC_G, ACC_B, ACC_SR, ACC_SG, ACC_SB = range(6)
 ACC_ROWS = 6
+
+
+@helper
+def _face(back, c, colour0, colour1, v0, v1):
+    """A material property of a fragment's face: the fragment's colour channel ``c`` where that
+    face's colour material replaces the property (``colour0`` front, ``colour1`` back), else the
+    face's value (v0 front, v1 back) - selects, no branch."""
+    return (c if colour1 else v1) if back else (c if colour0 else v0)
 
 
 @span_helper
@@ -84,27 +92,27 @@ def _materials(inp, mat, acc, n, material, model):
         cr = inp[INP_R, i]
         cg = inp[INP_G, i]
         cb = inp[INP_B, i]
-        mat[MAT_AR, i] = (cr if a1 else far1) if back else (cr if a0 else far0)
-        mat[MAT_AG, i] = (cg if a1 else fag1) if back else (cg if a0 else fag0)
-        mat[MAT_AB, i] = (cb if a1 else fab1) if back else (cb if a0 else fab0)
+        mat[MAT_AR, i] = _face(back, cr, a0, a1, far0, far1)
+        mat[MAT_AG, i] = _face(back, cg, a0, a1, fag0, fag1)
+        mat[MAT_AB, i] = _face(back, cb, a0, a1, fab0, fab1)
     for i in range(n):
         back = inp[INP_FACE, i] != 0.0
         cr = inp[INP_R, i]
         cg = inp[INP_G, i]
         cb = inp[INP_B, i]
         ca = inp[INP_A, i]
-        mat[MAT_DR, i] = (cr if d1 else fdr1) if back else (cr if d0 else fdr0)
-        mat[MAT_DG, i] = (cg if d1 else fdg1) if back else (cg if d0 else fdg0)
-        mat[MAT_DB, i] = (cb if d1 else fdb1) if back else (cb if d0 else fdb0)
-        mat[MAT_ALPHA, i] = (ca if d1 else fda1) if back else (ca if d0 else fda0)
+        mat[MAT_DR, i] = _face(back, cr, d0, d1, fdr0, fdr1)
+        mat[MAT_DG, i] = _face(back, cg, d0, d1, fdg0, fdg1)
+        mat[MAT_DB, i] = _face(back, cb, d0, d1, fdb0, fdb1)
+        mat[MAT_ALPHA, i] = _face(back, ca, d0, d1, fda0, fda1)
     for i in range(n):
         back = inp[INP_FACE, i] != 0.0
         cr = inp[INP_R, i]
         cg = inp[INP_G, i]
         cb = inp[INP_B, i]
-        sr = (cr if s1 else fsr1) if back else (cr if s0 else fsr0)
-        sg = (cg if s1 else fsg1) if back else (cg if s0 else fsg0)
-        sb = (cb if s1 else fsb1) if back else (cb if s0 else fsb0)
+        sr = _face(back, cr, s0, s1, fsr0, fsr1)
+        sg = _face(back, cg, s0, s1, fsg0, fsg1)
+        sb = _face(back, cb, s0, s1, fsb0, fsb1)
         mat[MAT_SR, i] = sr
         mat[MAT_SG, i] = sg
         mat[MAT_SB, i] = sb
@@ -118,20 +126,14 @@ def _materials(inp, mat, acc, n, material, model):
         mat[MAT_NX, i] = -nx if back else nx
         mat[MAT_NY, i] = -ny if back else ny
         mat[MAT_NZ, i] = -nz if back else nz
-    for i in range(n):
+    for i in range(n):                                 # (the ambient from mat, as set above)
         back = inp[INP_FACE, i] != 0.0
-        cr = inp[INP_R, i]
-        cg = inp[INP_G, i]
-        cb = inp[INP_B, i]
-        ar = (cr if a1 else far1) if back else (cr if a0 else far0)
-        ag = (cg if a1 else fag1) if back else (cg if a0 else fag0)
-        ab = (cb if a1 else fab1) if back else (cb if a0 else fab0)
-        er = (cr if e1 else fer1) if back else (cr if e0 else fer0)
-        eg = (cg if e1 else feg1) if back else (cg if e0 else feg0)
-        eb = (cb if e1 else feb1) if back else (cb if e0 else feb0)
-        acc[ACC_R, i] = er + ar * amr
-        acc[ACC_G, i] = eg + ag * amg
-        acc[ACC_B, i] = eb + ab * amb
+        er = _face(back, inp[INP_R, i], e0, e1, fer0, fer1)
+        eg = _face(back, inp[INP_G, i], e0, e1, feg0, feg1)
+        eb = _face(back, inp[INP_B, i], e0, e1, feb0, feb1)
+        acc[ACC_R, i] = er + mat[MAT_AR, i] * amr
+        acc[ACC_G, i] = eg + mat[MAT_AG, i] * amg
+        acc[ACC_B, i] = eb + mat[MAT_AB, i] * amb
         acc[ACC_SR, i] = 0.0
         acc[ACC_SG, i] = 0.0
         acc[ACC_SB, i] = 0.0
@@ -307,6 +309,13 @@ def _accumulate(mat, geo, hil, src, dst, n, lights, k, separate):
         dst[ACC_SR, i] = nsr if on else spr
         dst[ACC_SG, i] = nsg if on else spg
         dst[ACC_SB, i] = nsb if on else spb
+
+
+@allocating_helper
+def span_scratch(m):
+    """The scratch of shade_span for up to m points: (inp, mat, geo, hil, acc0, acc1)."""
+    return (np.empty((INP_ROWS, m)), np.empty((MAT_ROWS, m)), np.empty((GEO_ROWS, m)),
+            np.empty((HIL_ROWS, m)), np.empty((ACC_ROWS, m)), np.empty((ACC_ROWS, m)))
 
 
 @span_call

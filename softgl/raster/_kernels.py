@@ -604,12 +604,7 @@ def _make_shade_visible(TEXTURED):
         # untextured: a row's fragments lit together (softgl.lighting._spans), gathered densely
         by_span = not (TEXTURED and textured)
         m = w if by_span else 1
-        inp = np.empty((_lit_spans.INP_ROWS, m))
-        mat = np.empty((_lit_spans.MAT_ROWS, m))
-        geo = np.empty((_lit_spans.GEO_ROWS, m))
-        hil = np.empty((_lit_spans.HIL_ROWS, m))
-        acc0 = np.empty((_lit_spans.ACC_ROWS, m))
-        acc1 = np.empty((_lit_spans.ACC_ROWS, m))
+        inp, mat, geo, hil, acc0, acc1 = _lit_spans.span_scratch(m)
         xs = np.empty(m, np.int64)
         for py in range(max(rect[1], 0), min(rect[3], h)):
             if (py >> BAND_BITS) % nbands != band:

@@ -54,12 +54,7 @@ def vertex_stage(pos, normal, color, seg, mvps, mvs, nmats, nscales, materials, 
         return
     separate = lit and out_spec.shape[0] == n
     m = CHUNK if lit else 1
-    inp = np.empty((_lit_spans.INP_ROWS, m))
-    mat = np.empty((_lit_spans.MAT_ROWS, m))
-    geo = np.empty((_lit_spans.GEO_ROWS, m))
-    hil = np.empty((_lit_spans.HIL_ROWS, m))
-    acc0 = np.empty((_lit_spans.ACC_ROWS, m))
-    acc1 = np.empty((_lit_spans.ACC_ROWS, m))
+    inp, mat, geo, hil, acc0, acc1 = _lit_spans.span_scratch(m)
     start, end = part * n // parts, (part + 1) * n // parts
     for s in range(nseg):
         lo, hi = max(seg[s], start), min(seg[s + 1], end)

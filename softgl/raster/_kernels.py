@@ -188,7 +188,10 @@ def _make_draw_triangles(TEXTURED, STAGED):
     TEXTURED and STAGED are constants of the kernel, so a variant never compiles the texture
     code it does not run (seconds of the first run).  The drivers launch each variant only for
     the draws it serves."""
-    @kernel
+    # noalias: no two of its arrays share memory where it writes one (vary_back is vary when one
+    # side is lit, both only read), so LLVM keeps what it reads of the draw's state in registers
+    # across the pixel writes instead of loading it again per pixel
+    @noalias_kernel
     def draw_triangles(color, depth, stencil, win, fixed, vary, vary_back, vl, tris, flat_idx, rect,
                        cull, front_ccw, two_side, use_flat, offset_factor, offset_units, fs, fsf,
                        mode, ids, out_planes, out_back, lights, nlights, material, model, ntex, tu,
@@ -275,6 +278,10 @@ def _make_draw_triangles(TEXTURED, STAGED):
         colour = 2 + vl[VARY.COLOR] if mode != VISIBILITY else 2
         fog = fs[FS.FOG] if mode != VISIBILITY else 0
         fog_row = 2 + vl[VARY.FOG] if fog != 0 else 2
+        # the common case of a short span, its own loop (below): every fragment that passes
+        # the early depth test is written with its interpolated or flat colour
+        plain = mode == COLOR and direct and stipple == 0 and fog == 0 and not textured
+        depth_func = fs[FS.DEPTH_FUNC]
         # the band each chunk of BAND_ROWS rows belongs to (a division per triangle costs more than
         # a small triangle's pixels)
         nchunks = max(((height - 1) >> BAND_BITS) + 1, 1)
@@ -403,6 +410,31 @@ def _make_draw_triangles(TEXTURED, STAGED):
                 wy = py + 0.5
                 n = xe - xs
                 sampled = -1                   # where texture_span began this span (TEXTURED)
+                if n <= PIXEL_SPAN and plain:
+                    # the planes and the flat colour in locals: read from pl and flat per pixel
+                    # they are loads the compiler does not hoist past the pixel writes
+                    z0, z1, z2 = pl[1, 0], pl[1, 1], pl[1, 2]
+                    o0, o1, o2 = pl[0, 0], pl[0, 1], pl[0, 2]
+                    cr0, cr1, cr2 = pl[colour, 0], pl[colour, 1], pl[colour, 2]
+                    cg0, cg1, cg2 = pl[colour + 1, 0], pl[colour + 1, 1], pl[colour + 1, 2]
+                    cb0, cb1, cb2 = pl[colour + 2, 0], pl[colour + 2, 1], pl[colour + 2, 2]
+                    ca0, ca1, ca2 = pl[colour + 3, 0], pl[colour + 3, 1], pl[colour + 3, 2]
+                    fr, fg, fb, fa = flat[0], flat[1], flat[2], flat[3]
+                    for px in range(xs, xe):
+                        wx = px + 0.5
+                        z24 = _z24(z0 + z1 * wx + z2 * wy)
+                        if not compare(depth_func, z24, np.int64(depth[py, px])):
+                            continue
+                        if use_flat:
+                            write_plain(px, py, z24, fr, fg, fb, fa, color, depth)
+                            continue
+                        oow = o0 + o1 * wx + o2 * wy
+                        inv = 1.0 / oow if oow != 0.0 else 0.0
+                        write_plain(px, py, z24, (cr0 + cr1 * wx + cr2 * wy) * inv,
+                                    (cg0 + cg1 * wx + cg2 * wy) * inv,
+                                    (cb0 + cb1 * wx + cb2 * wy) * inv,
+                                    (ca0 + ca1 * wx + ca2 * wy) * inv, color, depth)
+                    continue
                 if n <= PIXEL_SPAN:
                     for px in range(xs, xe):
                         if stipple != 0:           # polygon stipple (3.6.2): window x, y mod 32

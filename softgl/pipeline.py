@@ -17,6 +17,8 @@ the triangle kernel (raster/_kernels.py) does setup + rasterization + the fragme
 (fragment/_kernels.py: colour, then the fragment operations) per triangle.  Pixel rectangles
 (glDrawPixels, glCopyPixels, glBitmap) enter at the fragment stage (raster/pixel_rects.py).
 """
+from itertools import accumulate
+
 import numpy as np
 
 from .primitive import assembly, clip, feedback
@@ -232,34 +234,34 @@ class Pending:
         if len(batches) == 1:
             draw(ctx, batches[0], self.d)
             return
-        prims, groups, start, whole = [], [], 0, True
-        for b in batches:
-            count = len(b.pos_obj)
-            if b.prims is None:
+        counts = [len(b.pos_obj) for b in batches]
+        starts = list(accumulate(counts, initial=0))     # (each batch's first row, then the end)
+        prims, groups, whole = [], [], True
+        for b, start, count in zip(batches, starts, counts):
+            bp = b.prims
+            if bp is None:
                 prims.append((b.mode, start, count))
                 groups.append((start, count, ((b.mode, 0, count),)))
             else:
-                prims.extend((m, start + s, c) for m, s, c in b.prims)
-                groups.append((start, count, b.prims))
-                whole = whole and all(c for _, _, c in b.prims)
-            start += count
+                prims.extend([(m, start + s, c) for m, s, c in bp])
+                groups.append((start, count, bp))
+                whole = whole and all([c for _, _, c in bp])
         if self.color is not None:
             color = batches[0].color
         else:
-            color = np.concatenate([_rows(b.color, len(b.pos_obj)) for b in batches])
+            color = np.concatenate([_rows(b.color, n) for b, n in zip(batches, counts)])
         texcoord = None
         if self.units is not None:
             texcoord = [None if not on else np.concatenate([b.texcoord[u] for b in batches])
                         for u, on in enumerate(self.units)]
         batch = Batch(batches[0].mode, np.concatenate([b.pos_obj for b in batches]), color,
-                      np.concatenate([_rows(b.normal, len(b.pos_obj)) for b in batches]),
+                      np.concatenate([_rows(b.normal, n) for b, n in zip(batches, counts)]),
                       texcoord=texcoord,
                       prims=tuple(prims))
         batch.groups = tuple(groups) if whole else None
         if self.segments is not None:
-            rows = np.cumsum([0] + [len(b.pos_obj) for b in batches])
-            batch.segments = (np.append(rows[[i for i, _ in self.segments]], rows[-1]),
-                              tuple(e for _, e in self.segments))
+            batch.segments = (np.array([starts[i] for i, _ in self.segments] + [starts[-1]],
+                                       np.int64), tuple([e for _, e in self.segments]))
         draw(ctx, batch, self.d)
 
 

@@ -61,14 +61,23 @@ def look_at(eye, center, up):
     fn = np.linalg.norm(forward)
     if fn > 0:
         forward = forward / fn
-    side = np.cross(forward, np.asarray(up, dtype=np.float64))
+    side = _cross(forward, np.asarray(up, dtype=np.float64))
     sn = np.linalg.norm(side)
     if sn > 0:
         side = side / sn
-    up2 = np.cross(side, forward)
+    up2 = _cross(side, forward)
     m = np.eye(4)
     m[0, :3], m[1, :3], m[2, :3] = side, up2, -forward
     return m @ translate(*(-eye))
+
+
+def _cross(a, b):
+    """np.cross of two 3-vectors, computed as it computes them (each component a product minus
+    a product, each rounded), without its 15-30 us of generic handling: gluLookAt's two made it
+    the costliest call of a frame's camera."""
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0))
 
 
 def from_gl(values):

@@ -189,9 +189,13 @@ def _grouped_triangles(groups, codes, recording):
     to its rows - the same arrays as _triangle_batch of all the prims."""
     tris, provoking, ntris, starts = [], [], [], []
     inside = not recording and not codes.any()        # (the common case: none is split)
+    shapes = {}                # id(prims) -> their triangles (groups keeps every prims alive)
     for start, count, prims in groups:
-        t, p = _triangle_batch(prims, None if inside else codes[start:start + count],
-                               recording)
+        if inside:             # (a GLU shape's batches share one prims: looked up once)
+            t, p = shapes.get(id(prims)) or shapes.setdefault(
+                id(prims), _triangle_batch(prims, None, recording))
+        else:
+            t, p = _triangle_batch(prims, codes[start:start + count], recording)
         tris.append(t)
         provoking.append(p)
         ntris.append(len(p))

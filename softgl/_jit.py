@@ -15,6 +15,8 @@ import threading
 
 import numba
 from numba.core import config as _numba_config
+from numba.core.cpu import CPUTargetOptions
+from numba.core.options import TargetOptions
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 _announced = False
@@ -111,6 +113,19 @@ span.  They may not allocate, slice or return arrays."""
 span_call = _cached(_nrt=False)
 """The same for the span stages called (not inlined) by the raster kernels: one compiled copy
 serves them all."""
+
+# Numba's "noalias" flag, which its njit options do not expose: every pointer argument of the
+# compiled function is declared noalias to LLVM.
+if not hasattr(CPUTargetOptions, "noalias"):
+    CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
+
+noalias_kernel = _cached(noalias=True)
+"""``kernel`` for a kernel no two of whose arrays share memory where it writes one (arrays only
+read may be the same): LLVM then keeps what it reads in registers across its writes instead of
+loading it again, and vectorises loops with gathers."""
+
+noalias_span_call = _cached(_nrt=False, noalias=True)
+"""``span_call`` under the same promise."""
 
 
 def _cache_is_cold(dispatcher):

@@ -33,10 +33,7 @@ as _texture._safe before the conversion to integers, then wrapped or clamped), a
 span_unit_ok checks the unit's level table against its texel array once per draw.
 """
 import numpy as np
-from numba.core.cpu import CPUTargetOptions
-from numba.core.options import TargetOptions
-
-from .._jit import _cached, helper, kernel, span_helper
+from .._jit import helper, kernel, noalias_span_call, span_helper
 from ._spans import INV, _u
 from ._texture import (_BIG, _CHANNEL_SHIFT, _HALF, _INV255, _LANES, _ONE, BASE_ALPHA,
                        BASE_INTENSITY, BASE_LUMINANCE_ALPHA, BASE_RGB, BASE_RGBA, ENV_BLEND,
@@ -46,15 +43,11 @@ from ._texture import (_BIG, _CHANNEL_SHIFT, _HALF, _INV255, _LANES, _ONE, BASE_
                        TU_FIXED, TU_LAST, TU_LEVELS, TU_LOD_ADJUST, TU_MAG, TU_MIN, TU_NEED_LOD,
                        TU_WRAP_S, TU_WRAP_T, WRAP_CLAMP_TO_EDGE, WRAP_REPEAT, _lerp_lanes, f32)
 
-# The entry point's array arguments never overlap (the raster kernel passes its own scratch and
-# the draw's tables): telling LLVM so (Numba's "noalias" flag, which its njit options do not
-# expose) is what lets it vectorise the loops that gather texels and store the result - it cannot
-# bound an indirect load to check it against the stores at run time.
-if not hasattr(CPUTargetOptions, "noalias"):
-    CPUTargetOptions.noalias = TargetOptions.Mapping("noalias")
-span_call = _cached(_nrt=False, noalias=True)
-noalias_kernel = _cached(noalias=True)
-"""The same for a kernel called from Python whose array arguments never overlap."""
+# The entry points' array arguments never overlap (the raster kernel passes its own scratch and
+# the draw's tables): declared noalias (softgl._jit), LLVM vectorises the loops that gather
+# texels and store the result - it cannot bound an indirect load to check it against the stores
+# at run time.
+span_call = noalias_span_call
 
 _I = np.int32                # integer arithmetic in 32 bits (8 lanes where 64 bits give 4)
 LV_ROWS = 7                  # the level scratch lv (_levels), int32

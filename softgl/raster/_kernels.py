@@ -9,7 +9,7 @@ the input was.
 """
 import numpy as np
 
-from .._jit import helper, kernel
+from .._jit import helper, kernel, noalias_kernel
 from ..framebuffer import DEPTH_MAX
 from ..fragment import _spans
 from ..fragment._kernels import (SPEC_LIT, SPEC_NONE, SPEC_PLANE, _at3, compare, fragment,
@@ -20,7 +20,7 @@ from ..lighting import _spans as _lit_spans
 from ..fragment._texture import (TF_SIZE, TU_BASE, TU_ENV, TU_NEED_LOD, TU_SIZE, span_buffer,
                                  texture_pixel, texture_span)
 from ..fragment._texture_spans import (LK_SIZE, LT_SIZE, LV_ROWS, coords, covered, environment,
-                                       level0_texels, noalias_kernel, span_unit_ok, texel_at,
+                                       level0_texels, span_unit_ok, texel_at,
                                        texel_environment, texture_colors, texture_texels)
 from ..state.texture import MAX_TEXTURE_UNITS
 from ..state.layout import FS, VARY

@@ -12,14 +12,15 @@ import math
 
 import numpy as np
 
-from .._jit import helper, kernel
+from .._jit import helper, kernel, noalias_kernel
 from ..lighting import _spans as _lit_spans
 from .outcodes import (GUARD_BAND, NON_FINITE, OUT_BOTTOM, OUT_FAR, OUT_GUARD_BAND, OUT_LEFT,
                        OUT_NEAR, OUT_RIGHT, OUT_TOP, OUT_W, W_MIN)
 from .viewport import snap
 
 
-@kernel
+# noalias: its outputs are arrays of their own (those not wanted one empty array, never written)
+@noalias_kernel
 def vertex_stage(pos, normal, color, seg, mvps, mvs, nmats, nscales, materials, normalize,
                  vp_scale, vp_trans, lit, two_side, lights, nlights, model,
                  out_clip, out_win, out_fixed, out_codes, out_front, out_back, out_eye,

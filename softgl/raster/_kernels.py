@@ -72,8 +72,13 @@ def triangle_kernel(d, textures, mode, vl, fs):
 COLOR, PHONG, VISIBILITY = 0, 1, 2
 
 
-BAND_BITS = 4
-BAND_ROWS = 1 << BAND_BITS  # rows are dealt to threads in interleaved bands of this many
+# Rows are dealt to threads in interleaved bands of BAND_ROWS: every part walks every triangle
+# of its launch to its box, and sets up those that cross into its rows, so that a small triangle
+# crossing a band boundary is set up twice; bands of 32 rows rather than 16 (frames against 16,
+# alternating processes: many-draws 0.83-0.88, shadows-720p 0.91-0.94, textured-720p 0.88-0.92;
+# 64 rows were 1.01-1.09 of 32: too coarse for the fine bands of a frame's large triangles).
+BAND_BITS = 5
+BAND_ROWS = 1 << BAND_BITS
 NARROW_SPAN = 8             # spans this wide or less are found by stepping, not dividing
 PIXEL_SPAN = 8              # spans this wide or less are shaded pixel by pixel
 SPAN_CHUNK = 256            # (draw_triangles_staged: a longer span's stages by chunks this wide)

@@ -48,41 +48,23 @@ def test_lookat_maps_eye_to_origin_and_center_to_minus_z(ctx):
     np.testing.assert_allclose(m @ [1, 2, -7, 1], [0, 0, -10, 1], atol=1e-12)
 
 
-def _look_at_with_np_cross(eye, center, up):
-    """gluLookAt's matrix as softgl computed it with np.cross (its bytes are the reference)."""
-    eye = np.asarray(eye, dtype=np.float64)
-    forward = np.asarray(center, dtype=np.float64) - eye
-    fn = np.linalg.norm(forward)
-    if fn > 0:
-        forward = forward / fn
-    side = np.cross(forward, np.asarray(up, dtype=np.float64))
-    sn = np.linalg.norm(side)
-    if sn > 0:
-        side = side / sn
-    up2 = np.cross(side, forward)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = side, up2, -forward
-    t = np.eye(4)
-    t[:3, 3] = -eye
-    return m @ t
-
-
-def test_lookat_is_np_cross_bit_for_bit():
-    """look_at's cross products are np.cross's arithmetic: the same bytes, signed zeros, infinities
-    and NaNs included (a changed last bit would move pixels)."""
-    from softgl.geometry.matrices import look_at
+def test_lookat_cross_products_are_np_cross_bit_for_bit():
+    """gluLookAt's cross products (geometry.matrices._cross) are np.cross's arithmetic: the same
+    bytes on random and special vectors, signed zeros, infinities and NaNs included (a changed
+    last bit of the view matrix would move pixels)."""
+    from softgl.geometry.matrices import _cross
     rng = np.random.default_rng(7)
     special = [0.0, -0.0, 1.0, -1.0, 1 / 3, 1e300, -1e-300, 5e-324, math.inf, -math.inf, math.nan]
     with np.errstate(all="ignore"):
-        for i in range(3000):
+        for i in range(5000):
             if i % 3:
-                v = rng.standard_normal(9) * 10.0 ** rng.integers(-6, 6, 9)
+                v = rng.standard_normal(6) * 10.0 ** rng.integers(-6, 6, 6)
             else:
-                v = rng.choice(special, 9)
-            got = look_at(v[0:3], v[3:6], v[6:9])
-            want = _look_at_with_np_cross(v[0:3], v[3:6], v[6:9])
-            same = (got == want) | (np.isnan(got) & np.isnan(want))
-            assert same.all() and (np.signbit(got) == np.signbit(want))[~np.isnan(want)].all(), v
+                v = rng.choice(special, 6)
+            got, want = _cross(v[:3], v[3:]), np.cross(v[:3], v[3:])
+            nan = np.isnan(want)
+            assert (np.isnan(got) == nan).all(), v
+            assert got[~nan].tobytes() == want[~nan].tobytes(), v
 
 
 def test_get_returns_column_major_and_load_reads_memory_order(ctx):

@@ -192,8 +192,10 @@ def _grouped_triangles(groups, codes, recording):
     shapes = {}                # id(prims) -> their triangles (groups keeps every prims alive)
     for start, count, prims in groups:
         if inside:             # (a GLU shape's batches share one prims: looked up once)
-            t, p = shapes.get(id(prims)) or shapes.setdefault(
-                id(prims), _triangle_batch(prims, None, recording))
+            hit = shapes.get(id(prims))
+            if hit is None:
+                hit = shapes[id(prims)] = _triangle_batch(prims, None, recording)
+            t, p = hit
         else:
             t, p = _triangle_batch(prims, codes[start:start + count], recording)
         tris.append(t)

@@ -4,7 +4,9 @@ The kernels that are worth splitting (vertex_stage, draw_triangles, shade_visibl
 ``part`` of ``parts``: vertex_stage a slice of the vertices, the raster kernels interleaved bands
 of rows, so that no two parts write the same pixel and every pixel still sees its primitives in
 order.  The kernels are compiled with ``nogil``: ``launch`` runs part 0 on the calling thread and
-the others on a small pool of Python threads, all at once.
+the others on a small pool of Python threads, all at once; the raster launches handed on while
+the program draws on (softgl.raster.bands) run on the band threads (band_pool), one fewer than
+the threads, and on the program's thread while it waits for them.
 
 Why threads rather than Numba's ``prange``: on the 2-vCPU machines softgl is measured on, a
 Python thread hand-off costs no more than a Numba workqueue launch (both wait for the OS to wake
@@ -15,8 +17,10 @@ at once, each on its own context.  After a fork the child starts a pool of its o
 
 ``SOFTGL_THREADS`` caps the number of threads (default: the CPUs, at most 8).
 """
+import atexit
 import os
 import threading
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 
 from ._jit import announce_compile
@@ -27,8 +31,7 @@ _pool_lock = threading.Lock()
 
 
 _background = None
-_bands = {}                              # the band threads (band_pool): n -> the pool of n
-_handed = set()                          # the Futures of the parts handed to them, not done
+_bands = {}                              # the band threads (band_pool): thread count -> BandPool
 
 
 def _reset_after_fork():
@@ -37,7 +40,6 @@ def _reset_after_fork():
     _pool_lock = threading.Lock()
     _background = None
     _bands = {}
-    _handed.clear()
 
 
 def _drain_before_fork():
@@ -48,15 +50,15 @@ def _drain_before_fork():
             _background.submit(int).result()
         except RuntimeError:                       # (shut down: nothing runs there)
             pass
-    for f in list(_handed):
-        try:
-            f.result()
-        except BaseException:                      # noqa: BLE001 (its context's wait raises it)
-            pass
+    for pool in list(_bands.values()):
+        pool.drain()
 
 
 if hasattr(os, "register_at_fork"):
     os.register_at_fork(before=_drain_before_fork, after_in_child=_reset_after_fork)
+# The band threads are daemons (a program that never waits for its pixels still exits); what
+# they were given is drawn before the interpreter tears down the arrays they write.
+atexit.register(_drain_before_fork)
 
 
 def thread_count():
@@ -121,27 +123,128 @@ def background(fn, *args):
         return _background.submit(fn, *args)
 
 
-def band_pool(n):
-    """The band threads: ``n`` threads taking the parts of the launches handed on
-    (softgl.raster.bands) in the order they are given, each part once those before it that
-    write its rows are done (the parts wait for them themselves: first in, first out, a part
-    only ever waits for parts another thread took earlier).  Whichever thread is free takes
-    the next part, so that a thread the program's own Python keeps from its core does less."""
+def band_pool(threads):
+    """The band threads for ``threads`` threads in all (softgl.raster.bands): a BandPool of
+    threads - 1 workers, the thread that waits for their work being the last."""
     with _pool_lock:
-        if n not in _bands:
-            _bands[n] = ThreadPoolExecutor(n, thread_name_prefix=f"softgl-band{n}")
-        return _bands[n]
+        if threads not in _bands:
+            _bands[threads] = BandPool(max(threads - 1, 1))
+        return _bands[threads]
 
 
-def hand_to_bands(n, fn, *args):
-    """``fn(*args)`` on the pool of n band threads (band_pool), or on the whole-launch thread
-    when n is 1 (band_pool(1): a launch not split, which waits for every earlier part, runs
-    after the one before it on the same thread, not on whichever pool thread is woken); its
-    Future, kept until done (a fork first waits for every part handed on)."""
-    f = band_pool(n).submit(fn, *args)
-    _handed.add(f)
-    f.add_done_callback(_handed.discard)
-    return f
+class Part:
+    """A piece of work handed to a BandPool: ``fn(*args)`` once every Part ``before`` it is
+    done (when one of those failed, it fails with that error, unrun)."""
+
+    __slots__ = ("pool", "fn", "args", "before", "done", "error")
+
+    def __init__(self, pool, fn, args, before):
+        self.pool, self.fn, self.args, self.before = pool, fn, args, before
+        self.done = False
+        self.error = None
+
+    def ready(self):
+        for p in self.before:
+            if not p.done:
+                return False
+        return True
+
+    def result(self):
+        """Wait until done (running parts that are ready meanwhile); re-raise its failure."""
+        self.pool.wait(self)
+        if self.error is not None:
+            raise self.error
+
+
+class BandPool:
+    """Worker threads taking Parts first in, first out, each once those before it are done; a
+    thread that waits for a part (Part.result) runs the ready ones itself meanwhile.
+
+    With threads - 1 workers, no more threads want a core than there are cores: the program's
+    thread while it draws on, or itself helping once it waits for the pixels.  A woken thread
+    on a 2-vCPU VM waited up to a scheduler slice (0.2 to 1+ ms) for the third one's core.
+    A part is taken only when the parts before it are done, by the thread that finished the
+    last of them when it is free (a chain of launches that each wait for the one before run on
+    one thread, none woken for each)."""
+
+    def __init__(self, workers):
+        self.workers = workers
+        self.cond = threading.Condition(threading.Lock())
+        self.queue = deque()
+        self.busy = 0                   # parts taken and not done
+        self.started = 0
+
+    def submit(self, fn, args, before=()):
+        part = Part(self, fn, args, before)
+        with self.cond:
+            self.queue.append(part)
+            if self.started < self.workers:
+                self.started += 1
+                threading.Thread(target=self._work, name=f"softgl-band-{self.started}",
+                                 daemon=True).start()
+            self.cond.notify()
+        return part
+
+    def _take(self):
+        """The first part in the queue if it is ready (the lock held), else None."""
+        queue = self.queue
+        if queue and queue[0].ready():
+            self.busy += 1
+            return queue.popleft()
+        return None
+
+    def _run(self, part):
+        error = None
+        for p in part.before:
+            if p.error is not None:
+                error = p.error
+                break
+        if error is None:
+            try:
+                part.fn(*part.args)
+            except BaseException as e:              # noqa: BLE001 (raised by its result())
+                error = e
+        with self.cond:
+            self.busy -= 1
+            part.error = error
+            part.done = True
+            part.before = ()                        # (what it waited for may be let go)
+            self.cond.notify_all()
+
+    def _work(self):
+        while True:
+            with self.cond:
+                part = self._take()
+                while part is None:
+                    self.cond.wait()
+                    part = self._take()
+            self._run(part)
+
+    def wait(self, part):
+        """Return once ``part`` is done, running the ready parts here meanwhile."""
+        while True:
+            with self.cond:
+                if part.done:
+                    return
+                ready = self._take()
+                while ready is None:
+                    self.cond.wait()
+                    if part.done:
+                        return
+                    ready = self._take()
+            self._run(ready)
+
+    def drain(self):
+        """Wait until every part given so far is done (running the ready ones here)."""
+        while True:
+            with self.cond:
+                ready = self._take()
+                while ready is None:
+                    if not self.queue and not self.busy:
+                        return
+                    self.cond.wait()
+                    ready = self._take()
+            self._run(ready)
 
 
 def run_part(kernel, args, part, parts):

@@ -1,7 +1,8 @@
-"""The band threads' scheduler (softgl.raster.bands): launches handed on run in parts - a part
-per thread or per fine band, taken by whichever pool thread is free, or whole on a thread of
-its own - each part after every earlier part on its rows; and the pixels of split launches are
-those of one thread."""
+"""The band threads' scheduler (softgl.raster.bands, softgl._parallel.BandPool): launches handed
+on run in parts - a part per thread or per fine band, or whole - each part after every earlier
+part on its rows, taken by whichever band thread is free or by the thread waiting for them; no
+more threads run parts than SOFTGL_THREADS (one fewer while nobody waits); and the pixels of
+split launches are those of one thread."""
 import threading
 import time
 
@@ -44,16 +45,61 @@ def test_each_fine_band_sees_its_parts_in_launch_order_and_never_two_at_once(mon
                                                                       parts),
                      (launch,), parts, run=lambda k, a, part, parts: k(*a, part, parts))
     ctx.inflight.result()
+    me = threading.get_ident()
     assert len(log) == sum(p for _, p in plan)
     for k in range(fine):
         runs = sorted((t0, t1, launch) for launch, part, parts, t0, t1, _ in log
                       if k in _fine_bands_of(part, parts, fine))
         assert [launch for _, _, launch in runs] == [i for i, _ in plan]     # launch order
         assert all(a[1] <= b[0] for a, b in zip(runs, runs[1:]))            # one at a time
-    split = {thread for _, _, parts, *_, thread in log if parts > 1}
-    whole = {thread for _, _, parts, *_, thread in log if parts == 1}
-    assert len(split) == 2                   # both pool threads took parts of split launches
-    assert len(whole) == 1 and not whole & split     # whole launches one after another on one
+    threads = {thread for *_, thread in log}
+    assert len(threads) == 2 and me in threads    # the band thread, and this one while waiting
+
+
+def test_no_more_threads_run_parts_than_softgl_threads_and_one_fewer_while_none_waits():
+    from softgl._parallel import BandPool
+    pool = BandPool(2)                              # (SOFTGL_THREADS=3)
+    lock = threading.Lock()
+    running, peaks, threads = [0], [], set()
+
+    def part(delay):
+        with lock:
+            running[0] += 1
+            peaks.append(running[0])
+            threads.add(threading.get_ident())
+        time.sleep(delay)
+        with lock:
+            running[0] -= 1
+
+    parts = [pool.submit(part, (0.01,)) for _ in range(12)]
+    time.sleep(0.08)                                # nobody waits: the two workers alone
+    assert max(peaks) == 2 and threading.get_ident() not in threads
+    parts.append(pool.submit(part, (0.01,)))
+    parts += [pool.submit(part, (0.01,)) for _ in range(12)]
+    parts[-1].result()                              # this thread helps while it waits
+    pool.drain()
+    assert all(p.done for p in parts) and len(peaks) == 25
+    assert max(peaks) <= 3 and threading.get_ident() in threads
+
+
+def test_a_part_runs_after_those_before_it_and_a_waiting_thread_runs_only_ready_ones():
+    from softgl._parallel import BandPool
+    pool = BandPool(1)
+    order = []
+    slow = pool.submit(lambda: (time.sleep(0.05), order.append("slow")), ())
+    after = pool.submit(lambda: order.append(("after", threading.get_ident())), (),
+                        before=(slow,))
+    free = pool.submit(lambda: order.append("free"), ())
+    after.result()
+    # (the waiting thread did not take "after" before "slow" was done, nor "free" out of turn)
+    assert order[0] == "slow" and order[1][0] == "after" and order[2:] in ([], ["free"])
+    free.result()
+    assert order[2] == "free"
+    failed = pool.submit(lambda: 1 / 0, ())
+    dependent = pool.submit(lambda: order.append("ran"), (), before=(failed,))
+    with pytest.raises(ZeroDivisionError):
+        dependent.result()                          # (the failure of the part it waited for)
+    assert "ran" not in order
 
 
 def test_a_failing_part_fails_the_wait_and_those_after_it_on_its_rows(monkeypatch):

@@ -432,7 +432,7 @@ def test_a_forked_child_sees_what_the_background_thread_drew_for_an_inherited_co
     from softgl import _parallel
     # (keeps the band threads busy past the fork)
     for band in range(2):
-        _parallel.hand_to_bands(2, time.sleep, 0.5)
+        _parallel.band_pool(2).submit(time.sleep, (0.5,))
     glu.gluSphere(glu.gluNewQuadric(), 1.5, 64, 40)        # 5,000 triangles: the thread's
     ctx.flush_pending()
     _INHERITED[:] = [ctx]

@@ -5,13 +5,14 @@ launches.)
 
 The rows are dealt to FINE x threads fine bands (rows r with (r // BAND_ROWS) % fine == k).  A
 launch runs whole (1 part), a part per thread, or a part per fine band: part p of n covers the
-fine bands k with k % n == p, and waits for the last part before it on each of them.  Any free
-pool thread takes the next part, so that the parts of a launch of large triangles (a part per
-fine band) spread over the threads as they are free: a slower core (one vCPU here ran the same
-band work up to 60% slower than the other) draws fewer of them, where with a band per thread
-the other would wait for it at the end.  A launch run whole waits for every part before it
-anyway: those run one after another on a thread of their own (no pool thread to wake for each)."""
-from .._parallel import hand_to_bands, run_part, thread_count
+fine bands k with k % n == p, and runs once the last part before it on each of them is done.
+A free band thread takes the next part, and so does the program's thread while it waits for
+them (glFinish, a pixel read, MAX_BEHIND), so that the parts of a launch of large triangles (a
+part per fine band) spread over the threads as they are free: a slower core (one vCPU here
+ran the same band work up to 60% slower than the other) draws fewer of them, where with a band
+per thread the other would wait for it at the end.  A launch run whole waits for every part
+before it: the thread that finished the last of those takes it (no thread woken for each)."""
+from .._parallel import band_pool, run_part, thread_count
 
 
 # At most this many launches are handed on and not done: each holds its vertices (and a
@@ -47,34 +48,34 @@ def behind(ctx, kernel, args, parts, run=None):
     if parts not in (1, threads, fine):
         parts = threads if parts > 1 else 1
     last = list(previous.last) if previous is not None else [None] * fine
-    futures = []
+    pool = band_pool(threads)
+    launched = []
     for p in range(parts):
         covered = range(p, fine, parts)
         before = tuple({last[k] for k in covered if last[k] is not None})
-        f = hand_to_bands(threads if parts > 1 else 1, after, before, kernel, args, p, parts,
-                          run)
+        f = pool.submit(run, (kernel, args, p, parts), before)
         for k in covered:
             last[k] = f
-        futures.append(f)
-    older = previous.older + (previous.futures,) if previous is not None else ()
+        launched.append(f)
+    older = previous.older + (previous.parts,) if previous is not None else ()
     if len(older) >= MAX_BEHIND:
         for f in older[0]:
             f.result()                     # (the oldest launch: its arrays are then let go)
         older = older[1:]
-    ctx.inflight = Bands(last, futures, older)
+    ctx.inflight = Bands(last, launched, older)
 
 
 class Bands:
-    """The launches handed to the band threads: for each fine band, the Future of the last
-    part that writes its rows (``last``); the Futures of the last launch's parts, and those of
-    the launches before it that may not be done (``older``, oldest first, fewer than
+    """The launches handed to the band threads: for each fine band, the last part
+    (softgl._parallel.Part) that writes its rows (``last``); the parts of the last launch, and
+    those of the launches before it that may not be done (``older``, oldest first, fewer than
     MAX_BEHIND)."""
 
-    __slots__ = ("last", "futures", "older")
+    __slots__ = ("last", "parts", "older")
 
-    def __init__(self, last, futures, older=()):
+    def __init__(self, last, parts, older=()):
         self.last = last
-        self.futures = futures
+        self.parts = parts
         self.older = older
 
     @property
@@ -95,11 +96,3 @@ class Bands:
                 error = error or e
         if error is not None:
             raise error
-
-
-def after(before, kernel, args, part, parts, run=run_part):
-    """On a band thread: ``run`` the part once the parts before it on its rows (the Futures
-    ``before``) are done."""
-    for f in before:
-        f.result()                 # (the rows' earlier launches; their failure, if any)
-    run(kernel, args, part, parts)

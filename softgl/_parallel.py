@@ -19,6 +19,7 @@ at once, each on its own context.  After a fork the child starts a pool of its o
 """
 import atexit
 import os
+import sys
 import threading
 from collections import deque
 from concurrent.futures import ThreadPoolExecutor
@@ -123,6 +124,15 @@ def background(fn, *args):
         return _background.submit(fn, *args)
 
 
+# Python's switch interval once band threads run: a band thread woken for a part (or at its end)
+# waits for the GIL this long at most while the program's thread runs Python (Python's default
+# is 5 ms, more than a small launch's pixels).  Measured in one process, frames alternating
+# between the two settings (50 each, 2 vCPUs): many-draws 0.82-0.87 of its time at 5 ms;
+# shadows-720p, textured-720p, sphere-vga, phong-720p, million, immediate and fill-1080p
+# 0.98-1.02.
+SWITCH_S = 1e-4
+
+
 def band_pool(threads):
     """The band threads for ``threads`` threads in all (softgl.raster.bands): a BandPool of
     threads - 1 workers, the thread that waits for their work being the last."""
@@ -157,15 +167,18 @@ class Part:
 
 
 class BandPool:
-    """Worker threads taking Parts first in, first out, each once those before it are done; a
-    thread that waits for a part (Part.result) runs the ready ones itself meanwhile.
+    """Worker threads taking Parts in the order given, each once those before it are done (the
+    first ready one); a thread that waits for a part (Part.result) runs ready ones itself
+    meanwhile.
 
     With threads - 1 workers, no more threads want a core than there are cores: the program's
     thread while it draws on, or itself helping once it waits for the pixels.  A woken thread
     on a 2-vCPU VM waited up to a scheduler slice (0.2 to 1+ ms) for the third one's core.
     A part is taken only when the parts before it are done, by the thread that finished the
     last of them when it is free (a chain of launches that each wait for the one before run on
-    one thread, none woken for each)."""
+    one thread, none woken for each).  Starting the first worker lowers Python's switch
+    interval to SWITCH_S, so that a woken worker gets the GIL soon while the program runs
+    Python."""
 
     def __init__(self, workers):
         self.workers = workers
@@ -179,6 +192,8 @@ class BandPool:
         with self.cond:
             self.queue.append(part)
             if self.started < self.workers:
+                if not self.started and sys.getswitchinterval() > SWITCH_S:
+                    sys.setswitchinterval(SWITCH_S)    # (a smaller one the program set stays)
                 self.started += 1
                 threading.Thread(target=self._work, name=f"softgl-band-{self.started}",
                                  daemon=True).start()
@@ -186,11 +201,15 @@ class BandPool:
         return part
 
     def _take(self):
-        """The first part in the queue if it is ready (the lock held), else None."""
+        """The first ready part in the queue (the lock held), else None.  (A part that waits
+        for one in progress may be passed by a later one on other rows: each part's ``before``
+        holds the last part before it on each of its rows, so a ready part's rows are done.)"""
         queue = self.queue
-        if queue and queue[0].ready():
-            self.busy += 1
-            return queue.popleft()
+        for i, part in enumerate(queue):
+            if part.ready():
+                del queue[i]
+                self.busy += 1
+                return part
         return None
 
     def _run(self, part):

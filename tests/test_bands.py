@@ -82,19 +82,26 @@ def test_no_more_threads_run_parts_than_softgl_threads_and_one_fewer_while_none_
     assert max(peaks) <= 3 and threading.get_ident() in threads
 
 
-def test_a_part_runs_after_those_before_it_and_a_waiting_thread_runs_only_ready_ones():
+def test_a_part_runs_after_those_before_it_and_a_waiting_thread_runs_the_ready_ones():
     from softgl._parallel import BandPool
     pool = BandPool(1)
     order = []
-    slow = pool.submit(lambda: (time.sleep(0.05), order.append("slow")), ())
-    after = pool.submit(lambda: order.append(("after", threading.get_ident())), (),
-                        before=(slow,))
-    free = pool.submit(lambda: order.append("free"), ())
+    started, release = threading.Event(), threading.Event()
+
+    def blocker():
+        started.set()
+        release.wait(10)
+        order.append("first")
+
+    first = pool.submit(blocker, ())
+    assert started.wait(10)                         # (the worker has it)
+    after = pool.submit(lambda: order.append("after"), (), before=(first,))
+    free = pool.submit(lambda: order.append(("free", threading.get_ident())), ())
+    free.result()               # "after" waits for "first": this thread runs "free" past it
+    assert order == [("free", threading.get_ident())] and not after.done
+    release.set()
     after.result()
-    # (the waiting thread did not take "after" before "slow" was done, nor "free" out of turn)
-    assert order[0] == "slow" and order[1][0] == "after" and order[2:] in ([], ["free"])
-    free.result()
-    assert order[2] == "free"
+    assert order[1:] == ["first", "after"]
     failed = pool.submit(lambda: 1 / 0, ())
     dependent = pool.submit(lambda: order.append("ran"), (), before=(failed,))
     with pytest.raises(ZeroDivisionError):
@@ -172,3 +179,18 @@ def test_split_launches_give_the_pixels_of_one_thread(monkeypatch):
     assert bands.fine_bands() in handed and 2 in handed            # both kinds of split
     assert (one[..., :3] != one[0, 0, :3]).any(axis=2).mean() > 0.5       # a drawn picture
     np.testing.assert_array_equal(one, two)
+
+
+def test_starting_band_threads_lowers_the_switch_interval_unless_the_program_set_a_lower_one():
+    import sys
+    from softgl import _parallel
+    saved = sys.getswitchinterval()
+    try:
+        sys.setswitchinterval(0.005)
+        _parallel.BandPool(1).submit(int, ()).result()
+        assert sys.getswitchinterval() == pytest.approx(_parallel.SWITCH_S)
+        sys.setswitchinterval(_parallel.SWITCH_S / 2)
+        _parallel.BandPool(1).submit(int, ()).result()
+        assert sys.getswitchinterval() == pytest.approx(_parallel.SWITCH_S / 2)
+    finally:
+        sys.setswitchinterval(saved)

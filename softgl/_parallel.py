@@ -230,40 +230,30 @@ class BandPool:
             part.before = ()                        # (what it waited for may be let go)
             self.cond.notify_all()
 
-    def _work(self):
+    def _help_until(self, finished):
+        """Run ready parts on this thread, waiting for one when none is, until ``finished()``
+        (asked with the lock held) is true."""
         while True:
             with self.cond:
-                part = self._take()
-                while part is None:
+                while not finished():
+                    ready = self._take()
+                    if ready is not None:
+                        break
                     self.cond.wait()
-                    part = self._take()
-            self._run(part)
+                else:
+                    return
+            self._run(ready)
+
+    def _work(self):
+        self._help_until(lambda: False)
 
     def wait(self, part):
         """Return once ``part`` is done, running the ready parts here meanwhile."""
-        while True:
-            with self.cond:
-                if part.done:
-                    return
-                ready = self._take()
-                while ready is None:
-                    self.cond.wait()
-                    if part.done:
-                        return
-                    ready = self._take()
-            self._run(ready)
+        self._help_until(lambda: part.done)
 
     def drain(self):
         """Wait until every part given so far is done (running the ready ones here)."""
-        while True:
-            with self.cond:
-                ready = self._take()
-                while ready is None:
-                    if not self.queue and not self.busy:
-                        return
-                    self.cond.wait()
-                    ready = self._take()
-            self._run(ready)
+        self._help_until(lambda: not self.queue and not self.busy)
 
 
 def run_part(kernel, args, part, parts):

@@ -12,11 +12,14 @@ import hashlib
 import os
 import sys
 import threading
+import types as pytypes
 
 import numba
 from numba.core import config as _numba_config
+from numba.core import types
 from numba.core.cpu import CPUTargetOptions
 from numba.core.options import TargetOptions
+from numba.core.registry import CPUDispatcher
 
 _PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 _announced = False
@@ -93,7 +96,51 @@ def _cached(**options):
 kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
-helper = _cached(forceinline=True, _nrt=False)
+
+class _CalledFromKernels(CPUDispatcher):
+    """The dispatcher of a function that kernels call (the inlined helpers, the span stages),
+    compiled for them alone, which makes a first run's compilation a fifth shorter (the lecture
+    scene, one process: 44 against 58 s, and 36-39 against 39-41 s more with the third point):
+
+    - without the wrappers that let Python and C call the compiled function (Numba generates
+      and optimises both for every signature, and a kernel that calls the function, inlined or
+      not, uses neither);
+    - for the plain types of its arguments, never a constant's literal type: a helper called
+      with the constants 0-3 is compiled once, not four times (LLVM propagates the constant
+      into the inlined copy all the same);
+    - called from Python (softgl.explain replays helpers, the tests check them), it runs a twin
+      compiled with the wrappers under its own name, cached alike, on the first such call:
+      the function itself has no entry point Python could call."""
+
+    def get_call_template(self, args, kws):
+        return super().get_call_template(tuple(types.unliteral(a) for a in args),
+                                         {k: types.unliteral(v) for k, v in kws.items()})
+
+    def __call__(self, *args, **kws):
+        twin = self.__dict__.get("_from_python")
+        if twin is None:
+            fn = self.py_func
+            copy = pytypes.FunctionType(fn.__code__, fn.__globals__, fn.__name__,
+                                        fn.__defaults__, fn.__closure__)
+            copy.__qualname__ = fn.__qualname__ + "_from_python"      # (its own cache files)
+            copy.__module__ = fn.__module__
+            copy.__doc__ = fn.__doc__
+            twin = self._from_python = _cached(**self._python_options)(copy)
+        return twin(*args, **kws)
+
+
+def _called_from_kernels(**options):
+    """_cached for the functions only kernels call (_CalledFromKernels)."""
+    compile_for_kernels = _cached(no_cpython_wrapper=True, no_cfunc_wrapper=True, **options)
+
+    def decorate(fn):
+        d = compile_for_kernels(fn)
+        d.__class__ = _CalledFromKernels
+        d._python_options = options
+        return d
+    return decorate
+
+helper = _called_from_kernels(forceinline=True, _nrt=False)
 """Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a
 call that passes arrays costs more than the work of a small helper.  Without Numba's reference
 counting (they may not allocate, slice or return arrays): inlined, a helper that counts
@@ -101,16 +148,16 @@ references still increments and decrements each array argument at every call, at
 two band threads passing the same buffers (the framebuffer, the draw's tables) contend for each
 count's cache line - a third of shadows-720p's kernel time went there."""
 
-allocating_helper = _cached(forceinline=True)
+allocating_helper = _called_from_kernels(forceinline=True)
 """The same for the few inlined helpers that allocate an array (once per kernel call)."""
 
-span_helper = _cached(forceinline=True, _nrt=False)
+span_helper = _called_from_kernels(forceinline=True, _nrt=False)
 """Decorator for the inlined helpers that take arrays and run per span or per fragment
 (softgl.fragment._spans): without Numba's reference counting, which otherwise costs an atomic
 increment and decrement of every array argument at every call - more than the work of a short
 span.  They may not allocate, slice or return arrays."""
 
-span_call = _cached(_nrt=False)
+span_call = _called_from_kernels(_nrt=False)
 """The same for the span stages called (not inlined) by the raster kernels: one compiled copy
 serves them all."""
 
@@ -124,7 +171,7 @@ noalias_kernel = _cached(noalias=True)
 read may be the same): LLVM then keeps what it reads in registers across its writes instead of
 loading it again, and vectorises loops with gathers."""
 
-noalias_span_call = _cached(_nrt=False, noalias=True)
+noalias_span_call = _called_from_kernels(_nrt=False, noalias=True)
 """``span_call`` under the same promise."""
 
 

@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-from .._jit import _cached, allocating_helper, helper
+from .._jit import allocating_helper, helper, span_call
 
 f32 = np.float32
 
@@ -642,10 +642,10 @@ def add_secondary(r, g, b, sr, sg, sb):
 #   [k, n + 1]  unit k's GL_TEXTURE_ENV_COLOR.
 SPEC_NONE, SPEC_PLANE, SPEC_LIT = 0, 1, 2       # where the secondary colour comes from
 
-# Kernels without Numba's reference counting: they allocate nothing, and the many array
-# arguments of the helpers they inline otherwise cost an atomic increment and decrement each,
-# several times per fragment.
-_plain_kernel = _cached(_nrt=False)
+# The raster kernels call texture_span and texture_pixel (not inlined) as span stages: without
+# Numba's reference counting, since they allocate nothing, and the many array arguments of the
+# helpers they inline otherwise cost an atomic increment and decrement each, several times per
+# fragment.
 
 
 @allocating_helper
@@ -670,7 +670,7 @@ def _coords_at(pl, row, wx, wy):
     return f32(s * iq), f32(t * iq)
 
 
-@_plain_kernel
+@span_call
 def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, height, spec,
                  spec_row):
     """Fill the span buffer ``out`` (layout above) for the pixels xs .. xe - 1 of row py of a
@@ -740,7 +740,7 @@ def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, h
                                              pl[spec_row + c, 2] * wy) * inv)
 
 
-@_plain_kernel
+@span_call
 def texture_pixel(out, i, spec, rgba):
     """Texturing (3.8.13) and the colour sum (3.9) of the fragment at pixel i of the span that
     texture_span put in ``out``, whose primary colour is in rgba[0:4]: each unit's

@@ -12,7 +12,13 @@ import hashlib
 import os
 import sys
 import threading
+import time
 import types as pytypes
+
+try:
+    import fcntl
+except ImportError:          # (not POSIX: each process compiles what its cache lacks)
+    fcntl = None
 
 import numba
 from numba.core import config as _numba_config
@@ -78,6 +84,101 @@ def _wide_vectors():
 _wide_vectors()
 
 
+# --- one compilation per kernel and signature across the processes sharing the cache ----------
+#
+# Processes that start with the cache lacking the same kernels (the program and its helpers of
+# softgl._warm, a batch's workers, a test suite's programs) would each compile them, on cores
+# they share.  So on a miss of the disk cache a process takes a lock for that kernel and
+# signature (a file under CACHE_DIR/.locks) before compiling, and looks in the cache again once
+# it has it: a process that finds another compiling waits for it and loads its work.  A process
+# takes the locks of a kernel and then of the functions it calls, so two never wait for each
+# other (that would take a call cycle); a lock dies with its process, and one not had within
+# LOCK_WAIT_S is given up (the process compiles anyway).  The first run of the lecture scene
+# with a helper compiled lit_call, fragment and prepare twice at once before (5-6 s of each
+# core).
+LOCK_WAIT_S = 120.0
+
+
+def _lock_path(fn, key):
+    """The lock file of function ``fn`` under ``key``: its cache's index key for a signature
+    (with the closure variables of a kernel a factory makes, so that its variants of one name
+    and signature have locks of their own)."""
+    key = hashlib.sha1(str(key).encode()).hexdigest()[:16]
+    return os.path.join(CACHE_DIR, ".locks", f"{fn.__module__}.{fn.__qualname__}-{key}")
+
+
+def _cache_key(cache, sig, target_context):
+    try:
+        return cache._index_key(sig, target_context.codegen())
+    except Exception:                                 # noqa: BLE001 - another Numba's cache
+        return sig
+
+
+def _take_lock(path):
+    """An open file holding an exclusive lock on ``path``, or None (no locks here, or not had
+    within LOCK_WAIT_S)."""
+    if fcntl is None:
+        return None
+    try:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o644)
+    except OSError:                                   # a read-only cache: no lock
+        return None
+    end = time.monotonic() + LOCK_WAIT_S
+    while True:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return fd
+        except BlockingIOError:
+            if time.monotonic() > end:
+                break
+            time.sleep(0.01)
+        except OSError:                               # a file system without locks
+            break
+    os.close(fd)
+    return None
+
+
+def _compile_once(dispatcher):
+    """Make ``dispatcher`` take the lock of a signature its disk cache lacks, and look again
+    once it has it; its compile (_Dispatcher.compile) lets the lock go when done."""
+    cache = getattr(dispatcher, "_cache", None)
+    load = getattr(cache, "load_overload", None)
+    if load is None or not hasattr(cache, "_cache_file"):       # (not cached: nothing shared)
+        return
+    held = dispatcher._held_locks = []
+
+    def load_overload(sig, target_context):
+        cres = load(sig, target_context)
+        if cres is not None:
+            return cres
+        fd = _take_lock(_lock_path(dispatcher.py_func, _cache_key(cache, sig, target_context)))
+        if fd is None:
+            return None
+        cres = load(sig, target_context)                 # compiled meanwhile by the holder?
+        if cres is not None:
+            os.close(fd)
+            return cres
+        held.append(fd)                                  # ours to compile (and save)
+        return None
+
+    cache.load_overload = load_overload
+
+
+class _Dispatcher(CPUDispatcher):
+    """softgl's dispatcher: Numba's, compiling what the disk cache lacks once across processes
+    (_compile_once)."""
+
+    def compile(self, sig):
+        held = self.__dict__.get("_held_locks")
+        n = len(held) if held is not None else 0
+        try:
+            return super().compile(sig)
+        finally:
+            while held is not None and len(held) > n:    # the locks this call took
+                os.close(held.pop())                     # (after the cache was written)
+
+
 def _cached(**options):
     def decorate(fn):
         # Numba picks a function's cache directory when caching is enabled, i.e. here; point it
@@ -87,9 +188,12 @@ def _cached(**options):
         try:
             # error_model="numpy": IEEE results for a division by zero instead of a check and a
             # Python exception at every division (the kernels guard their divisors themselves)
-            return numba.njit(cache=True, nogil=True, error_model="numpy", **options)(fn)
+            d = numba.njit(cache=True, nogil=True, error_model="numpy", **options)(fn)
         finally:
             _numba_config.CACHE_DIR = saved
+        d.__class__ = _Dispatcher
+        _compile_once(d)
+        return d
     return decorate
 
 
@@ -97,7 +201,7 @@ kernel = _cached()
 """Decorator for scalar Numba kernels (no context objects, only arrays and scalars)."""
 
 
-class _CalledFromKernels(CPUDispatcher):
+class _CalledFromKernels(_Dispatcher):
     """The dispatcher of a function that kernels call (the inlined helpers, the span stages),
     compiled for them alone, which makes a first run's compilation a fifth shorter (the lecture
     scene, one process: 44 against 58 s, and 36-39 against 39-41 s more with the third point):

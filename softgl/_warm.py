@@ -12,9 +12,9 @@ The list (``_warm_kernels.pkl``, written by tools/record_kernels.py) holds the k
 lecture scene (softgl demo) compiles, called from Python, in the order it compiles them:
 (module, attribute, argument types, first).  Entries marked ``first`` (FIRST: large kernels
 the program needs early, inside the first raster kernel it compiles) the first helper compiles
-before anything else, and the program waits for it there instead of compiling it twice (a
-marker file per entry, naming the helper, says it is under way; a helper that has gone is not
-waited for).  An entry the code no longer has is skipped; a stale signature costs a helper's
+before anything else.  A kernel (or a function it calls) that one process is compiling, the
+other waits for and loads, rather than compiling it too (softgl._jit's lock per kernel and
+signature).  An entry the code no longer has is skipped; a stale signature costs a helper's
 time, never a result.  ``SOFTGL_NO_WARM=1`` turns the helpers off.
 """
 import importlib
@@ -22,16 +22,15 @@ import os
 import pickle
 import subprocess
 import sys
-import time
 
 from ._jit import CACHE_DIR, _cache_is_cold
 
 LIST_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_warm_kernels.pkl")
 _CHILD_ENV = "SOFTGL_WARM_CHILD"
 _started = False
-# the kernels the first helper compiles first, and the program waits for (module, attribute)
+# the kernels the first helper compiles first (module, attribute): the program needs them inside
+# the first raster kernel it compiles, and waits for them there
 FIRST = {("softgl.fragment._texture", "texture_span"), ("softgl.fragment._spans", "operations")}
-WAIT_S = 120.0                  # at most, for one kernel
 _CHILD = "from softgl._warm import run; run({}, {}, {})      # softgl._warm"
 
 
@@ -84,58 +83,11 @@ def maybe_start():
     env = dict(os.environ, **{_CHILD_ENV: "1"})
     for part in range(count):
         try:
-            child = subprocess.Popen([sys.executable, "-c",
-                                      _CHILD.format(part, count, os.getpid())],
-                                     env=env, stdin=subprocess.DEVNULL,
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                     close_fds=True)
+            subprocess.Popen([sys.executable, "-c", _CHILD.format(part, count, os.getpid())],
+                             env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, close_fds=True)
         except OSError:                              # no interpreter to start: no helpers
             return
-        if part == 0:
-            for m, a, _, first in entries:
-                d = dispatchers.get((m, a))
-                if first and d is not None and _cache_is_cold(d) and \
-                        _mark(m, a, child.pid):
-                    _wait_for_helper(d, _marker(m, a), child)
-
-
-def _marker(module, attr):
-    return os.path.join(CACHE_DIR, f".warm-busy-{module}.{attr}")
-
-
-def _mark(module, attr, pid):
-    try:
-        with open(_marker(module, attr), "w") as f:
-            f.write(str(pid))
-        return True
-    except OSError:
-        return False
-
-
-def _busy(marker, child):
-    """Is helper ``child`` (a Popen) still on the kernel of ``marker``?  (poll: a helper that
-    has ended, even unreaped, is not waited for.)"""
-    return os.path.exists(marker) and child.poll() is None
-
-
-def _wait_for_helper(d, marker, child):
-    """Make dispatcher d, on a miss of the disk cache, wait for helper ``child`` while its
-    marker says it is compiling d, and look again, instead of compiling it too."""
-    cache = getattr(d, "_cache", None)
-    load = getattr(cache, "load_overload", None)
-    if load is None:
-        return
-
-    def load_overload(sig, target_context):
-        cres = load(sig, target_context)
-        if cres is None and _busy(marker, child):
-            end = time.monotonic() + WAIT_S
-            while _busy(marker, child) and time.monotonic() < end:
-                time.sleep(0.02)
-            cres = load(sig, target_context)
-        return cres
-
-    cache.load_overload = load_overload
 
 
 def _claim():
@@ -189,6 +141,13 @@ def _end_with_parent(parent):
         sys.exit(0)
 
 
+def share(listed, part, count):
+    """The entries of ``listed`` that helper ``part`` of ``count`` compiles, in its order: the
+    FIRST ones (the first helper), then every count-th of the others from the end."""
+    first = [e for e in listed if e[3]] if part == 0 else []
+    return first + [e for e in listed if not e[3]][::-1][part::count]
+
+
 def run(part, count, parent):
     """A helper: compile every count-th entry of the reversed list, starting at ``part``."""
     _end_with_parent(parent)
@@ -196,10 +155,7 @@ def run(part, count, parent):
         os.nice(int(os.environ.get("SOFTGL_WARM_NICE", "10")))
     except (AttributeError, OSError):
         pass
-    listed = load_list()
-    first = [e for e in listed if e[3]] if part == 0 else []
-    entries = first + [e for e in listed if not e[3]][::-1][part::count]
-    for module, attr, sig, is_first in entries:
+    for module, attr, sig, _ in share(load_list(), part, count):
         if not _alive(parent):
             return
         d = _dispatcher(module, attr)
@@ -208,9 +164,3 @@ def run(part, count, parent):
                 d.compile(sig)         # (loads it instead when the cache has it by now)
         except Exception:              # noqa: BLE001 - a stale signature: the program compiles
             pass
-        finally:
-            if is_first:               # done (or failed): the program stops waiting
-                try:
-                    os.remove(_marker(module, attr))
-                except OSError:
-                    pass

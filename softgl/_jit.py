@@ -203,8 +203,9 @@ kernel = _cached()
 
 class _CalledFromKernels(_Dispatcher):
     """The dispatcher of a function that kernels call (the inlined helpers, the span stages),
-    compiled for them alone, which makes a first run's compilation a fifth shorter (the lecture
-    scene, one process: 44 against 58 s, and 36-39 against 39-41 s more with the third point):
+    compiled for them alone, which makes a first run's compilation shorter (the lecture scene
+    in one process, alternating: 44-48 against 55-62 s with the first point, then 36-39 against
+    39-41 s with the second):
 
     - without the wrappers that let Python and C call the compiled function (Numba generates
       and optimises both for every signature, and a kernel that calls the function, inlined or
@@ -243,6 +244,7 @@ def _called_from_kernels(**options):
         d._python_options = options
         return d
     return decorate
+
 
 helper = _called_from_kernels(forceinline=True, _nrt=False)
 """Decorator for the helpers kernels call per pixel or per vertex: LLVM inlines them, since a

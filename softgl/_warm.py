@@ -141,13 +141,6 @@ def _end_with_parent(parent):
         sys.exit(0)
 
 
-def share(listed, part, count):
-    """The entries of ``listed`` that helper ``part`` of ``count`` compiles, in its order: the
-    FIRST ones (the first helper), then every count-th of the others from the end."""
-    first = [e for e in listed if e[3]] if part == 0 else []
-    return first + [e for e in listed if not e[3]][::-1][part::count]
-
-
 def run(part, count, parent):
     """A helper: compile every count-th entry of the reversed list, starting at ``part``."""
     _end_with_parent(parent)
@@ -155,7 +148,9 @@ def run(part, count, parent):
         os.nice(int(os.environ.get("SOFTGL_WARM_NICE", "10")))
     except (AttributeError, OSError):
         pass
-    for module, attr, sig, _ in share(load_list(), part, count):
+    listed = load_list()
+    first = [e for e in listed if e[3]] if part == 0 else []
+    for module, attr, sig, _ in first + [e for e in listed if not e[3]][::-1][part::count]:
         if not _alive(parent):
             return
         d = _dispatcher(module, attr)

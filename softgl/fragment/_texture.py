@@ -642,11 +642,6 @@ def add_secondary(r, g, b, sr, sg, sb):
 #   [k, n + 1]  unit k's GL_TEXTURE_ENV_COLOR.
 SPEC_NONE, SPEC_PLANE, SPEC_LIT = 0, 1, 2       # where the secondary colour comes from
 
-# The raster kernels call texture_span and texture_pixel (not inlined) as span stages: without
-# Numba's reference counting, since they allocate nothing, and the many array arguments of the
-# helpers they inline otherwise cost an atomic increment and decrement each, several times per
-# fragment.
-
 
 @allocating_helper
 def span_buffer(ntex, n):
@@ -670,6 +665,10 @@ def _coords_at(pl, row, wx, wy):
     return f32(s * iq), f32(t * iq)
 
 
+# The raster kernels call texture_span and texture_pixel (not inlined) as span stages: without
+# Numba's reference counting, since they allocate nothing, and the many array arguments of the
+# helpers they inline otherwise cost an atomic increment and decrement each, several times per
+# fragment.
 @span_call
 def texture_span(pl, tex_row, ntex, need_lod, tu, tf, texels, out, xs, xe, py, height, spec,
                  spec_row):
